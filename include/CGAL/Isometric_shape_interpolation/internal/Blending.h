@@ -1,0 +1,95 @@
+// Copyright (c) 2026 The Isometric_shape_interpolation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s): The Isometric_shape_interpolation authors
+
+#ifndef CGAL_ISOMETRIC_SHAPE_INTERPOLATION_INTERNAL_BLENDING_H
+#define CGAL_ISOMETRIC_SHAPE_INTERPOLATION_INTERNAL_BLENDING_H
+
+// Blending of key-frame coordinates (METHOD.md section 3) and the weights of a time parameter.
+
+#include <CGAL/Isometric_shape_interpolation/Isometry_invariant_coordinates.h>
+#include <CGAL/Isometric_shape_interpolation/Options.h>
+#include <CGAL/Isometric_shape_interpolation/internal/Coordinates.h>
+#include <CGAL/Isometric_shape_interpolation/internal/Geometry.h>
+#include <CGAL/Isometric_shape_interpolation/internal/Mesh_topology.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace CGAL {
+namespace Isometric_interpolation {
+namespace internal {
+
+/// Blend weights of the K key-frames at time t on the given curve. Outside [0, K-1] both
+/// curves extrapolate linearly from their end segment.
+inline std::vector<double> time_weights(double t, std::size_t K, Time_curve curve)
+{
+  std::vector<double> w(K, 0.);
+  if(K == 1) { w[0] = 1.; return w; }
+  const double last = double(K - 1);
+  // Segment [i, i+1] holding t; the end segments also hold the extrapolated times.
+  const std::size_t i = (t <= 0.) ? 0 : (t >= last ? K - 2 : static_cast<std::size_t>(std::floor(t)));
+  const double s = t - double(i);
+  if(curve == Time_curve::PIECEWISE_LINEAR || t < 0. || t > last) {
+    w[i] = 1. - s;
+    w[i + 1] = s;
+    return w;
+  }
+  // Uniform Catmull-Rom on keys i-1, i, i+1, i+2. Missing end keys are the reflections
+  // 2 x_0 - x_1 and 2 x_{K-1} - x_{K-2}, which keeps the weights an affine combination.
+  const double s2 = s * s, s3 = s2 * s;
+  const double c[4] = {0.5 * (-s3 + 2. * s2 - s), 0.5 * (3. * s3 - 5. * s2 + 2.),
+                       0.5 * (-3. * s3 + 4. * s2 + s), 0.5 * (s3 - s2)};
+  auto add = [&](std::ptrdiff_t key, double weight) {
+    if(key < 0) { w[0] += 2. * weight; w[1] -= weight; }
+    else if(key > std::ptrdiff_t(K - 1)) { w[K - 1] += 2. * weight; w[K - 2] -= weight; }
+    else w[std::size_t(key)] += weight;
+  };
+  for(int j = 0; j < 4; ++j) add(std::ptrdiff_t(i) - 1 + j, c[j]);
+  return w;
+}
+
+/// Blends the key-frames' coordinates with `weights` (which sum to one). Angles are unwrapped
+/// against the reference key-frame 0. In CONSISTENT mode phi is recomputed from the blended
+/// lengths, laid out into `triangles` (the number of clamped faces is returned); in BLENDED mode
+/// it is blended like theta and `triangles` is filled all the same.
+inline std::size_t blend_coordinates(const Mesh_topology& topo,
+                                     const std::vector<Isometry_invariant_coordinates>& keys,
+                                     const std::vector<double>& weights, In_plane_angle_mode phi_mode,
+                                     double min_length, Isometry_invariant_coordinates& x,
+                                     std::vector<Local_triangle>& triangles)
+{
+  const std::size_t ne = topo.number_of_edges();
+  const Isometry_invariant_coordinates& ref = keys[0];
+  x.lengths.assign(ne, 0.);
+  x.dihedral_angles = ref.dihedral_angles;
+  x.in_plane_angles = ref.in_plane_angles;
+  x.is_border = ref.is_border;
+  for(std::size_t i = 0; i < keys.size(); ++i) {
+    const double w = weights[i];
+    if(w == 0.) continue;
+    const Isometry_invariant_coordinates& key = keys[i];
+    for(std::size_t k = 0; k < ne; ++k) {
+      x.lengths[k] += w * key.lengths[k];
+      if(ref.is_border[k]) continue;
+      x.dihedral_angles[k] += w * wrap_angle(key.dihedral_angles[k] - ref.dihedral_angles[k]);
+      if(phi_mode == In_plane_angle_mode::BLENDED)
+        x.in_plane_angles[k] += w * wrap_angle(key.in_plane_angles[k] - ref.in_plane_angles[k]);
+    }
+  }
+  for(std::size_t k = 0; k < ne; ++k) {
+    x.dihedral_angles[k] = wrap_angle(x.dihedral_angles[k]);
+    x.in_plane_angles[k] = wrap_angle_positive(x.in_plane_angles[k]);
+  }
+  const std::size_t clamped = lay_out_triangles(topo, x.lengths, min_length, triangles);
+  if(phi_mode == In_plane_angle_mode::CONSISTENT)
+    consistent_in_plane_angles(topo, triangles, x.in_plane_angles);
+  return clamped;
+}
+
+} // namespace internal
+} // namespace Isometric_interpolation
+} // namespace CGAL
+
+#endif // CGAL_ISOMETRIC_SHAPE_INTERPOLATION_INTERNAL_BLENDING_H

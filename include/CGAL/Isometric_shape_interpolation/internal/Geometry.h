@@ -1,0 +1,169 @@
+// Copyright (c) 2026 The Isometric_shape_interpolation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s): The Isometric_shape_interpolation authors
+
+#ifndef CGAL_ISOMETRIC_SHAPE_INTERPOLATION_INTERNAL_GEOMETRY_H
+#define CGAL_ISOMETRIC_SHAPE_INTERPOLATION_INTERNAL_GEOMETRY_H
+
+// Small dense kernels shared by every stage: angles, face frames, local triangles, rotations.
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace CGAL {
+// Not `CGAL::Isometric_shape_interpolation`: that name is the public class.
+namespace Isometric_interpolation {
+namespace internal {
+
+typedef Eigen::Vector3d Vector3;
+typedef Eigen::Matrix3d Matrix3;
+/// Positions of all vertices, one column per vertex (3 x #V).
+typedef Eigen::Matrix<double, 3, Eigen::Dynamic> Positions;
+
+constexpr double PI = 3.14159265358979323846;
+
+/// Wraps an angle to (-pi, pi].
+inline double wrap_angle(double a)
+{
+  a = std::remainder(a, 2. * PI); // in [-pi, pi]
+  return (a <= -PI) ? a + 2. * PI : a;
+}
+
+/// Wraps an angle to [0, 2pi).
+inline double wrap_angle_positive(double a)
+{
+  a = std::fmod(a, 2. * PI);
+  if(a < 0.) a += 2. * PI;
+  return (a >= 2. * PI) ? 0. : a;
+}
+
+/// The frame [a b n] of the triangle p0 p1 p2 (METHOD.md section 1). The triangle must not be
+/// degenerate; callers validate key-frames before.
+inline Matrix3 triangle_frame(const Vector3& p0, const Vector3& p1, const Vector3& p2)
+{
+  const Vector3 a = (p1 - p0).normalized();
+  const Vector3 n = (p1 - p0).cross(p2 - p0).normalized();
+  Matrix3 F;
+  F.col(0) = a;
+  F.col(1) = n.cross(a);
+  F.col(2) = n;
+  return F;
+}
+
+/// A triangle laid out in its own frame from its three lengths: q0 = 0, q1 = (l0, 0),
+/// q2 = (x, y). `d(c)` is the local vector of its halfedge c (from corner c to corner c+1).
+struct Local_triangle
+{
+  double l0 = 0., x = 0., y = 0.;
+
+  Vector3 d(int c) const
+  {
+    switch(c) {
+      case 0: return Vector3(l0, 0., 0.);
+      case 1: return Vector3(x - l0, y, 0.);
+      default: return Vector3(-x, -y, 0.);
+    }
+  }
+};
+
+/// Lays out the triangle with lengths l0 = |p1-p0|, l1 = |p2-p1|, l2 = |p0-p2|.
+/// Returns false when the lengths had to be clamped: a length below `min_length`, or a
+/// violated triangle inequality (then the triangle is flattened, y = 0). Never produces NaN.
+inline bool lay_out_triangle(double l0, double l1, double l2, double min_length, Local_triangle& t)
+{
+  bool is_exact = true;
+  // `!(l >= m)` also catches NaN lengths.
+  if(!(l0 >= min_length)) { l0 = min_length; is_exact = false; }
+  if(!(l1 >= min_length)) { l1 = min_length; is_exact = false; }
+  if(!(l2 >= min_length)) { l2 = min_length; is_exact = false; }
+  double x = (l0 * l0 + l2 * l2 - l1 * l1) / (2. * l0);
+  double y2 = l2 * l2 - x * x;
+  if(y2 < 0.) {
+    // Rounding makes y2 slightly negative for flat but valid triangles; only a real violation
+    // of the triangle inequality counts as a clamp.
+    if(y2 < -1e-12 * l2 * l2) is_exact = false;
+    x = std::clamp(x, -l2, l2);
+    y2 = 0.;
+  }
+  t.l0 = l0;
+  t.x = x;
+  t.y = std::sqrt(y2);
+  return is_exact;
+}
+
+/// Rotation by `angle` about the unit axis `axis`.
+inline Matrix3 axis_rotation(const Vector3& axis, double angle)
+{
+  return Eigen::AngleAxisd(angle, axis).toRotationMatrix();
+}
+
+/// The rotation nearest to M in the Frobenius norm (polar decomposition by SVD). If M has
+/// rank zero (it cannot happen for a consistent frame system) the identity is returned.
+inline Matrix3 nearest_rotation(const Matrix3& M)
+{
+  Eigen::JacobiSVD<Matrix3> svd(M, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Matrix3 U = svd.matrixU();
+  const Matrix3& V = svd.matrixV();
+  if((U * V.transpose()).determinant() < 0.)
+    U.col(2) = -U.col(2); // flip the singular vector of the smallest singular value
+  Matrix3 R = U * V.transpose();
+  if(!R.allFinite()) R.setIdentity();
+  return R;
+}
+
+/// Logarithm of a rotation, as a rotation vector (axis * angle, angle in [0, pi]).
+inline Vector3 rotation_log(const Matrix3& R)
+{
+  const Eigen::AngleAxisd aa(R);
+  return aa.axis() * aa.angle();
+}
+
+/// Exponential of a rotation vector.
+inline Matrix3 rotation_exp(const Vector3& w)
+{
+  const double angle = w.norm();
+  if(angle < 1e-300) return Matrix3::Identity();
+  return Eigen::AngleAxisd(angle, w / angle).toRotationMatrix();
+}
+
+/// Blend of rotations R_i with weights w_i around the reference rotation R_r:
+/// R_r exp(sum_i w_i log(R_r^T R_i)). For two rotations with weights (1-t, t) it is the slerp.
+inline Matrix3 blend_rotations(const std::vector<Matrix3>& rotations, const std::vector<double>& weights,
+                               std::size_t reference)
+{
+  const Matrix3& Rr = rotations[reference];
+  Vector3 w = Vector3::Zero();
+  for(std::size_t i = 0; i < rotations.size(); ++i)
+    if(weights[i] != 0.)
+      w += weights[i] * rotation_log(Rr.transpose() * rotations[i]);
+  return Rr * rotation_exp(w);
+}
+
+/// Least-squares rigid alignment (Kabsch, no scale) of the points `X.col(idx)` onto
+/// `Y.col(idx)`: returns R with Y ~ R (X - cX) + cY.
+inline Matrix3 kabsch_rotation(const Positions& X, const Vector3& cX,
+                               const Positions& Y, const Vector3& cY,
+                               const std::vector<std::size_t>& idx)
+{
+  Matrix3 H = Matrix3::Zero();
+  for(std::size_t v : idx)
+    H += (Y.col(v) - cY) * (X.col(v) - cX).transpose();
+  return nearest_rotation(H);
+}
+
+/// Centroid of the points `X.col(idx)`.
+inline Vector3 centroid(const Positions& X, const std::vector<std::size_t>& idx)
+{
+  Vector3 c = Vector3::Zero();
+  for(std::size_t v : idx) c += X.col(v);
+  return idx.empty() ? c : Vector3(c / double(idx.size()));
+}
+
+} // namespace internal
+} // namespace Isometric_interpolation
+} // namespace CGAL
+
+#endif // CGAL_ISOMETRIC_SHAPE_INTERPOLATION_INTERNAL_GEOMETRY_H

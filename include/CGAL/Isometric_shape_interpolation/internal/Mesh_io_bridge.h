@@ -1,0 +1,49 @@
+// Copyright (c) 2026 The Isometric_shape_interpolation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s): The Isometric_shape_interpolation authors
+
+#ifndef CGAL_ISOMETRIC_SHAPE_INTERPOLATION_INTERNAL_MESH_IO_BRIDGE_H
+#define CGAL_ISOMETRIC_SHAPE_INTERPOLATION_INTERNAL_MESH_IO_BRIDGE_H
+
+// The only place where points cross between CGAL property maps and the internal arrays.
+
+#include <CGAL/Isometric_shape_interpolation/internal/Geometry.h>
+
+#include <CGAL/number_utils.h>
+#include <boost/property_map/property_map.hpp>
+
+#include <vector>
+
+namespace CGAL {
+namespace Isometric_interpolation {
+namespace internal {
+
+/// Reads the points of `vertex_order` through `vpm` into the columns of P.
+template <typename VertexRange, typename VertexPointMap>
+void read_positions(const VertexRange& vertex_order, VertexPointMap vpm, Positions& P)
+{
+  P.resize(3, static_cast<Eigen::Index>(vertex_order.size()));
+  Eigen::Index i = 0;
+  for(auto v : vertex_order) {
+    const auto& p = get(vpm, v);
+    P.col(i++) = Vector3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+  }
+}
+
+/// Writes the columns of P through `vpm` for `vertex_order`.
+template <typename VertexRange, typename VertexPointMap>
+void write_positions(const Positions& P, const VertexRange& vertex_order, VertexPointMap vpm)
+{
+  typedef typename boost::property_traits<VertexPointMap>::value_type Point_3;
+  Eigen::Index i = 0;
+  for(auto v : vertex_order) {
+    put(vpm, v, Point_3(P(0, i), P(1, i), P(2, i)));
+    ++i;
+  }
+}
+
+} // namespace internal
+} // namespace Isometric_interpolation
+} // namespace CGAL
+
+#endif // CGAL_ISOMETRIC_SHAPE_INTERPOLATION_INTERNAL_MESH_IO_BRIDGE_H

@@ -1,0 +1,112 @@
+// Copyright (c) 2026 The Isometric_shape_interpolation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s): The Isometric_shape_interpolation authors
+
+#ifndef CGAL_ISOMETRIC_SHAPE_INTERPOLATION_INTERNAL_VALIDATION_H
+#define CGAL_ISOMETRIC_SHAPE_INTERPOLATION_INTERNAL_VALIDATION_H
+
+// Checks of user input at the boundary of the library. Everything past these checks may
+// assume finite coordinates, non-degenerate key-frame faces and well-formed weights.
+
+#include <CGAL/Isometric_shape_interpolation/Options.h>
+#include <CGAL/Isometric_shape_interpolation/internal/Geometry.h>
+#include <CGAL/Isometric_shape_interpolation/internal/Mesh_topology.h>
+
+#include <cmath>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Isometric_interpolation {
+namespace internal {
+
+/// A face whose area is below this fraction of the square of its longest edge is degenerate:
+/// rounding alone gives ~1e-16 on collinear points, while a usable sliver is far above it.
+constexpr double DEGENERATE_FACE_TOLERANCE = 1e-14;
+
+/// Throws unless every coordinate is finite and every face has a non-zero area.
+/// `what` names the shape in the message, e.g. "key-frame 2".
+inline void check_geometry(const Mesh_topology& topo, const Positions& P, const std::string& what)
+{
+  for(Eigen::Index v = 0; v < P.cols(); ++v)
+    if(!P.col(v).allFinite()) {
+      std::ostringstream out;
+      out << what << ": vertex " << v << " has a non-finite coordinate (" << P(0, v) << ", "
+          << P(1, v) << ", " << P(2, v) << ")";
+      throw Isometric_shape_interpolation_error(out.str());
+    }
+  for(std::size_t f = 0; f < topo.number_of_faces(); ++f) {
+    const auto& fv = topo.face_vertices[f];
+    const Vector3 e0 = P.col(fv[1]) - P.col(fv[0]);
+    const Vector3 e1 = P.col(fv[2]) - P.col(fv[1]);
+    const Vector3 e2 = P.col(fv[0]) - P.col(fv[2]);
+    const double longest2 = (std::max)({e0.squaredNorm(), e1.squaredNorm(), e2.squaredNorm()});
+    const double twice_area = e0.cross(-e2).norm();
+    if(!(twice_area > DEGENERATE_FACE_TOLERANCE * longest2)) {
+      std::ostringstream out;
+      out << what << ": face " << f << " (vertices " << fv[0] << ", " << fv[1] << ", " << fv[2]
+          << ") has zero area (degenerate or collinear)";
+      throw Isometric_shape_interpolation_error(out.str());
+    }
+  }
+}
+
+/// Throws unless `weights` has one finite weight per key-frame and sums to one.
+inline void check_weights(const std::vector<double>& weights, std::size_t number_of_key_frames)
+{
+  if(number_of_key_frames == 0)
+    throw Isometric_shape_interpolation_error("no key-frame has been added");
+  if(weights.empty())
+    throw Isometric_shape_interpolation_error("invalid weights: none given");
+  if(weights.size() != number_of_key_frames) {
+    std::ostringstream out;
+    out << "invalid weights: " << weights.size() << " weights for " << number_of_key_frames << " key-frames";
+    throw Isometric_shape_interpolation_error(out.str());
+  }
+  double sum = 0.;
+  double magnitude = 0.;
+  for(std::size_t i = 0; i < weights.size(); ++i) {
+    if(!std::isfinite(weights[i])) {
+      std::ostringstream out;
+      out << "invalid weights: weight " << i << " is not finite (" << weights[i] << ")";
+      throw Isometric_shape_interpolation_error(out.str());
+    }
+    sum += weights[i];
+    magnitude += std::abs(weights[i]);
+  }
+  // An affine combination: the blend of angles and the placement are only defined for weights
+  // summing to one (negative weights extrapolate).
+  if(std::abs(sum - 1.) > 1e-9 * (std::max)(1., magnitude)) {
+    std::ostringstream out;
+    out.precision(17);
+    out << "invalid weights: they sum to " << sum << ", not to 1";
+    throw Isometric_shape_interpolation_error(out.str());
+  }
+}
+
+/// Throws unless the time parameter is finite.
+inline void check_time(double t)
+{
+  if(!std::isfinite(t)) {
+    std::ostringstream out;
+    out << "invalid time parameter: " << t << " is not finite";
+    throw Isometric_shape_interpolation_error(out.str());
+  }
+}
+
+/// Throws on options that have no meaning.
+inline void check_options(const Isometric_shape_interpolation_options& options)
+{
+  if(!(options.refinement_weight > 0.) || !std::isfinite(options.refinement_weight)) {
+    std::ostringstream out;
+    out << "invalid options: refinement_weight must be positive and finite, not " << options.refinement_weight;
+    throw Isometric_shape_interpolation_error(out.str());
+  }
+}
+
+} // namespace internal
+} // namespace Isometric_interpolation
+} // namespace CGAL
+
+#endif // CGAL_ISOMETRIC_SHAPE_INTERPOLATION_INTERNAL_VALIDATION_H

@@ -1,0 +1,96 @@
+// Copyright (c) 2026 The Isometric_shape_interpolation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s): The Isometric_shape_interpolation authors
+
+#ifndef CGAL_ISOMETRIC_SHAPE_INTERPOLATION_INTERNAL_VERTEX_SYSTEM_H
+#define CGAL_ISOMETRIC_SHAPE_INTERPOLATION_INTERNAL_VERTEX_SYSTEM_H
+
+// Reconstruction stage 2 (METHOD.md section 5): vertex positions minimizing
+// sum_f sum_c |p_{c+1} - p_c - F_f d_c|^2 with one anchor vertex per component. The matrix is a
+// graph Laplacian (edge weight = number of incident faces) that depends on connectivity only:
+// it is factored once in set_up() and every in-between pays three back-substitutions.
+
+#include <CGAL/Isometric_shape_interpolation/internal/Geometry.h>
+#include <CGAL/Isometric_shape_interpolation/internal/Mesh_topology.h>
+#include <CGAL/Isometric_shape_interpolation/internal/Sparse_solver.h>
+
+#include <vector>
+
+namespace CGAL {
+namespace Isometric_interpolation {
+namespace internal {
+
+template <typename SolverTraits>
+class Vertex_system
+{
+public:
+  void set_up(const Mesh_topology& topo)
+  {
+    m_topo = &topo;
+    const std::size_t nv = topo.number_of_vertices;
+    m_unknown.assign(nv, NONE);
+    std::vector<bool> is_fixed(nv, false);
+    for(std::size_t v : topo.component_anchor_vertex) is_fixed[v] = true;
+    for(std::size_t v : topo.isolated_vertices) is_fixed[v] = true;
+    std::size_t n = 0;
+    for(std::size_t v = 0; v < nv; ++v)
+      if(!is_fixed[v]) m_unknown[v] = n++;
+
+    std::vector<Eigen::Triplet<double>> entries;
+    entries.reserve(12 * topo.number_of_faces());
+    for(const auto& fv : topo.face_vertices)
+      for(int c = 0; c < 3; ++c) {
+        const std::size_t i = m_unknown[fv[c]], j = m_unknown[fv[(c + 1) % 3]];
+        if(i != NONE) entries.emplace_back(int(i), int(i), 1.);
+        if(j != NONE) entries.emplace_back(int(j), int(j), 1.);
+        if(i != NONE && j != NONE) {
+          entries.emplace_back(int(i), int(j), -1.);
+          entries.emplace_back(int(j), int(i), -1.);
+        }
+      }
+    m_matrix.resize(Eigen::Index(n), Eigen::Index(n));
+    m_matrix.setFromTriplets(entries.begin(), entries.end());
+    m_matrix.makeCompressed();
+    if(n > 0 && !m_solver.factor(m_matrix)) throw solver_error("vertex system");
+  }
+
+  /// Positions from the frames and local triangles; the anchor vertices are placed at
+  /// `anchor_positions` (per component). Isolated vertices are left as they are in P.
+  void solve(const std::vector<Matrix3>& frames, const std::vector<Local_triangle>& triangles,
+             const std::vector<Vector3>& anchor_positions, Positions& P)
+  {
+    const Mesh_topology& topo = *m_topo;
+    P.conservativeResize(3, Eigen::Index(topo.number_of_vertices));
+    for(std::size_t c = 0; c < topo.number_of_components; ++c)
+      P.col(topo.component_anchor_vertex[c]) = anchor_positions[c];
+    const Eigen::Index n = m_matrix.rows();
+    if(n == 0) return;
+    m_rhs.setZero(n, 3);
+    for(std::size_t f = 0; f < topo.number_of_faces(); ++f) {
+      const auto& fv = topo.face_vertices[f];
+      for(int c = 0; c < 3; ++c) {
+        const std::size_t vi = fv[c], vj = fv[(c + 1) % 3];
+        const Vector3 g = frames[f] * triangles[f].d(c); // target of p_j - p_i
+        const std::size_t i = m_unknown[vi], j = m_unknown[vj];
+        if(j != NONE) m_rhs.row(Eigen::Index(j)) += (i != NONE ? g : Vector3(g + P.col(vi))).transpose();
+        if(i != NONE) m_rhs.row(Eigen::Index(i)) -= (j != NONE ? g : Vector3(g - P.col(vj))).transpose();
+      }
+    }
+    if(!m_solver.solve(m_rhs, m_solution)) throw solver_error("vertex system");
+    for(std::size_t v = 0; v < topo.number_of_vertices; ++v)
+      if(m_unknown[v] != NONE) P.col(v) = m_solution.row(Eigen::Index(m_unknown[v])).transpose();
+  }
+
+private:
+  const Mesh_topology* m_topo = nullptr;
+  std::vector<std::size_t> m_unknown; // per vertex: its row, NONE for anchors and isolated vertices
+  Sparse_matrix m_matrix;             // kept alive: some traits keep a pointer to it
+  Dense_matrix m_rhs, m_solution;
+  Sparse_solver<SolverTraits> m_solver;
+};
+
+} // namespace internal
+} // namespace Isometric_interpolation
+} // namespace CGAL
+
+#endif // CGAL_ISOMETRIC_SHAPE_INTERPOLATION_INTERNAL_VERTEX_SYSTEM_H
