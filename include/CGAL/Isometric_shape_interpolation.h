@@ -23,6 +23,7 @@
 #include <CGAL/Default.h>
 #include <CGAL/Eigen_solver_traits.h>
 #include <CGAL/Kernel_traits.h>
+#include <CGAL/tags.h>
 #include <CGAL/boost/graph/properties.h>
 #include <Eigen/SparseCholesky>
 #include <boost/graph/graph_traits.hpp>
@@ -41,6 +42,10 @@ struct Isometric_shape_interpolation_report
   /// Number of faces whose blended edge lengths violated the triangle inequality or were not
   /// positive (it happens under extrapolation); they were clamped, never turned into NaN.
   std::size_t number_of_clamped_faces = 0;
+  /// Conjugate-gradient iterations of the frame solves (0 with `Frame_solver::DIRECT`).
+  std::size_t frame_solver_iterations = 0;
+  /// Whether the conjugate gradients did not converge and the direct frame solve was used.
+  bool used_direct_frame_solver_fallback = false;
 };
 
 /// \ingroup PkgIsometricShapeInterpolationRef
@@ -67,12 +72,15 @@ struct Isometric_shape_interpolation_report
 ///         for it and for every `CGAL::Eigen_solver_traits` of a direct Eigen solver, the symbolic
 ///         analysis of the frame system is done once and reused by every in-between.
 /// \tparam GeomTraits a model of `Kernel` giving `Point_3`. Default: the kernel of the points of `VertexPointMap`.
+/// \tparam ConcurrencyTag `CGAL::Sequential_tag` (the default) or `CGAL::Parallel_tag`, which runs
+///         the per-face and per-edge work on TBB (link `CGAL::TBB_support`); both give identical results.
 ///
 /// The mesh given to the constructor must outlive the object, and its connectivity must not change.
 template <typename TriangleMesh,
           typename VertexPointMap = Default,
           typename SolverTraits = Default,
-          typename GeomTraits = Default>
+          typename GeomTraits = Default,
+          typename ConcurrencyTag = CGAL::Sequential_tag>
 class Isometric_shape_interpolation
 {
 public:
@@ -86,6 +94,7 @@ public:
   typedef typename Default::Get<SolverTraits,
             CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<CGAL::Eigen_sparse_matrix<double>::EigenType>>>::type Solver_traits;
   typedef typename Geom_traits::Point_3 Point_3;
+  typedef ConcurrencyTag Concurrency_tag;
   typedef Isometric_shape_interpolation_options Options;
   typedef Isometric_shape_interpolation_report Report;
   typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
@@ -105,7 +114,7 @@ public:
     Isometric_interpolation::internal::check_options(options);
     Isometric_interpolation::internal::build_topology(tm, *m_topology, m_vertex_order);
     Isometric_interpolation::internal::find_components(*m_topology, options.anchor_faces);
-    m_reconstructor.set_up(*m_topology);
+    m_reconstructor.set_up(*m_topology, options);
   }
   /// @}
 
@@ -258,7 +267,7 @@ private:
     const std::string name = key_frame_name(number_of_key_frames());
     Isometric_interpolation::internal::check_geometry(*m_topology, P, name);
     Isometry_invariant_coordinates x;
-    Isometric_interpolation::internal::compute_coordinates(*m_topology, P, x);
+    Isometric_interpolation::internal::compute_coordinates<ConcurrencyTag>(*m_topology, P, x);
     Isometric_interpolation::internal::Key_frame_pose pose;
     pose.positions = std::move(P);
     Isometric_interpolation::internal::compute_pose(*m_topology, pose);
@@ -302,10 +311,11 @@ private:
     } else {
       Isometric_interpolation::internal::blend_anchors(topo, m_key_poses, weights, m_anchor_frames, m_anchor_positions);
     }
+    const auto stats = m_reconstructor.reconstruct(x, min_length, m_anchor_frames, m_anchor_positions, m_positions);
     Report report;
-    report.number_of_clamped_faces =
-      m_reconstructor.reconstruct(x, min_length, m_anchor_frames, m_anchor_positions,
-                                  m_options.refinement_iterations, m_options.refinement_weight, m_positions);
+    report.number_of_clamped_faces = stats.clamped_faces;
+    report.frame_solver_iterations = stats.frame_solver_iterations;
+    report.used_direct_frame_solver_fallback = stats.used_direct_fallback;
     if(!m_key_coordinates.empty()) {
       if(m_options.placement == Placement_mode::KEY_FRAME_ALIGNMENT)
         Isometric_interpolation::internal::align_to_key_frames(topo, m_key_poses, weights, m_positions);
@@ -324,7 +334,7 @@ private:
   std::vector<Isometry_invariant_coordinates> m_key_coordinates;
   std::vector<Isometric_interpolation::internal::Key_frame_pose> m_key_poses;
   double m_min_length = 0.;
-  Isometric_interpolation::internal::Reconstructor<Solver_traits> m_reconstructor;
+  Isometric_interpolation::internal::Reconstructor<Solver_traits, ConcurrencyTag> m_reconstructor;
   // Per in-between work arrays.
   Isometry_invariant_coordinates m_blended;
   std::vector<Isometric_interpolation::internal::Local_triangle> m_triangles;

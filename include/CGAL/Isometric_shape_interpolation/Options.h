@@ -47,6 +47,18 @@ enum class Time_curve {
 };
 
 /// \ingroup PkgIsometricShapeInterpolationRef
+/// How the frame system (the first of the two least-squares solves) is solved.
+enum class Frame_solver {
+  /// Conjugate gradients preconditioned by the dual-graph Laplacian in the gauge of frames
+  /// propagated along a spanning tree (the default): the only factorization is done once per
+  /// connectivity. Falls back to `DIRECT` if it does not converge.
+  CONJUGATE_GRADIENT,
+  /// A sparse factorization of the frame system for every in-between (the paper's way); the
+  /// symbolic analysis is reused where the solver traits allow it.
+  DIRECT
+};
+
+/// \ingroup PkgIsometricShapeInterpolationRef
 /// The options of `Isometric_shape_interpolation` and `interpolate_isometrically()`.
 ///
 /// A plain aggregate, so that options can be set by name:
@@ -68,6 +80,12 @@ struct Isometric_shape_interpolation_options
   unsigned int refinement_iterations = 0;
   /// Weight of the soft tie of the refinement iterations; must be positive. Default: 1.
   double refinement_weight = 1.;
+  /// How the frame system is solved. Default: `Frame_solver::CONJUGATE_GRADIENT`.
+  Frame_solver frame_solver = Frame_solver::CONJUGATE_GRADIENT;
+  /// Stopping rule of `Frame_solver::CONJUGATE_GRADIENT`: the residual relative to the
+  /// initial one. The default, 1e-10, keeps positions within 1e-6 of the bounding-box
+  /// diagonal of the direct solve.
+  double frame_solver_tolerance = 1e-10;
   /// Anchor faces, given by their position in `faces(tm)`: exactly one per connected component.
   /// Empty (the default) chooses, in each component, its first face in `faces(tm)`.
   /// The anchor vertex of a component is the source of `halfedge(f, tm)` of its anchor face `f`.

@@ -12,6 +12,9 @@
 #include <CGAL/Isometric_shape_interpolation/Isometry_invariant_coordinates.h>
 #include <CGAL/Isometric_shape_interpolation/internal/Geometry.h>
 #include <CGAL/Isometric_shape_interpolation/internal/Mesh_topology.h>
+#include <CGAL/Isometric_shape_interpolation/internal/Parallel.h>
+
+#include <CGAL/tags.h>
 
 #include <cmath>
 #include <vector>
@@ -24,23 +27,24 @@ namespace internal {
 inline double polar_angle(const Vector3& d) { return std::atan2(d.y(), d.x()); }
 
 /// The coordinates of the shape P (which must have finite coordinates and no degenerate face).
-inline void compute_coordinates(const Mesh_topology& topo, const Positions& P, Isometry_invariant_coordinates& x)
+template <typename ConcurrencyTag = CGAL::Sequential_tag>
+void compute_coordinates(const Mesh_topology& topo, const Positions& P, Isometry_invariant_coordinates& x)
 {
   const std::size_t nf = topo.number_of_faces(), ne = topo.number_of_edges();
   std::vector<Matrix3> frames(nf);
-  for(std::size_t f = 0; f < nf; ++f) {
+  parallel_for<ConcurrencyTag>(nf, [&](std::size_t f) {
     const auto& fv = topo.face_vertices[f];
     frames[f] = triangle_frame(P.col(fv[0]), P.col(fv[1]), P.col(fv[2]));
-  }
+  });
   x.lengths.resize(ne);
   x.dihedral_angles.assign(ne, 0.);
   x.in_plane_angles.assign(ne, 0.);
   x.is_border.resize(ne);
-  for(std::size_t k = 0; k < ne; ++k) {
+  for(std::size_t k = 0; k < ne; ++k) x.is_border[k] = topo.is_border_edge(k); // vector<bool>: not thread-safe
+  parallel_for<ConcurrencyTag>(ne, [&](std::size_t k) {
     const Vector3 edge_vector = P.col(topo.edge_vertices[k][1]) - P.col(topo.edge_vertices[k][0]);
     x.lengths[k] = edge_vector.norm();
-    x.is_border[k] = topo.is_border_edge(k);
-    if(x.is_border[k]) continue;
+    if(topo.is_border_edge(k)) return;
     const Vector3 e = edge_vector / x.lengths[k];
     const Matrix3& L = frames[topo.edge_left[k]];
     const Matrix3& R = frames[topo.edge_right[k]];
@@ -49,22 +53,24 @@ inline void compute_coordinates(const Mesh_topology& topo, const Positions& P, I
     const double beta_L = std::atan2(e.dot(L.col(1)), e.dot(L.col(0)));
     const double beta_R = std::atan2(e.dot(R.col(1)), e.dot(R.col(0)));
     x.in_plane_angles[k] = wrap_angle_positive(beta_R - beta_L);
-  }
+  });
 }
 
 /// Lays out every face from the edge lengths `lengths`; returns the number of faces that had
 /// to be clamped (non-positive lengths or violated triangle inequality, see lay_out_triangle).
-inline std::size_t lay_out_triangles(const Mesh_topology& topo, const std::vector<double>& lengths,
-                                     double min_length, std::vector<Local_triangle>& triangles)
+template <typename ConcurrencyTag = CGAL::Sequential_tag>
+std::size_t lay_out_triangles(const Mesh_topology& topo, const std::vector<double>& lengths,
+                              double min_length, std::vector<Local_triangle>& triangles)
 {
   const std::size_t nf = topo.number_of_faces();
   triangles.resize(nf);
-  std::size_t clamped = 0;
-  for(std::size_t f = 0; f < nf; ++f) {
+  std::vector<unsigned char> is_clamped(nf, 0);
+  parallel_for<ConcurrencyTag>(nf, [&](std::size_t f) {
     const auto& fe = topo.face_edges[f];
-    if(!lay_out_triangle(lengths[fe[0]], lengths[fe[1]], lengths[fe[2]], min_length, triangles[f]))
-      ++clamped;
-  }
+    is_clamped[f] = !lay_out_triangle(lengths[fe[0]], lengths[fe[1]], lengths[fe[2]], min_length, triangles[f]);
+  });
+  std::size_t clamped = 0;
+  for(unsigned char c : is_clamped) clamped += c;
   return clamped;
 }
 
@@ -79,31 +85,33 @@ inline void edge_polar_angles(const Mesh_topology& topo, const std::vector<Local
 
 /// The in-plane angles phi implied by the triangles' shapes (METHOD.md section 2: phi is a
 /// function of edge lengths alone). Border edges get 0.
-inline void consistent_in_plane_angles(const Mesh_topology& topo, const std::vector<Local_triangle>& triangles,
-                                       std::vector<double>& phi)
+template <typename ConcurrencyTag = CGAL::Sequential_tag>
+void consistent_in_plane_angles(const Mesh_topology& topo, const std::vector<Local_triangle>& triangles,
+                                std::vector<double>& phi)
 {
   phi.assign(topo.number_of_edges(), 0.);
-  for(std::size_t k = 0; k < topo.number_of_edges(); ++k) {
-    if(topo.is_border_edge(k)) continue;
+  parallel_for<ConcurrencyTag>(topo.number_of_edges(), [&](std::size_t k) {
+    if(topo.is_border_edge(k)) return;
     double beta_L, beta_R;
     edge_polar_angles(topo, triangles, k, beta_L, beta_R);
     phi[k] = wrap_angle_positive(beta_R - beta_L);
-  }
+  });
 }
 
 /// Relative rotation Q_k = F_R^T F_L = Rot(e~, theta) Rot(z, phi) of every interior edge, with
 /// e~ = (cos beta_R, sin beta_R, 0) the edge direction in R's frame. Border edges get the identity.
-inline void relative_rotations(const Mesh_topology& topo, const std::vector<Local_triangle>& triangles,
-                               const Isometry_invariant_coordinates& x, std::vector<Matrix3>& Q)
+template <typename ConcurrencyTag = CGAL::Sequential_tag>
+void relative_rotations(const Mesh_topology& topo, const std::vector<Local_triangle>& triangles,
+                        const Isometry_invariant_coordinates& x, std::vector<Matrix3>& Q)
 {
-  Q.assign(topo.number_of_edges(), Matrix3::Identity());
-  for(std::size_t k = 0; k < topo.number_of_edges(); ++k) {
-    if(topo.is_border_edge(k)) continue;
+  Q.resize(topo.number_of_edges());
+  parallel_for<ConcurrencyTag>(topo.number_of_edges(), [&](std::size_t k) {
+    if(topo.is_border_edge(k)) { Q[k].setIdentity(); return; }
     double beta_L, beta_R;
     edge_polar_angles(topo, triangles, k, beta_L, beta_R);
     const Vector3 e_R(std::cos(beta_R), std::sin(beta_R), 0.);
     Q[k] = axis_rotation(e_R, x.dihedral_angles[k]) * axis_rotation(Vector3::UnitZ(), x.in_plane_angles[k]);
-  }
+  });
 }
 
 } // namespace internal

@@ -10,67 +10,116 @@
 // Placement is left to the caller.
 
 #include <CGAL/Isometric_shape_interpolation/Isometry_invariant_coordinates.h>
+#include <CGAL/Isometric_shape_interpolation/Options.h>
 #include <CGAL/Isometric_shape_interpolation/internal/Coordinates.h>
-#include <CGAL/Isometric_shape_interpolation/internal/Frame_system.h>
+#include <CGAL/Isometric_shape_interpolation/internal/Direct_frame_solver.h>
+#include <CGAL/Isometric_shape_interpolation/internal/Frame_unknowns.h>
+#include <CGAL/Isometric_shape_interpolation/internal/Gauge_preconditioned_frame_solver.h>
 #include <CGAL/Isometric_shape_interpolation/internal/Geometry.h>
 #include <CGAL/Isometric_shape_interpolation/internal/Mesh_topology.h>
 #include <CGAL/Isometric_shape_interpolation/internal/Vertex_system.h>
 
+#include <memory>
 #include <vector>
 
 namespace CGAL {
 namespace Isometric_interpolation {
 namespace internal {
 
-template <typename SolverTraits>
+struct Reconstruction_statistics
+{
+  std::size_t clamped_faces = 0;
+  std::size_t frame_solver_iterations = 0; // conjugate-gradient iterations, all solves together
+  bool used_direct_fallback = false;
+};
+
+template <typename SolverTraits, typename ConcurrencyTag>
 class Reconstructor
 {
 public:
-  /// The work that depends on connectivity only: the vertex factorization, the frame pattern.
-  void set_up(const Mesh_topology& topo)
+  /// The work that depends on connectivity only: factorizations, patterns, spanning trees.
+  void set_up(const Mesh_topology& topo, const Isometric_shape_interpolation_options& options)
   {
     m_topo = &topo;
-    m_frame_system.set_up(topo);
+    m_options = options;
+    m_frame_unknowns.set_up(topo);
+    if(options.frame_solver == Frame_solver::DIRECT) {
+      set_up_direct();
+    } else {
+      m_cg.tolerance = options.frame_solver_tolerance;
+      m_cg.set_up(m_frame_unknowns);
+    }
     m_vertex_system.set_up(topo);
   }
 
   /// Rebuilds the shape of the coordinates x into P with the anchors fixed as given, then runs
-  /// `refinement_iterations` soft-tied re-solves. Returns the number of clamped faces.
-  std::size_t reconstruct(const Isometry_invariant_coordinates& x, double min_length,
-                          const std::vector<Matrix3>& anchor_frames, const std::vector<Vector3>& anchor_positions,
-                          unsigned int refinement_iterations, double refinement_weight, Positions& P)
+  /// the refinement iterations of the options.
+  Reconstruction_statistics reconstruct(const Isometry_invariant_coordinates& x, double min_length,
+                                        const std::vector<Matrix3>& anchor_frames,
+                                        const std::vector<Vector3>& anchor_positions, Positions& P)
   {
     const Mesh_topology& topo = *m_topo;
-    const std::size_t clamped = lay_out_triangles(topo, x.lengths, min_length, m_triangles);
-    relative_rotations(topo, m_triangles, x, m_Q);
-    m_frame_system.solve(m_Q, anchor_frames, nullptr, 0., m_frames);
+    Reconstruction_statistics stats;
+    stats.clamped_faces = lay_out_triangles<ConcurrencyTag>(topo, x.lengths, min_length, m_triangles);
+    relative_rotations<ConcurrencyTag>(topo, m_triangles, x, m_Q);
+    Frame_problem problem;
+    problem.Q = &m_Q;
+    problem.anchor_frames = &anchor_frames;
+    solve_frames(problem, stats);
     m_vertex_system.solve(m_frames, m_triangles, anchor_positions, P);
-    for(unsigned int it = 0; it < refinement_iterations; ++it) {
+    for(unsigned int it = 0; it < m_options.refinement_iterations; ++it) {
       current_frames(P);
-      m_frame_system.solve(m_Q, anchor_frames, &m_current_frames, refinement_weight, m_frames);
+      problem.soft_targets = &m_current_frames;
+      problem.soft_weight = m_options.refinement_weight;
+      solve_frames(problem, stats);
       m_vertex_system.solve(m_frames, m_triangles, anchor_positions, P);
     }
-    return clamped;
+    return stats;
   }
 
 private:
+  void set_up_direct()
+  {
+    m_direct.reset(new Direct_frame_solver<SolverTraits, ConcurrencyTag>());
+    m_direct->set_up(m_frame_unknowns);
+  }
+
+  void solve_frames(const Frame_problem& problem, Reconstruction_statistics& stats)
+  {
+    if(m_options.frame_solver == Frame_solver::CONJUGATE_GRADIENT) {
+      const std::size_t iterations = m_cg.solve(problem, m_frames);
+      if(iterations <= m_cg.maximum_iterations) {
+        stats.frame_solver_iterations += iterations;
+        return;
+      }
+      // Not converged (a strongly non-integrable blend): the direct solve always answers.
+      stats.frame_solver_iterations += m_cg.maximum_iterations;
+      stats.used_direct_fallback = true;
+      if(!m_direct) set_up_direct();
+    }
+    m_direct->solve(problem, m_frames);
+  }
+
   /// Frames of the faces of P; a face that collapsed keeps its last solved frame.
   void current_frames(const Positions& P)
   {
     const Mesh_topology& topo = *m_topo;
     m_current_frames.resize(topo.number_of_faces());
-    for(std::size_t f = 0; f < topo.number_of_faces(); ++f) {
+    parallel_for<ConcurrencyTag>(topo.number_of_faces(), [&](std::size_t f) {
       const auto& fv = topo.face_vertices[f];
       const Matrix3 F = triangle_frame(P.col(fv[0]), P.col(fv[1]), P.col(fv[2]));
       // Eigen normalizes a zero vector to zero, so a collapsed face has a zero column.
       const bool is_frame = F.allFinite() && F.col(0).squaredNorm() > 0.5 && F.col(2).squaredNorm() > 0.5;
       m_current_frames[f] = is_frame ? F : m_frames[f];
-    }
+    });
   }
 
   const Mesh_topology* m_topo = nullptr;
-  Frame_system<SolverTraits> m_frame_system;
-  Vertex_system<SolverTraits> m_vertex_system;
+  Isometric_shape_interpolation_options m_options;
+  Frame_unknowns m_frame_unknowns;
+  Gauge_preconditioned_frame_solver<SolverTraits, ConcurrencyTag> m_cg;
+  std::unique_ptr<Direct_frame_solver<SolverTraits, ConcurrencyTag>> m_direct; // set up when chosen or needed
+  Vertex_system<SolverTraits, ConcurrencyTag> m_vertex_system;
   // Per in-between work arrays, kept to avoid reallocations.
   std::vector<Local_triangle> m_triangles;
   std::vector<Matrix3> m_Q, m_frames, m_current_frames;

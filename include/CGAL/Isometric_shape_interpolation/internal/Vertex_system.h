@@ -12,6 +12,7 @@
 
 #include <CGAL/Isometric_shape_interpolation/internal/Geometry.h>
 #include <CGAL/Isometric_shape_interpolation/internal/Mesh_topology.h>
+#include <CGAL/Isometric_shape_interpolation/internal/Parallel.h>
 #include <CGAL/Isometric_shape_interpolation/internal/Sparse_solver.h>
 
 #include <vector>
@@ -20,7 +21,7 @@ namespace CGAL {
 namespace Isometric_interpolation {
 namespace internal {
 
-template <typename SolverTraits>
+template <typename SolverTraits, typename ConcurrencyTag>
 class Vertex_system
 {
 public:
@@ -65,26 +66,33 @@ public:
       P.col(topo.component_anchor_vertex[c]) = anchor_positions[c];
     const Eigen::Index n = m_matrix.rows();
     if(n == 0) return;
+    // Targets of the halfedge vectors in parallel, then a sequential scatter (deterministic).
+    m_targets.resize(3 * topo.number_of_faces());
+    parallel_for<ConcurrencyTag>(topo.number_of_faces(), [&](std::size_t f) {
+      for(int c = 0; c < 3; ++c) m_targets[3 * f + c] = frames[f] * triangles[f].d(c); // target of p_j - p_i
+    });
     m_rhs.setZero(n, 3);
     for(std::size_t f = 0; f < topo.number_of_faces(); ++f) {
       const auto& fv = topo.face_vertices[f];
       for(int c = 0; c < 3; ++c) {
         const std::size_t vi = fv[c], vj = fv[(c + 1) % 3];
-        const Vector3 g = frames[f] * triangles[f].d(c); // target of p_j - p_i
+        const Vector3& g = m_targets[3 * f + c];
         const std::size_t i = m_unknown[vi], j = m_unknown[vj];
         if(j != NONE) m_rhs.row(Eigen::Index(j)) += (i != NONE ? g : Vector3(g + P.col(vi))).transpose();
         if(i != NONE) m_rhs.row(Eigen::Index(i)) -= (j != NONE ? g : Vector3(g - P.col(vj))).transpose();
       }
     }
     if(!m_solver.solve(m_rhs, m_solution)) throw solver_error("vertex system");
-    for(std::size_t v = 0; v < topo.number_of_vertices; ++v)
+    parallel_for<ConcurrencyTag>(topo.number_of_vertices, [&](std::size_t v) {
       if(m_unknown[v] != NONE) P.col(v) = m_solution.row(Eigen::Index(m_unknown[v])).transpose();
+    });
   }
 
 private:
   const Mesh_topology* m_topo = nullptr;
   std::vector<std::size_t> m_unknown; // per vertex: its row, NONE for anchors and isolated vertices
   Sparse_matrix m_matrix;             // kept alive: some traits keep a pointer to it
+  std::vector<Vector3> m_targets;
   Dense_matrix m_rhs, m_solution;
   Sparse_solver<SolverTraits> m_solver;
 };

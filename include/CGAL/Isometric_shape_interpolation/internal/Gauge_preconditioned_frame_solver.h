@@ -1,0 +1,234 @@
+// Copyright (c) 2026 The Isometric_shape_interpolation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s): The Isometric_shape_interpolation authors
+
+#ifndef CGAL_ISOMETRIC_SHAPE_INTERPOLATION_INTERNAL_GAUGE_PRECONDITIONED_FRAME_SOLVER_H
+#define CGAL_ISOMETRIC_SHAPE_INTERPOLATION_INTERNAL_GAUGE_PRECONDITIONED_FRAME_SOLVER_H
+
+// The frame system solved by conjugate gradients with a constant factorization
+// (METHOD.md section 8). Frames G_f propagated along a spanning tree of the dual graph satisfy
+// G_R^T G_L = Q_k on tree edges; were Q integrable on every edge, M would equal
+// G^T (L_dual (x) I_3) G with L_dual the scalar Laplacian of the dual graph, which does not
+// depend on the in-between. P^-1 = G^T (L_dual^-1 (x) I_3) G is therefore a preconditioner
+// that costs one solve with a matrix factored once (nine right-hand sides), and M itself is
+// never assembled: its product is applied edge by edge.
+
+#include <CGAL/Isometric_shape_interpolation/internal/Frame_unknowns.h>
+
+#include <cmath>
+#include <deque>
+#include <vector>
+
+namespace CGAL {
+namespace Isometric_interpolation {
+namespace internal {
+
+template <typename SolverTraits, typename ConcurrencyTag>
+class Gauge_preconditioned_frame_solver
+{
+public:
+  /// Relative residual (against the initial residual) at which the iterations stop.
+  double tolerance = 1e-10;
+  std::size_t maximum_iterations = 1000;
+
+  void set_up(const Frame_unknowns& unknowns)
+  {
+    m_unknowns = &unknowns;
+    const Mesh_topology& topo = unknowns.topology();
+    const std::size_t n = unknowns.size;
+
+    // Neighbours of every unknown face through its interior edges (anchors included, they
+    // only enter the right-hand side).
+    m_neighbors.assign(n, {});
+    for(std::size_t u = 0; u < n; ++u) {
+      const std::size_t f = unknowns.face_of_unknown[u];
+      for(int c = 0; c < 3; ++c) {
+        const std::size_t k = topo.face_edges[f][c];
+        if(topo.is_border_edge(k)) continue;
+        bool is_left;
+        const std::size_t g = unknowns.neighbor(f, k, is_left);
+        m_neighbors[u].push_back({unknowns.unknown[g], k, is_left});
+      }
+    }
+
+    // Breadth-first spanning tree of the dual graph from each component's anchor.
+    m_tree_order.clear();
+    m_tree_parent_edge.assign(topo.number_of_faces(), NONE);
+    std::vector<bool> is_reached(topo.number_of_faces(), false);
+    std::deque<std::size_t> queue;
+    for(std::size_t a : topo.component_anchor_face) { is_reached[a] = true; queue.push_back(a); }
+    while(!queue.empty()) {
+      const std::size_t f = queue.front();
+      queue.pop_front();
+      for(int c = 0; c < 3; ++c) {
+        const std::size_t k = topo.face_edges[f][c];
+        if(topo.is_border_edge(k)) continue;
+        bool is_left;
+        const std::size_t g = unknowns.neighbor(f, k, is_left);
+        if(is_reached[g]) continue;
+        is_reached[g] = true;
+        m_tree_parent_edge[g] = k;
+        m_tree_order.push_back(g);
+        queue.push_back(g);
+      }
+    }
+
+    m_dual_laplacian = dual_laplacian(0.);
+    if(n > 0 && !m_dual_solver.factor(m_dual_laplacian)) throw solver_error("dual Laplacian");
+    m_soft_weight = 0.;
+  }
+
+  /// Solves and projects; `frames` receives every face's frame. Returns the iteration count,
+  /// or `maximum_iterations + 1` when the iterations did not converge (frames are then unusable).
+  std::size_t solve(const Frame_problem& problem, std::vector<Matrix3>& frames)
+  {
+    const Frame_unknowns& unknowns = *m_unknowns;
+    const std::size_t n = unknowns.size;
+    unknowns.set_anchor_frames(problem, frames);
+    if(n == 0) return 0;
+    if(problem.soft_weight != 0. && problem.soft_weight != m_soft_weight) {
+      // The refinement adds w I to M, hence to the preconditioner: one more constant factorization.
+      m_soft_weight = problem.soft_weight;
+      m_soft_laplacian = dual_laplacian(m_soft_weight);
+      if(!m_soft_solver.factor(m_soft_laplacian)) throw solver_error("dual Laplacian");
+    }
+    Sparse_solver<SolverTraits>& preconditioner = problem.soft_weight != 0. ? m_soft_solver : m_dual_solver;
+
+    propagate_gauge(problem, frames);
+    unknowns.assemble_rhs<ConcurrencyTag>(problem, frames, m_b);
+
+    // Initial guess: the propagated frames themselves (exact when Q is integrable).
+    m_x.resize(Eigen::Index(3 * n), 3);
+    parallel_for<ConcurrencyTag>(n, [&](std::size_t u) {
+      m_x.block<3, 3>(Eigen::Index(3 * u), 0) = m_gauge[u].transpose();
+    });
+    apply_matrix(problem, m_x, m_ax);
+    m_r = m_b - m_ax;
+    const double r0 = m_r.norm();
+    const double stop = tolerance * (std::max)(r0, 1e-300);
+    std::size_t iterations = 0;
+    if(r0 > 0.) {
+      apply_preconditioner(preconditioner, m_r, m_z);
+      m_p = m_z;
+      double rz = dot(m_r, m_z);
+      bool is_converged = false;
+      while(iterations < maximum_iterations) {
+        ++iterations;
+        apply_matrix(problem, m_p, m_ax);
+        const double alpha = rz / dot(m_p, m_ax);
+        m_x += alpha * m_p;
+        m_r -= alpha * m_ax;
+        if(m_r.norm() <= stop) { is_converged = true; break; }
+        apply_preconditioner(preconditioner, m_r, m_z);
+        const double rz_next = dot(m_r, m_z);
+        m_p = m_z + (rz_next / rz) * m_p;
+        rz = rz_next;
+      }
+      if(!is_converged || !m_x.allFinite()) return maximum_iterations + 1;
+    }
+    unknowns.project<ConcurrencyTag>(m_x, frames);
+    return iterations;
+  }
+
+private:
+  struct Neighbor
+  {
+    std::size_t unknown; // NONE for an anchor
+    std::size_t edge;
+    bool is_left;        // whether the face is the left face of the edge
+  };
+
+  static double dot(const Dense_matrix& a, const Dense_matrix& b) { return a.cwiseProduct(b).sum(); }
+
+  /// L_dual + w I on the unknown faces; edges to anchors only add to the diagonal.
+  Sparse_matrix dual_laplacian(double w) const
+  {
+    const Frame_unknowns& unknowns = *m_unknowns;
+    const Mesh_topology& topo = unknowns.topology();
+    std::vector<Eigen::Triplet<double>> entries;
+    for(std::size_t u = 0; u < unknowns.size; ++u) {
+      entries.emplace_back(int(u), int(u), double(topo.face_degree[unknowns.face_of_unknown[u]]) + w);
+      for(const Neighbor& nb : m_neighbors[u])
+        if(nb.unknown != NONE) entries.emplace_back(int(u), int(nb.unknown), -1.);
+    }
+    Sparse_matrix L(Eigen::Index(unknowns.size), Eigen::Index(unknowns.size));
+    L.setFromTriplets(entries.begin(), entries.end());
+    L.makeCompressed();
+    return L;
+  }
+
+  /// G along the spanning tree: G_L = G_R Q_k, G_R = G_L Q_k^T.
+  void propagate_gauge(const Frame_problem& problem, const std::vector<Matrix3>& frames)
+  {
+    const Frame_unknowns& unknowns = *m_unknowns;
+    const Mesh_topology& topo = unknowns.topology();
+    m_face_gauge.resize(topo.number_of_faces());
+    for(std::size_t a : topo.component_anchor_face) m_face_gauge[a] = frames[a];
+    for(std::size_t f : m_tree_order) {
+      const std::size_t k = m_tree_parent_edge[f];
+      bool is_left;
+      const std::size_t parent = unknowns.neighbor(f, k, is_left);
+      const Matrix3& q = (*problem.Q)[k];
+      m_face_gauge[f] = is_left ? Matrix3(m_face_gauge[parent] * q) : Matrix3(m_face_gauge[parent] * q.transpose());
+    }
+    m_gauge.resize(unknowns.size);
+    for(std::size_t u = 0; u < unknowns.size; ++u) m_gauge[u] = m_face_gauge[unknowns.face_of_unknown[u]];
+  }
+
+  /// Y = M X, edge by edge, without assembling M.
+  void apply_matrix(const Frame_problem& problem, const Dense_matrix& X, Dense_matrix& Y) const
+  {
+    const Frame_unknowns& unknowns = *m_unknowns;
+    const Mesh_topology& topo = unknowns.topology();
+    Y.resize(X.rows(), 3);
+    parallel_for<ConcurrencyTag>(unknowns.size, [&](std::size_t u) {
+      const double diagonal = double(topo.face_degree[unknowns.face_of_unknown[u]]) + problem.soft_weight;
+      Matrix3 y = diagonal * X.block<3, 3>(Eigen::Index(3 * u), 0);
+      for(const Neighbor& nb : m_neighbors[u]) {
+        if(nb.unknown == NONE) continue;
+        const Matrix3& q = (*problem.Q)[nb.edge];
+        const auto x = X.block<3, 3>(Eigen::Index(3 * nb.unknown), 0);
+        if(nb.is_left) y.noalias() -= q.transpose() * x; // block (L,R) = -Q^T
+        else y.noalias() -= q * x;                       // block (R,L) = -Q
+      }
+      Y.block<3, 3>(Eigen::Index(3 * u), 0) = y;
+    });
+  }
+
+  /// Z = G^T (L^-1 (x) I_3) G R: one solve with nine right-hand sides.
+  void apply_preconditioner(Sparse_solver<SolverTraits>& solver, const Dense_matrix& R, Dense_matrix& Z)
+  {
+    const std::size_t n = m_unknowns->size;
+    m_gauged.resize(Eigen::Index(n), 9);
+    parallel_for<ConcurrencyTag>(n, [&](std::size_t u) {
+      const Matrix3 s = m_gauge[u] * R.block<3, 3>(Eigen::Index(3 * u), 0);
+      for(int a = 0; a < 3; ++a)
+        for(int g = 0; g < 3; ++g) m_gauged(Eigen::Index(u), 3 * a + g) = s(a, g);
+    });
+    if(!solver.solve(m_gauged, m_ungauged)) throw solver_error("dual Laplacian");
+    Z.resize(R.rows(), 3);
+    parallel_for<ConcurrencyTag>(n, [&](std::size_t u) {
+      Matrix3 y;
+      for(int a = 0; a < 3; ++a)
+        for(int g = 0; g < 3; ++g) y(a, g) = m_ungauged(Eigen::Index(u), 3 * a + g);
+      Z.block<3, 3>(Eigen::Index(3 * u), 0) = m_gauge[u].transpose() * y;
+    });
+  }
+
+  const Frame_unknowns* m_unknowns = nullptr;
+  std::vector<std::vector<Neighbor>> m_neighbors;
+  std::vector<std::size_t> m_tree_order;       // non-anchor faces reached by the BFS, in order
+  std::vector<std::size_t> m_tree_parent_edge; // per face: edge to its tree parent
+  Sparse_matrix m_dual_laplacian, m_soft_laplacian; // kept alive: some traits keep a pointer
+  Sparse_solver<SolverTraits> m_dual_solver, m_soft_solver;
+  double m_soft_weight = 0.;
+  // Per in-between work arrays.
+  std::vector<Matrix3> m_face_gauge, m_gauge;
+  Dense_matrix m_b, m_x, m_r, m_z, m_p, m_ax, m_gauged, m_ungauged;
+};
+
+} // namespace internal
+} // namespace Isometric_interpolation
+} // namespace CGAL
+
+#endif // CGAL_ISOMETRIC_SHAPE_INTERPOLATION_INTERNAL_GAUGE_PRECONDITIONED_FRAME_SOLVER_H
