@@ -46,6 +46,9 @@ struct Isometric_shape_interpolation_report
   std::size_t frame_solver_iterations = 0;
   /// Whether the conjugate gradients did not converge and the direct frame solve was used.
   bool used_direct_frame_solver_fallback = false;
+  /// Iterations of the nonlinear polish (0 when it is off), and its energy before and after.
+  std::size_t polish_iterations = 0;
+  double polish_initial_energy = 0., polish_final_energy = 0.;
 };
 
 /// \ingroup PkgIsometricShapeInterpolationRef
@@ -316,6 +319,9 @@ private:
     report.number_of_clamped_faces = stats.clamped_faces;
     report.frame_solver_iterations = stats.frame_solver_iterations;
     report.used_direct_frame_solver_fallback = stats.used_direct_fallback;
+    report.polish_iterations = stats.polish.iterations;
+    report.polish_initial_energy = stats.polish.initial_energy;
+    report.polish_final_energy = stats.polish.final_energy;
     if(!m_key_coordinates.empty()) {
       if(m_options.placement == Placement_mode::KEY_FRAME_ALIGNMENT)
         Isometric_interpolation::internal::align_to_key_frames(topo, m_key_poses, weights, m_positions);

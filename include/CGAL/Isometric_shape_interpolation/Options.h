@@ -80,6 +80,19 @@ struct Isometric_shape_interpolation_options
   unsigned int refinement_iterations = 0;
   /// Weight of the soft tie of the refinement iterations; must be positive. Default: 1.
   double refinement_weight = 1.;
+  /// Whether to polish the linear in-between by nonlinear least squares (Levenberg-Marquardt on
+  /// the energy of Froehlich and Botsch 2011: squared relative edge-length errors plus
+  /// `bending_weight` times area-weighted squared dihedral errors, against the blended
+  /// coordinates). It brings the lengths close to their targets where the blended coordinates
+  /// have no exact realisation, at the cost of a few sparse factorizations. Default: `false`.
+  bool polish = false;
+  /// Maximum number of polish iterations. Default: 10.
+  unsigned int polish_iterations = 10;
+  /// The polish stops when an iteration lowers the energy by less than this fraction. Default: 1e-4.
+  double polish_tolerance = 1e-4;
+  /// Weight of the bending term of the polish energy relative to the length term; smaller
+  /// values favour lengths over bending. Default: 1e-3.
+  double bending_weight = 1e-3;
   /// How the frame system is solved. Default: `Frame_solver::CONJUGATE_GRADIENT`.
   Frame_solver frame_solver = Frame_solver::CONJUGATE_GRADIENT;
   /// Stopping rule of `Frame_solver::CONJUGATE_GRADIENT`: the residual relative to the

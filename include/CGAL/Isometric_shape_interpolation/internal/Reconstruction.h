@@ -17,6 +17,7 @@
 #include <CGAL/Isometric_shape_interpolation/internal/Gauge_preconditioned_frame_solver.h>
 #include <CGAL/Isometric_shape_interpolation/internal/Geometry.h>
 #include <CGAL/Isometric_shape_interpolation/internal/Mesh_topology.h>
+#include <CGAL/Isometric_shape_interpolation/internal/Nonlinear_polish.h>
 #include <CGAL/Isometric_shape_interpolation/internal/Vertex_system.h>
 
 #include <memory>
@@ -31,6 +32,7 @@ struct Reconstruction_statistics
   std::size_t clamped_faces = 0;
   std::size_t frame_solver_iterations = 0; // conjugate-gradient iterations, all solves together
   bool used_direct_fallback = false;
+  Polish_statistics polish;
 };
 
 template <typename SolverTraits, typename ConcurrencyTag>
@@ -74,7 +76,21 @@ public:
       solve_frames(problem, stats);
       m_vertex_system.solve(m_frames, m_triangles, anchor_positions, P);
     }
+    if(m_options.polish) {
+      if(!m_polish.is_set_up()) m_polish.set_up(topo);
+      stats.polish = m_polish.polish(x, m_triangles, m_options.bending_weight, m_options.polish_iterations,
+                                     m_options.polish_tolerance, P);
+    }
     return stats;
+  }
+
+  /// The polish alone, from any starting shape P (e.g. a key-frame, for comparisons).
+  Polish_statistics polish_from(const Isometry_invariant_coordinates& x, double min_length, Positions& P)
+  {
+    lay_out_triangles<ConcurrencyTag>(*m_topo, x.lengths, min_length, m_triangles);
+    if(!m_polish.is_set_up()) m_polish.set_up(*m_topo);
+    return m_polish.polish(x, m_triangles, m_options.bending_weight, m_options.polish_iterations,
+                           m_options.polish_tolerance, P);
   }
 
 private:
@@ -120,6 +136,7 @@ private:
   Gauge_preconditioned_frame_solver<SolverTraits, ConcurrencyTag> m_cg;
   std::unique_ptr<Direct_frame_solver<SolverTraits, ConcurrencyTag>> m_direct; // set up when chosen or needed
   Vertex_system<SolverTraits, ConcurrencyTag> m_vertex_system;
+  Nonlinear_polish<SolverTraits> m_polish; // set up on first use
   // Per in-between work arrays, kept to avoid reallocations.
   std::vector<Local_triangle> m_triangles;
   std::vector<Matrix3> m_Q, m_frames, m_current_frames;

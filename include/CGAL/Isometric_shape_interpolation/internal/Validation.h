@@ -103,6 +103,16 @@ inline void check_options(const Isometric_shape_interpolation_options& options)
     out << "invalid options: refinement_weight must be positive and finite, not " << options.refinement_weight;
     throw Isometric_shape_interpolation_error(out.str());
   }
+  if(!(options.bending_weight >= 0.) || !std::isfinite(options.bending_weight)) {
+    std::ostringstream out;
+    out << "invalid options: bending_weight must be non-negative and finite, not " << options.bending_weight;
+    throw Isometric_shape_interpolation_error(out.str());
+  }
+  if(!(options.polish_tolerance >= 0.) || !std::isfinite(options.polish_tolerance)) {
+    std::ostringstream out;
+    out << "invalid options: polish_tolerance must be non-negative and finite, not " << options.polish_tolerance;
+    throw Isometric_shape_interpolation_error(out.str());
+  }
   if(!(options.frame_solver_tolerance > 0.) || !(options.frame_solver_tolerance < 1.)) {
     std::ostringstream out;
     out << "invalid options: frame_solver_tolerance must be in (0, 1), not " << options.frame_solver_tolerance;

@@ -1,0 +1,30 @@
+// Copyright (c) 2026 The Isometric_shape_interpolation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s): The Isometric_shape_interpolation authors
+
+#ifndef CGAL_ISOMETRIC_SHAPE_INTERPOLATION_CHOLMOD_SOLVER_TRAITS_H
+#define CGAL_ISOMETRIC_SHAPE_INTERPOLATION_CHOLMOD_SOLVER_TRAITS_H
+
+/// \file Cholmod_solver_traits.h
+/// Solver traits on SuiteSparse's CHOLMOD supernodal Cholesky factorization. Including this
+/// header needs SuiteSparse: link the CMake target `Isometric_shape_interpolation_CHOLMOD`
+/// (defined when CHOLMOD is found at configure time), which also defines `CGAL_ISI_HAS_CHOLMOD`.
+
+#include <CGAL/Eigen_solver_traits.h>
+#include <CGAL/Eigen_sparse_matrix.h>
+
+#include <Eigen/CholmodSupport>
+
+namespace CGAL {
+
+/// \ingroup PkgIsometricShapeInterpolationRef
+/// A model of `IsometricInterpolationSolverTraits` on CHOLMOD's supernodal LL^T factorization
+/// (BLAS-3 blocks, several times faster than `Eigen::SimplicialLDLT` on large meshes). The
+/// symbolic analysis is done once per matrix pattern. When `CGAL_ISI_HAS_CHOLMOD` is defined it is
+/// the default `SolverTraits` of `Isometric_shape_interpolation`.
+typedef CGAL::Eigen_solver_traits<Eigen::CholmodSupernodalLLT<CGAL::Eigen_sparse_matrix<double>::EigenType>>
+  Cholmod_supernodal_solver_traits;
+
+} // namespace CGAL
+
+#endif // CGAL_ISOMETRIC_SHAPE_INTERPOLATION_CHOLMOD_SOLVER_TRAITS_H

@@ -1,0 +1,261 @@
+// Copyright (c) 2026 The Isometric_shape_interpolation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s): The Isometric_shape_interpolation authors
+
+#ifndef CGAL_ISOMETRIC_SHAPE_INTERPOLATION_INTERNAL_NONLINEAR_POLISH_H
+#define CGAL_ISOMETRIC_SHAPE_INTERPOLATION_INTERNAL_NONLINEAR_POLISH_H
+
+// Optional nonlinear refinement of a reconstructed shape towards its target coordinates:
+// Levenberg-Marquardt (damped Gauss-Newton) on the scale-invariant energy of Froehlich and
+// Botsch (2011)
+//   E(x) = sum_e ((l_e(x) - l*_e) / l*_e)^2 + mu sum_{interior e} (theta_e(x) - theta*_e)^2 l*_e^2 / A_e
+// with A_e a third of the area of the two faces of e in the target metric. Started from the
+// linear in-between it is already close to the answer, so a few iterations suffice.
+// The anchor vertices are fixed (translations); the damping removes the rotational gauge.
+
+#include <CGAL/Isometric_shape_interpolation/Isometry_invariant_coordinates.h>
+#include <CGAL/Isometric_shape_interpolation/internal/Coordinates.h>
+#include <CGAL/Isometric_shape_interpolation/internal/Geometry.h>
+#include <CGAL/Isometric_shape_interpolation/internal/Mesh_topology.h>
+#include <CGAL/Isometric_shape_interpolation/internal/Sparse_solver.h>
+
+#include <array>
+#include <limits>
+#include <cmath>
+#include <vector>
+
+namespace CGAL {
+namespace Isometric_interpolation {
+namespace internal {
+
+struct Polish_statistics
+{
+  std::size_t iterations = 0;
+  double initial_energy = 0., final_energy = 0.;
+};
+
+/// Gradient of the signed dihedral angle theta (Coordinates.h convention) of the hinge with
+/// edge i -> j, opposite vertex a in the left face (i, j, a) and b in the right face (j, i, b).
+/// Returns false on a degenerate hinge (zero-area face).
+inline bool dihedral_gradient(const Vector3& pi, const Vector3& pj, const Vector3& pa, const Vector3& pb,
+                              std::array<Vector3, 4>& grad)
+{
+  const Vector3 e = pj - pi;
+  const double e2 = e.squaredNorm();
+  const Vector3 nL = e.cross(pa - pi);  // |nL| = 2 area(L)
+  const Vector3 nR = (pb - pi).cross(e); // normal of (j, i, b), |nR| = 2 area(R)
+  const double aL = nL.squaredNorm(), aR = nR.squaredNorm();
+  if(!(aL > 0.) || !(aR > 0.) || !(e2 > 0.)) return false;
+  const double le = std::sqrt(e2);
+  // Moving an opposite vertex along its face normal by its height turns the face by one radian.
+  const Vector3 ga = le / aL * nL;
+  const Vector3 gb = le / aR * nR;
+  const double sa = (pa - pi).dot(e) / e2, sb = (pb - pi).dot(e) / e2;
+  grad[0] = -(1. - sa) * ga - (1. - sb) * gb; // i
+  grad[1] = -sa * ga - sb * gb;               // j
+  grad[2] = ga;
+  grad[3] = gb;
+  return true;
+}
+
+/// Signed dihedral angle of the hinge (same convention as compute_coordinates).
+inline double dihedral_angle(const Vector3& pi, const Vector3& pj, const Vector3& pa, const Vector3& pb)
+{
+  const Vector3 e = (pj - pi).normalized();
+  const Vector3 nL = (pj - pi).cross(pa - pi).normalized();
+  const Vector3 nR = (pb - pi).cross(pj - pi).normalized();
+  return std::atan2(e.dot(nR.cross(nL)), nR.dot(nL));
+}
+
+template <typename SolverTraits>
+class Nonlinear_polish
+{
+public:
+  void set_up(const Mesh_topology& topo)
+  {
+    m_topo = &topo;
+    const std::size_t nv = topo.number_of_vertices;
+    m_unknown.assign(nv, NONE);
+    std::vector<bool> is_fixed(nv, false);
+    for(std::size_t v : topo.component_anchor_vertex) is_fixed[v] = true;
+    for(std::size_t v : topo.isolated_vertices) is_fixed[v] = true;
+    m_size = 0;
+    for(std::size_t v = 0; v < nv; ++v)
+      if(!is_fixed[v]) m_unknown[v] = m_size++;
+    m_hinges.resize(topo.number_of_edges());
+    for(std::size_t k = 0; k < topo.number_of_edges(); ++k) {
+      Hinge& h = m_hinges[k];
+      h.v = {topo.edge_vertices[k][0], topo.edge_vertices[k][1], NONE, NONE};
+      h.v[2] = topo.face_vertices[topo.edge_left[k]][(topo.edge_left_corner[k] + 2) % 3];
+      if(!topo.is_border_edge(k))
+        h.v[3] = topo.face_vertices[topo.edge_right[k]][(topo.edge_right_corner[k] + 2) % 3];
+    }
+    m_is_set_up = true;
+  }
+
+  bool is_set_up() const { return m_is_set_up; }
+
+  /// Polishes P towards the target coordinates x; `triangles` are x's local triangles (for the areas).
+  Polish_statistics polish(const Isometry_invariant_coordinates& x, const std::vector<Local_triangle>& triangles,
+                           double bending_weight, unsigned int maximum_iterations, double tolerance, Positions& P)
+  {
+    const Mesh_topology& topo = *m_topo;
+    // Per-edge weights of the bending term: l*^2 / A_e, A_e a third of the two target areas.
+    m_bending.assign(topo.number_of_edges(), 0.);
+    for(std::size_t k = 0; k < topo.number_of_edges(); ++k) {
+      if(topo.is_border_edge(k)) continue;
+      const Local_triangle& tl = triangles[topo.edge_left[k]];
+      const Local_triangle& tr = triangles[topo.edge_right[k]];
+      const double area = (0.5 * tl.l0 * tl.y + 0.5 * tr.l0 * tr.y) / 3.;
+      // A flattened (clamped) target has no area: fall back to the squared length.
+      const double l2 = x.lengths[k] * x.lengths[k];
+      m_bending[k] = bending_weight * l2 / (area > 1e-12 * l2 ? area : l2);
+    }
+
+    Polish_statistics stats;
+    double energy = evaluate(x, P, nullptr);
+    stats.initial_energy = stats.final_energy = energy;
+    double damping = 1e-4;
+    Positions trial;
+    for(unsigned int it = 0; it < maximum_iterations && energy > 0.; ++it) {
+      evaluate(x, P, &m_gradient_entries); // J^T J as triplets, and J^T r
+      assemble_normal_matrix();
+      bool is_accepted = false;
+      for(int attempt = 0; attempt < 12 && !is_accepted; ++attempt) {
+        if(!solve_step(damping)) { damping *= 10.; continue; }
+        trial = P;
+        for(std::size_t v = 0; v < topo.number_of_vertices; ++v)
+          if(m_unknown[v] != NONE) trial.col(v) -= m_step.row(Eigen::Index(m_unknown[v])).transpose();
+        const double trial_energy = trial.allFinite() ? evaluate(x, trial, nullptr) : energy + 1.;
+        if(trial_energy < energy) {
+          const double decrease = (energy - trial_energy) / energy;
+          P.swap(trial);
+          energy = trial_energy;
+          damping = (std::max)(damping / 3., 1e-9);
+          is_accepted = true;
+          stats.iterations = it + 1;
+          if(decrease < tolerance) it = maximum_iterations; // converged
+        } else {
+          damping *= 4.;
+        }
+      }
+      if(!is_accepted) break; // no descent step left: at a (local) minimum
+    }
+    stats.final_energy = energy;
+    return stats;
+  }
+
+  /// The energy of P; if `assemble` is given, also J^T J (triplets) and J^T r.
+  double evaluate(const Isometry_invariant_coordinates& x, const Positions& P,
+                  std::vector<Eigen::Triplet<double>>* assemble)
+  {
+    const Mesh_topology& topo = *m_topo;
+    if(assemble != nullptr) {
+      assemble->clear();
+      m_jtr.setZero(Eigen::Index(m_size), 3);
+    }
+    double energy = 0.;
+    std::array<Vector3, 4> grad;
+    for(std::size_t k = 0; k < topo.number_of_edges(); ++k) {
+      const Hinge& h = m_hinges[k];
+      const Vector3 e = P.col(h.v[1]) - P.col(h.v[0]);
+      const double l = e.norm();
+      const double r = (l - x.lengths[k]) / x.lengths[k];
+      energy += r * r;
+      // Degenerate elements still add (zero) blocks: the pattern, hence the analysis, never changes.
+      if(assemble != nullptr) {
+        const Vector3 g = l > 0. ? Vector3(e / (l * x.lengths[k])) : Vector3::Zero();
+        grad[0] = -g;
+        grad[1] = g;
+        add_residual(r, grad, 2, h, *assemble);
+      }
+      if(topo.is_border_edge(k)) continue;
+      const Vector3 &pi = P.col(h.v[0]), &pj = P.col(h.v[1]), &pa = P.col(h.v[2]), &pb = P.col(h.v[3]);
+      const double s = std::sqrt(m_bending[k]);
+      const double theta = dihedral_angle(pi, pj, pa, pb);
+      const double rt = s * wrap_angle(theta - x.dihedral_angles[k]);
+      if(!std::isfinite(rt)) return std::numeric_limits<double>::infinity();
+      energy += rt * rt;
+      if(assemble != nullptr) {
+        if(!dihedral_gradient(pi, pj, pa, pb, grad)) grad.fill(Vector3::Zero());
+        for(Vector3& g : grad) g *= s;
+        add_residual(rt, grad, 4, h, *assemble);
+      }
+    }
+    return energy;
+  }
+
+private:
+  struct Hinge
+  {
+    std::array<std::size_t, 4> v; // i, j, a (left opposite), b (right opposite or NONE)
+  };
+
+  void add_residual(double r, const std::array<Vector3, 4>& grad, int count, const Hinge& h,
+                    std::vector<Eigen::Triplet<double>>& entries)
+  {
+    for(int p = 0; p < count; ++p) {
+      const std::size_t up = m_unknown[h.v[p]];
+      if(up == NONE) continue;
+      m_jtr.row(Eigen::Index(up)) += r * grad[p].transpose();
+      for(int q = 0; q < count; ++q) {
+        const std::size_t uq = m_unknown[h.v[q]];
+        if(uq == NONE) continue;
+        const Matrix3 block = grad[p] * grad[q].transpose();
+        for(int a = 0; a < 3; ++a)
+          for(int b = 0; b < 3; ++b) entries.emplace_back(int(3 * up + a), int(3 * uq + b), block(a, b));
+      }
+    }
+  }
+
+  /// J^T J from the triplets, once per iteration; the damping attempts only change its diagonal.
+  void assemble_normal_matrix()
+  {
+    const Eigen::Index n = Eigen::Index(3 * m_size);
+    m_matrix.resize(n, n);
+    m_matrix.setFromTriplets(m_gradient_entries.begin(), m_gradient_entries.end());
+    m_matrix.makeCompressed();
+    m_diagonal_slot.resize(std::size_t(n));
+    m_diagonal.resize(std::size_t(n));
+    for(Eigen::Index i = 0; i < n; ++i) {
+      double& d = m_matrix.coeffRef(i, i); // present: every unknown vertex has an edge
+      m_diagonal_slot[std::size_t(i)] = std::size_t(&d - m_matrix.valuePtr());
+      m_diagonal[std::size_t(i)] = d;
+    }
+  }
+
+  /// Solves (J^T J + damping diag(J^T J)) step = J^T r into m_step (one row per unknown vertex).
+  bool solve_step(double damping)
+  {
+    const Eigen::Index n = Eigen::Index(3 * m_size);
+    for(std::size_t i = 0; i < m_diagonal.size(); ++i)
+      m_matrix.valuePtr()[m_diagonal_slot[i]] = m_diagonal[i] + damping * (std::max)(m_diagonal[i], 1e-12);
+    Dense_matrix rhs(n, 1), solution;
+    for(std::size_t u = 0; u < m_size; ++u)
+      for(int a = 0; a < 3; ++a) rhs(Eigen::Index(3 * u + a), 0) = m_jtr(Eigen::Index(u), a);
+    if(!m_solver.factor(m_matrix) || !m_solver.solve(rhs, solution)) return false;
+    m_step.resize(Eigen::Index(m_size), 3);
+    for(std::size_t u = 0; u < m_size; ++u)
+      for(int a = 0; a < 3; ++a) m_step(Eigen::Index(u), a) = solution(Eigen::Index(3 * u + a), 0);
+    return m_step.allFinite();
+  }
+
+  const Mesh_topology* m_topo = nullptr;
+  bool m_is_set_up = false;
+  std::vector<std::size_t> m_unknown;
+  std::size_t m_size = 0;
+  std::vector<Hinge> m_hinges;
+  std::vector<double> m_bending;
+  std::vector<Eigen::Triplet<double>> m_gradient_entries;
+  Dense_matrix m_jtr, m_step;
+  Sparse_matrix m_matrix;
+  std::vector<std::size_t> m_diagonal_slot;
+  std::vector<double> m_diagonal;
+  Sparse_solver<SolverTraits> m_solver;
+};
+
+} // namespace internal
+} // namespace Isometric_interpolation
+} // namespace CGAL
+
+#endif // CGAL_ISOMETRIC_SHAPE_INTERPOLATION_INTERNAL_NONLINEAR_POLISH_H
