@@ -48,6 +48,8 @@ struct Isometric_shape_interpolation_report
   bool used_direct_frame_solver_fallback = false;
   /// Iterations of the nonlinear polish (0 when it is off), and its energy before and after.
   std::size_t polish_iterations = 0;
+  /// Sparse factorizations the polish needed (one per iteration, more when a step was rejected).
+  std::size_t polish_factorizations = 0;
   double polish_initial_energy = 0., polish_final_energy = 0.;
 };
 
@@ -320,6 +322,7 @@ private:
     report.frame_solver_iterations = stats.frame_solver_iterations;
     report.used_direct_frame_solver_fallback = stats.used_direct_fallback;
     report.polish_iterations = stats.polish.iterations;
+    report.polish_factorizations = stats.polish.factorizations;
     report.polish_initial_energy = stats.polish.initial_energy;
     report.polish_final_energy = stats.polish.final_energy;
     if(!m_key_coordinates.empty()) {

@@ -88,8 +88,9 @@ struct Isometric_shape_interpolation_options
   bool polish = false;
   /// Maximum number of polish iterations. Default: 10.
   unsigned int polish_iterations = 10;
-  /// The polish stops when an iteration lowers the energy by less than this fraction. Default: 1e-4.
-  double polish_tolerance = 1e-4;
+  /// The polish stops when an iteration lowers the energy by less than this fraction. Default:
+  /// 0.01 (from the linear in-between, two or three iterations reach it).
+  double polish_tolerance = 1e-2;
   /// Weight of the bending term of the polish energy relative to the length term; smaller
   /// values favour lengths over bending. Default: 1e-3.
   double bending_weight = 1e-3;

@@ -31,6 +31,7 @@ namespace internal {
 struct Polish_statistics
 {
   std::size_t iterations = 0;
+  std::size_t factorizations = 0;
   double initial_energy = 0., final_energy = 0.;
 };
 
@@ -122,6 +123,7 @@ public:
       assemble_normal_matrix();
       bool is_accepted = false;
       for(int attempt = 0; attempt < 12 && !is_accepted; ++attempt) {
+        ++stats.factorizations;
         if(!solve_step(damping)) { damping *= 10.; continue; }
         trial = P;
         for(std::size_t v = 0; v < topo.number_of_vertices; ++v)
