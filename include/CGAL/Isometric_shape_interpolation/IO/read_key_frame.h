@@ -10,14 +10,20 @@
 
 #include <CGAL/Isometric_shape_interpolation/Options.h>
 
-#include <CGAL/IO/polygon_soup_io.h>
+#include <CGAL/IO/OBJ.h>
+#include <CGAL/IO/PLY.h>
+#include <CGAL/IO/STL.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/boost/graph/helpers.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cctype>
 #include <fstream>
+#include <iterator>
+#include <limits>
+#include <istream>
 #include <map>
 #include <numeric>
 #include <sstream>
@@ -114,13 +120,226 @@ inline void check_triangle_soup(const std::string& fname, std::size_t number_of_
 
 } // namespace Isometric_interpolation_internal
 
+namespace Isometric_interpolation_internal {
+
+/// Reads an ASCII OFF file strictly: "[ST][C][N]OFF", the counts, one vertex per line (x y z
+/// first), one face per line (n i_1 ... i_n first); comments from '#'. CGAL's OFF scanner reads
+/// indices as floating-point numbers and casts them to size_t, undefined for negative or huge
+/// values, and reserves the declared counts: this reader checks everything before storing it.
+template <typename Point_3>
+void read_off_soup(const std::string& data, const std::string& name, std::vector<Point_3>& points,
+                   std::vector<std::vector<std::size_t>>& polygons)
+{
+  std::istringstream in(data);
+  std::string line;
+  std::size_t line_number = 0;
+  auto next_line = [&]() -> bool {
+    while(std::getline(in, line)) {
+      ++line_number;
+      const std::size_t hash = line.find('#');
+      if(hash != std::string::npos) line.erase(hash);
+      if(line.find_first_not_of(" \t\r") != std::string::npos) return true;
+    }
+    return false;
+  };
+  auto error_at = [&](const std::string& what) {
+    std::ostringstream out;
+    out << "line " << line_number << ": " << what;
+    return file_error(name, out.str());
+  };
+  auto parse_index = [](const std::string& word, std::size_t bound, std::size_t& value) {
+    if(word.empty() || word.size() > 18 || word.find_first_not_of("0123456789") != std::string::npos) return false;
+    value = std::stoull(word);
+    return value < bound;
+  };
+  if(!next_line()) throw file_error(name, "the file is empty");
+  std::istringstream words(line);
+  std::string keyword;
+  words >> keyword;
+  const std::size_t off = keyword.rfind("OFF");
+  if(off == std::string::npos || off + 3 != keyword.size() ||
+     keyword.substr(0, off).find_first_not_of("STCN") != std::string::npos)
+    throw error_at("not an OFF file (it must start with OFF, COFF, NOFF or STOFF, not '" + keyword + "')");
+  std::string word;
+  if(words >> word && word == "BINARY") throw error_at("binary OFF is not supported; write the key-frame as ASCII OFF");
+  std::vector<std::string> counts;
+  if(!word.empty()) counts.push_back(word);
+  while(counts.size() < 2) {
+    std::string w;
+    if(!(words >> w)) {
+      if(!next_line()) throw error_at("missing vertex and face counts");
+      words.clear();
+      words.str(line);
+      continue;
+    }
+    counts.push_back(w);
+  }
+  const std::size_t limit = (std::numeric_limits<std::size_t>::max)();
+  std::size_t nv = 0, nf = 0;
+  if(!parse_index(counts[0], limit, nv) || !parse_index(counts[1], limit, nf))
+    throw error_at("the vertex and face counts must be non-negative integers, not '" + counts[0] + " " + counts[1] + "'");
+  // An ASCII vertex "x y z" needs at least 6 bytes and a face "3 i j k" 8.
+  if(6. * double(nv) + 8. * double(nf) > double(data.size())) {
+    std::ostringstream out;
+    out << "the header declares " << nv << " vertices and " << nf << " faces but the file has only "
+        << data.size() << " bytes (truncated or forged header)";
+    throw file_error(name, out.str());
+  }
+  std::vector<Point_3> read_points;
+  std::vector<std::vector<std::size_t>> read_polygons;
+  read_points.reserve(nv);
+  read_polygons.reserve(nf);
+  for(std::size_t v = 0; v < nv; ++v) {
+    if(!next_line()) throw file_error(name, "the file ends before its " + std::to_string(nv) + " vertices");
+    std::istringstream coordinates(line);
+    double c[3];
+    for(double& x : c) {
+      std::string token;
+      char* end = nullptr;
+      if(!(coordinates >> token) || (x = std::strtod(token.c_str(), &end), *end != '\0'))
+        throw error_at("vertex " + std::to_string(v) + " does not have three numeric coordinates");
+    }
+    read_points.emplace_back(c[0], c[1], c[2]);
+  }
+  for(std::size_t f = 0; f < nf; ++f) {
+    if(!next_line()) throw file_error(name, "the file ends before its " + std::to_string(nf) + " faces");
+    std::istringstream face(line);
+    std::string token;
+    std::size_t n = 0;
+    if(!(face >> token) || !parse_index(token, 1000, n))
+      throw error_at("face " + std::to_string(f) + " does not start with its number of vertices");
+    std::vector<std::size_t> polygon(n);
+    for(std::size_t& index : polygon)
+      if(!(face >> token) || !parse_index(token, nv, index)) {
+        std::ostringstream out;
+        out << "face " << f << " refers to vertex '" << token << "' but the file has " << nv << " vertices";
+        throw error_at(out.str());
+      }
+    read_polygons.push_back(std::move(polygon));
+  }
+  points.swap(read_points);
+  polygons.swap(read_polygons);
+}
+
+/// Refuses a PLY file whose header declares more elements than its bytes can hold
+/// (every vertex or face needs at least one byte per property): CGAL's readers would reserve or
+/// loop over the declared counts, so a forged header could exhaust memory or hang.
+inline void check_declared_counts(const std::string& data, const std::string& format, const std::string& name)
+{
+  std::istringstream header(data);
+  auto refuse = [&](const std::string& what, double declared) {
+    std::ostringstream out;
+    out.precision(15);
+    out << "the header declares " << declared << " " << what << " but the file has only " << data.size()
+        << " bytes (truncated or forged header)";
+    throw file_error(name, out.str());
+  };
+  if(format == "ply") {
+    // The header is also checked for the structure CGAL's reader assumes (it indexes the last
+    // element on every property line, even when there is none).
+    auto malformed = [&](const std::string& what) { throw file_error(name, "malformed PLY header: " + what); };
+    std::string line;
+    if(!std::getline(header, line) || line.compare(0, 3, "ply") != 0) malformed("it does not start with 'ply'");
+    double needed = 0., element_count = 0., properties = 0.;
+    bool has_element = false, has_format = false, has_end = false, has_face_list = false;
+    int coordinates = 0;
+    std::string element;
+    auto is_integer = [](const std::string& t) {
+      for(const char* k : {"char", "uchar", "short", "ushort", "int", "uint", "int8", "uint8", "int16", "uint16", "int32", "uint32"})
+        if(t == k) return true;
+      return false;
+    };
+    auto is_floating = [](const std::string& t) {
+      return t == "float" || t == "double" || t == "float32" || t == "float64";
+    };
+    auto close_element = [&]() { needed += element_count * (std::max)(properties, 1.); };
+    while(std::getline(header, line)) {
+      std::istringstream words(line);
+      std::string word;
+      words >> word;
+      if(word == "format") {
+        std::string kind;
+        words >> kind;
+        if(kind != "ascii" && kind != "binary_little_endian" && kind != "binary_big_endian")
+          malformed("unknown format '" + kind + "'");
+        has_format = true;
+      } else if(word == "element") {
+        close_element();
+        element_count = 0.;
+        properties = 0.;
+        if(!(words >> element >> element_count)) malformed("an element line without a name and a count");
+        if(element_count < 0) refuse("a negative number of elements", element_count);
+        has_element = true;
+      } else if(word == "property") {
+        if(!has_element) malformed("a property before any element");
+        properties += 1.;
+        // CGAL's reader dereferences a null pointer on coordinates that are not floating point
+        // and on face lists of non-integers: refuse them here with a message instead.
+        std::string type, property_name;
+        words >> type;
+        if(type == "list") {
+          std::string count_type, index_type;
+          words >> count_type >> index_type >> property_name;
+          if(element == "face" && (property_name == "vertex_indices" || property_name == "vertex_index")) {
+            if(!is_integer(count_type) || !is_integer(index_type))
+              malformed("the face list '" + property_name + "' must have integer types, not " + count_type + " " + index_type);
+            has_face_list = true;
+          }
+        } else {
+          words >> property_name;
+          if(element == "vertex" && (property_name == "x" || property_name == "y" || property_name == "z")) {
+            if(!is_floating(type)) malformed("vertex coordinate " + property_name + " must be float or double, not " + type);
+            ++coordinates;
+          }
+        }
+      } else if(word == "end_header") {
+        has_end = true;
+        break;
+      }
+    }
+    if(!has_format) malformed("no format line");
+    if(!has_end) malformed("no end_header line");
+    if(coordinates != 3) malformed("the vertex element must have the properties x, y and z");
+    if(!has_face_list) malformed("no face element with a 'vertex_indices' list");
+    close_element();
+    if(needed > double(data.size())) refuse("element values", needed);
+  }
+}
+
+/// Checks the soup read from `name` and builds `tm` from it; `tm` changes only on success.
+template <typename TriangleMesh, typename Point_3>
+void build_key_frame(const std::string& name, const std::vector<Point_3>& points,
+                     const std::vector<std::vector<std::size_t>>& polygons, TriangleMesh& tm)
+{
+  if(polygons.empty()) throw file_error(name, "the file has no faces");
+  for(std::size_t v = 0; v < points.size(); ++v) {
+    const auto& p = points[v];
+    if(!std::isfinite(CGAL::to_double(p.x())) || !std::isfinite(CGAL::to_double(p.y())) ||
+       !std::isfinite(CGAL::to_double(p.z()))) {
+      std::ostringstream out;
+      out << "vertex " << v << " has a non-finite coordinate";
+      throw file_error(name, out.str());
+    }
+  }
+  check_triangle_soup(name, points.size(), polygons);
+  TriangleMesh result;
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, result);
+  tm = std::move(result);
+}
+
+template <typename TriangleMesh>
+using Point_of = typename boost::property_traits<
+  typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::type>::value_type;
+
+} // namespace Isometric_interpolation_internal
+
 /// \ingroup PkgIsometricShapeInterpolationRef
 ///
 /// Reads a key-frame mesh from `fname` (`.off`, `.obj`, `.ply`, `.stl`: the format from the
-/// extension) into `tm`, which is cleared first. Unlike `CGAL::IO::read_polygon_mesh()` it
-/// never repairs: a file that does not parse, has no face, a non-finite coordinate, a face
-/// that is not a triangle, an out-of-range index, an inconsistently oriented face pair, a
-/// non-manifold edge or vertex is refused. On an exception `tm` is left unchanged.
+/// extension) into `tm`. Unlike `CGAL::IO::read_polygon_mesh()` it never repairs: a file that
+/// does not parse, has no face, a non-finite coordinate, a face that is not a triangle, an
+/// out-of-range index, an inconsistently oriented face pair, a non-manifold edge or vertex is
+/// refused. On an exception `tm` is left unchanged.
 ///
 /// \tparam TriangleMesh a model of `MutableFaceGraph`
 /// \throws Isometric_shape_interpolation_error whose message starts with `fname` and names the problem
@@ -128,31 +347,53 @@ template <typename TriangleMesh>
 void read_key_frame(const std::string& fname, TriangleMesh& tm)
 {
   namespace internal = Isometric_interpolation_internal;
-  typedef typename boost::property_traits<
-    typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::type>::value_type Point_3;
   {
     std::ifstream probe(fname);
     if(!probe) throw internal::file_error(fname, "cannot open the file");
     if(probe.peek() == std::ifstream::traits_type::eof()) throw internal::file_error(fname, "the file is empty");
   }
-  std::vector<Point_3> points;
+  // Read whole, so that the declared counts can be checked against the real size first.
+  std::ifstream file(fname, std::ios::binary);
+  std::ostringstream content;
+  content << file.rdbuf();
+  const std::size_t dot = fname.find_last_of('.');
+  std::string format = dot == std::string::npos ? std::string() : fname.substr(dot + 1);
+  for(char& c : format) c = char(std::tolower(static_cast<unsigned char>(c)));
+  std::istringstream in(content.str(), std::ios::binary);
+  read_key_frame(in, format, tm, fname);
+}
+
+/// \ingroup PkgIsometricShapeInterpolationRef
+///
+/// Reads a key-frame mesh in the format `format` (`"off"`, `"obj"`, `"ply"` or `"stl"`) from the
+/// stream `in` into `tm`, with the checks of `read_key_frame(const std::string&, TriangleMesh&)`;
+/// `name` names the stream in messages. Binary PLY and STL need a stream opened in binary mode.
+///
+/// \tparam TriangleMesh a model of `MutableFaceGraph`
+/// \throws Isometric_shape_interpolation_error whose message starts with `name`
+template <typename TriangleMesh>
+void read_key_frame(std::istream& in, const std::string& format, TriangleMesh& tm,
+                    const std::string& name = "input stream")
+{
+  namespace internal = Isometric_interpolation_internal;
+  const std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if(data.empty()) throw internal::file_error(name, "the file is empty");
+  internal::check_declared_counts(data, format, name);
+  std::istringstream soup_in(data, std::ios::binary);
+  std::vector<internal::Point_of<TriangleMesh>> points;
   std::vector<std::vector<std::size_t>> polygons;
-  if(!CGAL::IO::read_polygon_soup(fname, points, polygons, parameters::verbose(false)))
-    throw internal::file_error(fname, "not a readable mesh file (.off, .obj, .ply or .stl)");
-  if(polygons.empty()) throw internal::file_error(fname, "the file has no faces");
-  for(std::size_t v = 0; v < points.size(); ++v) {
-    const auto& p = points[v];
-    if(!std::isfinite(CGAL::to_double(p.x())) || !std::isfinite(CGAL::to_double(p.y())) ||
-       !std::isfinite(CGAL::to_double(p.z()))) {
-      std::ostringstream out;
-      out << "vertex " << v << " has a non-finite coordinate";
-      throw internal::file_error(fname, out.str());
-    }
+  const auto np = parameters::verbose(false);
+  bool is_read = false;
+  if(format == "off") {
+    internal::read_off_soup(data, name, points, polygons); // throws with the line on bad input
+    is_read = true;
   }
-  internal::check_triangle_soup(fname, points.size(), polygons);
-  TriangleMesh result;
-  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, result);
-  tm = std::move(result);
+  else if(format == "obj") is_read = CGAL::IO::read_OBJ(soup_in, points, polygons, np);
+  else if(format == "ply") is_read = CGAL::IO::read_PLY(soup_in, points, polygons, np);
+  else if(format == "stl") is_read = CGAL::IO::read_STL(soup_in, points, polygons, np);
+  else throw internal::file_error(name, "unknown mesh format '" + format + "' (off, obj, ply or stl)");
+  if(!is_read) throw internal::file_error(name, "not a readable " + format + " mesh");
+  internal::build_key_frame(name, points, polygons, tm);
 }
 
 } // namespace IO

@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# Robustness checks called by scripts/test.sh:
+#  1. the test suite built with AddressSanitizer and UndefinedBehaviorSanitizer (g++), run by
+#     ctest with every report fatal, in build-sanitize/;
+#  2. a bounded libFuzzer run (clang) over the key-frame readers and validation, in build-fuzz/.
+# FUZZ_SECONDS (default 60) bounds the fuzz run; run it longer by hand, e.g.
+#   FUZZ_SECONDS=3600 scripts/sanitize_and_fuzz.sh --fuzz-only
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+cd "$root"
+jobs=$(nproc)
+fuzz_only=false
+[ "${1:-}" = "--fuzz-only" ] && fuzz_only=true
+
+if ! $fuzz_only; then
+  echo "== tests under AddressSanitizer + UndefinedBehaviorSanitizer (build-sanitize/)"
+  if [ ! -f build-sanitize/CMakeCache.txt ]; then
+    cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+      -DCMAKE_CXX_FLAGS="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer" \
+      -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
+      -DISI_BUILD_BENCHMARKS=OFF -DISI_BUILD_DOC=OFF -DISI_SANITIZER_BUILD=ON
+  fi
+  cmake --build build-sanitize --parallel "$jobs"
+  (cd build-sanitize &&
+   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+   ctest --output-on-failure --parallel "$jobs" --timeout 1500)
+fi
+
+echo "== bounded libFuzzer run over the key-frame readers (build-fuzz/)"
+if [ ! -f build-fuzz/CMakeCache.txt ]; then
+  CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DISI_BUILD_TESTS=OFF -DISI_BUILD_EXAMPLES=OFF -DISI_BUILD_BENCHMARKS=OFF -DISI_BUILD_DOC=OFF \
+    -DISI_BUILD_FUZZER=ON
+fi
+cmake --build build-fuzz --parallel "$jobs" --target fuzz_key_frames
+corpus=build-fuzz/corpus
+mkdir -p "$corpus" build-fuzz/findings
+seconds=${FUZZ_SECONDS:-60}
+# New inputs go to build-fuzz/corpus; the seeds in the source tree stay untouched.
+build-fuzz/bin/fuzz_key_frames -max_total_time="$seconds" -timeout=10 -rss_limit_mb=4096 \
+  -artifact_prefix=build-fuzz/findings/ -print_final_stats=1 \
+  "$corpus" test/Isometric_shape_interpolation/fuzz/corpus
