@@ -335,36 +335,6 @@ using Point_of = typename boost::property_traits<
 
 /// \ingroup PkgIsometricShapeInterpolationRef
 ///
-/// Reads a key-frame mesh from `fname` (`.off`, `.obj`, `.ply`, `.stl`: the format from the
-/// extension) into `tm`. Unlike `CGAL::IO::read_polygon_mesh()` it never repairs: a file that
-/// does not parse, has no face, a non-finite coordinate, a face that is not a triangle, an
-/// out-of-range index, an inconsistently oriented face pair, a non-manifold edge or vertex is
-/// refused. On an exception `tm` is left unchanged.
-///
-/// \tparam TriangleMesh a model of `MutableFaceGraph`
-/// \throws Isometric_shape_interpolation_error whose message starts with `fname` and names the problem
-template <typename TriangleMesh>
-void read_key_frame(const std::string& fname, TriangleMesh& tm)
-{
-  namespace internal = Isometric_interpolation_internal;
-  {
-    std::ifstream probe(fname);
-    if(!probe) throw internal::file_error(fname, "cannot open the file");
-    if(probe.peek() == std::ifstream::traits_type::eof()) throw internal::file_error(fname, "the file is empty");
-  }
-  // Read whole, so that the declared counts can be checked against the real size first.
-  std::ifstream file(fname, std::ios::binary);
-  std::ostringstream content;
-  content << file.rdbuf();
-  const std::size_t dot = fname.find_last_of('.');
-  std::string format = dot == std::string::npos ? std::string() : fname.substr(dot + 1);
-  for(char& c : format) c = char(std::tolower(static_cast<unsigned char>(c)));
-  std::istringstream in(content.str(), std::ios::binary);
-  read_key_frame(in, format, tm, fname);
-}
-
-/// \ingroup PkgIsometricShapeInterpolationRef
-///
 /// Reads a key-frame mesh in the format `format` (`"off"`, `"obj"`, `"ply"` or `"stl"`) from the
 /// stream `in` into `tm`, with the checks of `read_key_frame(const std::string&, TriangleMesh&)`;
 /// `name` names the stream in messages. Binary PLY and STL need a stream opened in binary mode.
@@ -394,6 +364,36 @@ void read_key_frame(std::istream& in, const std::string& format, TriangleMesh& t
   else throw internal::file_error(name, "unknown mesh format '" + format + "' (off, obj, ply or stl)");
   if(!is_read) throw internal::file_error(name, "not a readable " + format + " mesh");
   internal::build_key_frame(name, points, polygons, tm);
+}
+
+/// \ingroup PkgIsometricShapeInterpolationRef
+///
+/// Reads a key-frame mesh from `fname` (`.off`, `.obj`, `.ply`, `.stl`: the format from the
+/// extension) into `tm`. Unlike `CGAL::IO::read_polygon_mesh()` it never repairs: a file that
+/// does not parse, has no face, a non-finite coordinate, a face that is not a triangle, an
+/// out-of-range index, an inconsistently oriented face pair, a non-manifold edge or vertex is
+/// refused. On an exception `tm` is left unchanged.
+///
+/// \tparam TriangleMesh a model of `MutableFaceGraph`
+/// \throws Isometric_shape_interpolation_error whose message starts with `fname` and names the problem
+template <typename TriangleMesh>
+void read_key_frame(const std::string& fname, TriangleMesh& tm)
+{
+  namespace internal = Isometric_interpolation_internal;
+  {
+    std::ifstream probe(fname);
+    if(!probe) throw internal::file_error(fname, "cannot open the file");
+    if(probe.peek() == std::ifstream::traits_type::eof()) throw internal::file_error(fname, "the file is empty");
+  }
+  // Read whole, so that the declared counts can be checked against the real size first.
+  std::ifstream file(fname, std::ios::binary);
+  std::ostringstream content;
+  content << file.rdbuf();
+  const std::size_t dot = fname.find_last_of('.');
+  std::string format = dot == std::string::npos ? std::string() : fname.substr(dot + 1);
+  for(char& c : format) c = char(std::tolower(static_cast<unsigned char>(c)));
+  std::istringstream in(content.str(), std::ios::binary);
+  read_key_frame(in, format, tm, fname);
 }
 
 } // namespace IO
