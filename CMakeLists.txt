@@ -53,7 +53,7 @@ endif()
 add_library(isi_warnings INTERFACE)
 target_compile_options(isi_warnings INTERFACE -Wall -Wextra)
 
-if(ISI_BUILD_TESTS OR ISI_BUILD_EXAMPLES OR ISI_BUILD_BENCHMARKS)
+if(ISI_BUILD_TESTS OR ISI_BUILD_EXAMPLES OR ISI_BUILD_BENCHMARKS OR ISI_BUILD_DOC)
   enable_testing()
 endif()
 if(ISI_BUILD_EXAMPLES)

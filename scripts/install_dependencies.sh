@@ -3,7 +3,7 @@
 # Safe to re-run. Needs root (apt-get) when something is missing.
 set -euo pipefail
 packages=(cmake ninja-build g++ libcgal-dev libeigen3-dev libboost-dev libgmp-dev libmpfr-dev
-          libgtest-dev libbenchmark-dev libsuitesparse-dev libtbb-dev doxygen "$@")
+          libgtest-dev libbenchmark-dev libsuitesparse-dev libopenblas-dev libtbb-dev doxygen libjs-mathjax clang libclang-rt-14-dev "$@")
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -46,11 +46,14 @@ struct Isometric_shape_interpolation_report
   std::size_t frame_solver_iterations = 0;
   /// Whether the conjugate gradients did not converge and the direct frame solve was used.
   bool used_direct_frame_solver_fallback = false;
-  /// Iterations of the nonlinear polish (0 when it is off), and its energy before and after.
+  /// Iterations of the nonlinear polish (0 when it is off).
   std::size_t polish_iterations = 0;
   /// Sparse factorizations the polish needed (one per iteration, more when a step was rejected).
   std::size_t polish_factorizations = 0;
-  double polish_initial_energy = 0., polish_final_energy = 0.;
+  /// Polish energy of the linear in-between, before the polish (0 when it is off).
+  double polish_initial_energy = 0.;
+  /// Polish energy after the polish (0 when it is off).
+  double polish_final_energy = 0.;
 };
 
 /// \ingroup PkgIsometricShapeInterpolationRef
@@ -63,7 +66,8 @@ struct Isometric_shape_interpolation_report
 /// The constructor reads the connectivity, validates it, finds the connected components and
 /// their anchors and factors the vertex system once; key-frames are then added in sequence
 /// (key-frame 0 is the reference against which angles are unwrapped), and every in-between
-/// costs one numerical factorization of the frame system and a few back-substitutions.
+/// costs a few conjugate-gradient iterations on the frame system (with `Frame_solver::DIRECT`,
+/// one numerical factorization of it) and a few back-substitutions.
 ///
 /// \tparam TriangleMesh a model of `FaceListGraph`, `HalfedgeListGraph` and `VertexListGraph`
 ///         whose faces are triangles, e.g. `CGAL::Surface_mesh` or `CGAL::Polyhedron_3`
@@ -91,17 +95,36 @@ class Isometric_shape_interpolation
 public:
   /// \name Types
   /// @{
+
+  /// The mesh type `TriangleMesh`.
   typedef TriangleMesh Triangle_mesh;
+#ifdef DOXYGEN_RUNNING
+  /// `VertexPointMap`, or `boost::property_map<TriangleMesh, CGAL::vertex_point_t>::%const_type`
+  /// if it is `CGAL::Default`.
+  typedef unspecified_type Vertex_point_map;
+  /// `GeomTraits`, or the kernel of the points of `Vertex_point_map` if it is `CGAL::Default`.
+  typedef unspecified_type Geom_traits;
+  /// `SolverTraits`, or
+  /// `CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<CGAL::Eigen_sparse_matrix<double>::%EigenType> >`
+  /// if it is `CGAL::Default`.
+  typedef unspecified_type Solver_traits;
+#else
   typedef typename Default::Get<VertexPointMap,
             typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::const_type>::type Vertex_point_map;
   typedef typename Default::Get<GeomTraits,
             typename Kernel_traits<typename boost::property_traits<Vertex_point_map>::value_type>::Kernel>::type Geom_traits;
   typedef typename Default::Get<SolverTraits,
             CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<CGAL::Eigen_sparse_matrix<double>::EigenType>>>::type Solver_traits;
+#endif
+  /// The point type of `Geom_traits`.
   typedef typename Geom_traits::Point_3 Point_3;
+  /// `ConcurrencyTag`: `CGAL::Sequential_tag` or `CGAL::Parallel_tag`.
   typedef ConcurrencyTag Concurrency_tag;
+  /// The options, given to the constructor.
   typedef Isometric_shape_interpolation_options Options;
+  /// What every reconstruction returns besides the shape.
   typedef Isometric_shape_interpolation_report Report;
+  /// The vertex descriptor of `TriangleMesh`.
   typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
   /// @}
 
@@ -187,7 +210,7 @@ public:
   }
 
   /// The in-between at time `t` written into the points of `output`, a mesh with the
-  /// connectivity of the reference mesh (e.g. a copy of it).
+  /// connectivity of the reference mesh (for example a copy of it).
   Report interpolate(double t, TriangleMesh& output)
   {
     return blend(time_weights(t), output);
@@ -227,7 +250,7 @@ public:
     return x;
   }
 
-  /// Rebuilds a shape from coordinates `x` (e.g. from `blended_coordinates()` or
+  /// Rebuilds a shape from coordinates `x` (for example from `blended_coordinates()` or
   /// `compute_isometry_invariant_coordinates()`), written through `output_vpm`. It is placed
   /// as key-frame 0 would be; without key-frames its anchor face gets the identity frame and
   /// its anchor vertex the origin.
@@ -247,6 +270,8 @@ public:
 
   /// \name Access
   /// @{
+
+  /// The options given to the constructor.
   const Options& options() const { return m_options; }
   /// The number of connected components of the mesh (each gets its own anchor and placement).
   std::size_t number_of_connected_components() const { return m_topology->number_of_components; }

@@ -18,10 +18,11 @@
 namespace CGAL {
 
 /// \ingroup PkgIsometricShapeInterpolationRef
-/// A model of `IsometricInterpolationSolverTraits` on CHOLMOD's supernodal LL^T factorization
-/// (BLAS-3 blocks, several times faster than `Eigen::SimplicialLDLT` on large meshes). The
-/// symbolic analysis is done once per matrix pattern. When `CGAL_ISI_HAS_CHOLMOD` is defined it is
-/// the default `SolverTraits` of `Isometric_shape_interpolation`.
+/// A model of `IsometricInterpolationSolverTraits` on CHOLMOD's supernodal \f$LL^T\f$ factorization
+/// (dense BLAS-3 blocks: its speed depends on the BLAS installed, e.g. OpenBLAS). The symbolic
+/// analysis is done once per matrix pattern. Pass it as the `SolverTraits` parameter of
+/// `Isometric_shape_interpolation`; the default remains `Eigen::SimplicialLDLT` (the benchmarks
+/// compare both on this package's systems).
 typedef CGAL::Eigen_solver_traits<Eigen::CholmodSupernodalLLT<CGAL::Eigen_sparse_matrix<double>::EigenType>>
   Cholmod_supernodal_solver_traits;
 

@@ -113,6 +113,7 @@ struct Isometric_shape_interpolation_options
 class Isometric_shape_interpolation_error : public std::invalid_argument
 {
 public:
+  /// Creates the exception; `what()` returns `message`.
   explicit Isometric_shape_interpolation_error(const std::string& message)
     : std::invalid_argument(message)
   {}

@@ -17,13 +17,22 @@
 namespace CGAL {
 
 /// \ingroup PkgIsometricShapeInterpolationRef
-/// How far a shape is from target coordinates (METHOD.md section 9).
+/// How far a shape is from target coordinates: the relative edge-length errors
+/// \f$|l_k - l^*_k| / l^*_k\f$ over all edges and the dihedral errors
+/// \f$|\mathrm{wrap}(\theta_k - \theta^*_k)|\f$ (in radians) over interior edges, as
+/// `measure_interpolation_errors()` computes them.
 struct Isometric_interpolation_errors
 {
-  /// Relative edge-length error \f$|l_k - l^*_k| / l^*_k\f$ over all edges: mean, root mean square, maximum.
-  double edge_length_mean = 0., edge_length_rms = 0., edge_length_max = 0.;
-  /// Dihedral error \f$|\mathrm{wrap}(\theta_k - \theta^*_k)|\f$ in radians over interior edges: mean and maximum.
-  double dihedral_mean = 0., dihedral_max = 0.;
+  /// Mean of the relative edge-length errors.
+  double edge_length_mean = 0.;
+  /// Root mean square of the relative edge-length errors.
+  double edge_length_rms = 0.;
+  /// Maximum of the relative edge-length errors.
+  double edge_length_max = 0.;
+  /// Mean of the dihedral errors, in radians.
+  double dihedral_mean = 0.;
+  /// Maximum of the dihedral errors, in radians.
+  double dihedral_max = 0.;
 };
 
 /// \ingroup PkgIsometricShapeInterpolationRef
@@ -68,7 +77,19 @@ measure_interpolation_errors(const Isometry_invariant_coordinates& x, const Isom
 ///
 /// \tparam TriangleMesh a model of `FaceListGraph` and `HalfedgeListGraph`
 /// \tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
-/// \param np may hold `vertex_point_map` as in `compute_isometry_invariant_coordinates()`
+/// \param tm the shape to measure, a triangle mesh with the connectivity of the mesh `target` was computed on
+/// \param target the target coordinates, indexed like `edges(tm)`
+/// \param np an optional sequence of \ref bgl_namedparameters "Named Parameters" among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{a property map associating points to the vertices of `tm`}
+///     \cgalParamType{a class model of `ReadablePropertyMap` with `boost::graph_traits<TriangleMesh>::%vertex_descriptor`
+///                    as key type and `%Point_3` as value type}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_point, tm)`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+///
 /// \throws Isometric_shape_interpolation_error if `target` does not have one entry per edge or
 ///         `tm` is degenerate (see `compute_isometry_invariant_coordinates()`)
 template <typename TriangleMesh, typename NamedParameters = parameters::Default_named_parameters>
