@@ -97,9 +97,10 @@ struct Isometric_shape_interpolation_options
   /// How the frame system is solved. Default: `Frame_solver::CONJUGATE_GRADIENT`.
   Frame_solver frame_solver = Frame_solver::CONJUGATE_GRADIENT;
   /// Stopping rule of `Frame_solver::CONJUGATE_GRADIENT`: the residual relative to the
-  /// initial one. The default, 1e-10, keeps positions within 1e-6 of the bounding-box
-  /// diagonal of the direct solve.
-  double frame_solver_tolerance = 1e-10;
+  /// initial one. With the default, 1e-7, the positions measured within 1e-7 of the
+  /// bounding-box diagonal of the direct solve (finger and 270-degree tube bend, the hardest
+  /// cases tried); smaller values cost a few more iterations.
+  double frame_solver_tolerance = 1e-7;
   /// Anchor faces, given by their position in `faces(tm)`: exactly one per connected component.
   /// Empty (the default) chooses, in each component, its first face in `faces(tm)`.
   /// The anchor vertex of a component is the source of `halfedge(f, tm)` of its anchor face `f`.

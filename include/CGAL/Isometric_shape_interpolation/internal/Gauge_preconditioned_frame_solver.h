@@ -28,7 +28,7 @@ class Gauge_preconditioned_frame_solver
 {
 public:
   /// Relative residual (against the initial residual) at which the iterations stop.
-  double tolerance = 1e-10;
+  double tolerance = 1e-7; // set from the options
   std::size_t maximum_iterations = 1000;
 
   void set_up(const Frame_unknowns& unknowns)
