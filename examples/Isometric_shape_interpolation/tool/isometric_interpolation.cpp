@@ -1,0 +1,504 @@
+// Copyright (c) 2026 The Isometric_shape_interpolation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s): The Isometric_shape_interpolation authors
+
+// isometric_interpolation: the command-line tool of the package (see --help).
+//
+// The order of the work makes failures cheap and clean: the command line and every output
+// path are checked first, then the key-frames are read and validated, and only then is
+// anything computed or written; every file is written under a temporary name and renamed.
+
+#include "atomic_file.h"
+#include "command_line.h"
+#include "demo.h"
+#include "report.h"
+#include "solvers.h"
+#include "svg_preview.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <CGAL/Isometric_shape_interpolation.h>
+#include <CGAL/Isometric_shape_interpolation/IO/read_key_frame.h>
+#include <CGAL/Isometric_shape_interpolation/compute_isometry_invariant_coordinates.h>
+#include <CGAL/Isometric_shape_interpolation/measure_interpolation_errors.h>
+
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/version.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
+
+#ifndef ISI_VERSION
+#define ISI_VERSION "unknown"
+#endif
+
+namespace ISI_tool {
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel Kernel;
+typedef CGAL::Surface_mesh<Kernel::Point_3> Mesh;
+typedef std::chrono::steady_clock Clock;
+
+inline double seconds_since(Clock::time_point start)
+{
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+/// What to produce, decided (and checked) before anything is read or computed.
+struct Plan
+{
+  struct Shape
+  {
+    std::optional<double> time;
+    std::optional<std::vector<double>> weights;
+    std::string file; // "" when not written
+  };
+  bool is_demo = false;
+  bool is_sequence = false;
+  std::vector<std::string> key_frames;  // the files read (or, for the demo, written)
+  std::string output_directory;         // for sequences, "" if none
+  std::vector<Shape> shapes;
+  std::string report, preview;
+};
+
+/// Checks the combination of options and every output path; nothing is created yet.
+inline Plan make_plan(const Arguments& a)
+{
+  Plan plan;
+  plan.is_demo = a.key_frames.empty();
+  const int modes = int(bool(a.time)) + int(bool(a.weights)) + int(bool(a.frames));
+  if(modes > 1) throw Usage_error("-t, -w and -n exclude each other: give one of them");
+  if(plan.is_demo && (a.time || a.weights))
+    throw Usage_error("-t and -w need key-frame files (without key-frames the tool runs the demo, a sequence)");
+  if(!plan.is_demo && a.key_frames.size() < 2)
+    throw Usage_error(a.key_frames[0] + ": one key-frame given; an interpolation needs at least two");
+  plan.is_sequence = plan.is_demo || a.frames;
+  if(a.format && !plan.is_sequence) throw Usage_error("--format applies to -n only; for one shape the extension of -o gives the format");
+
+  if(plan.is_demo) {
+    plan.output_directory = a.output.empty() ? Demo::DIRECTORY : a.output;
+    for(std::size_t i = 0; i < 2; ++i) plan.key_frames.push_back(join_path(plan.output_directory, Demo::key_frame_name(i)));
+    plan.report = a.report.empty() ? join_path(plan.output_directory, "report.json") : a.report;
+    plan.preview = a.preview.empty() ? join_path(plan.output_directory, "preview.svg") : a.preview;
+  } else {
+    plan.key_frames = a.key_frames;
+    plan.output_directory = plan.is_sequence ? a.output : "";
+    plan.report = a.report;
+    plan.preview = a.preview;
+  }
+  const std::size_t K = plan.key_frames.size();
+
+  if(plan.is_sequence) {
+    const std::size_t n = a.frames ? *a.frames : Demo::FRAMES;
+    const std::string ext = a.format ? *a.format : "off";
+    for(std::size_t i = 0; i < n; ++i) {
+      Plan::Shape s;
+      s.time = double(K - 1) * double(i) / double(n - 1);
+      if(!plan.output_directory.empty()) {
+        char name[64];
+        std::snprintf(name, sizeof(name), "frame_%04zu.%s", i, ext.c_str());
+        s.file = join_path(plan.output_directory, name);
+      }
+      plan.shapes.push_back(s);
+    }
+    if(!plan.output_directory.empty()) check_output_directory(plan.output_directory, "-o");
+  } else {
+    Plan::Shape s;
+    if(a.weights) {
+      // The library's own check of the weights, before anything is read.
+      try {
+        CGAL::Isometric_interpolation::internal::check_weights(*a.weights, K);
+      } catch(const CGAL::Isometric_shape_interpolation_error& e) {
+        std::string what = e.what();
+        const std::string prefix = "invalid weights: ";
+        if(what.rfind(prefix, 0) == 0) what = what.substr(prefix.size());
+        throw Usage_error("--weights: " + what);
+      }
+      s.weights = a.weights;
+    } else {
+      s.time = a.time ? *a.time : 0.5 * double(K - 1);
+    }
+    s.file = a.output;
+    if(!s.file.empty()) {
+      check_output_file(s.file, "-o");
+      const std::string ext = extension_of(s.file);
+      if(std::find(output_formats().begin(), output_formats().end(), ext) == output_formats().end())
+        throw Usage_error("-o: " + s.file + ": unknown output format '" + ext + "' (use .off, .obj, .ply or .stl)");
+    }
+    plan.shapes.push_back(s);
+  }
+  if(!plan.preview.empty() && extension_of(plan.preview) != "svg")
+    throw Usage_error("--preview: " + plan.preview + ": the preview is an SVG file, its name must end in .svg");
+  // In the demo, the report and preview go into the directory made later.
+  const bool is_in_demo_directory = plan.is_demo;
+  if(!plan.report.empty() && plan.report != "-" && !(is_in_demo_directory && a.report.empty()))
+    check_output_file(plan.report, "--report");
+  if(!plan.preview.empty() && !(is_in_demo_directory && a.preview.empty()))
+    check_output_file(plan.preview, "--preview");
+  if(!plan.is_demo && plan.shapes.front().file.empty() && plan.output_directory.empty() && plan.report.empty() && plan.preview.empty())
+    throw Usage_error(std::string("nothing to write: give ") + (plan.is_sequence ? "-o DIRECTORY" : "-o FILE") +
+                      ", --report or --preview");
+  return plan;
+}
+
+inline std::string curve_name(CGAL::Time_curve c) { return c == CGAL::Time_curve::CATMULL_ROM ? "cubic" : "linear"; }
+inline std::string phi_name(CGAL::In_plane_angle_mode m) { return m == CGAL::In_plane_angle_mode::BLENDED ? "blended" : "consistent"; }
+inline std::string placement_name(CGAL::Placement_mode m) { return m == CGAL::Placement_mode::ANCHOR ? "anchor" : "align"; }
+
+inline std::vector<std::array<double, 3>> points_of(const Mesh& m)
+{
+  std::vector<std::array<double, 3>> points;
+  for(Mesh::Vertex_index v : m.vertices()) {
+    const Kernel::Point_3& p = m.point(v);
+    points.push_back({p.x(), p.y(), p.z()});
+  }
+  return points;
+}
+
+inline Measured_errors measure(const Mesh& shape, const CGAL::Isometry_invariant_coordinates& target)
+{
+  Measured_errors m;
+  try {
+    m.errors = CGAL::measure_interpolation_errors(shape, target);
+  } catch(const CGAL::Isometric_shape_interpolation_error& e) {
+    m.problem = e.what(); // e.g. a face of zero area: no dihedral angle to measure
+  }
+  return m;
+}
+
+inline std::string percent(const Measured_errors& m)
+{
+  if(!m.errors) return "n/a";
+  std::ostringstream out;
+  const double x = 100. * m.errors->edge_length_rms;
+  out.precision(x < 0.1 ? 2 : 3);
+  out << x << " %";
+  return out.str();
+}
+
+inline std::string parameter_label(const Shape_record& s)
+{
+  std::ostringstream out;
+  out.precision(3);
+  if(s.time) { out << "t = " << *s.time; return out.str(); }
+  out << "w = (";
+  for(std::size_t i = 0; i < s.weights.size(); ++i) out << (i ? ", " : "") << s.weights[i];
+  out << ")";
+  return out.str();
+}
+
+/// The columns of the preview: at most nine shapes of a sequence, evenly spaced.
+inline std::vector<std::size_t> preview_selection(std::size_t number_of_shapes)
+{
+  const std::size_t max_columns = 9;
+  std::vector<std::size_t> selection;
+  if(number_of_shapes <= max_columns) {
+    for(std::size_t i = 0; i < number_of_shapes; ++i) selection.push_back(i);
+  } else {
+    for(std::size_t c = 0; c < max_columns; ++c)
+      selection.push_back(std::size_t(std::lround(double(c) * double(number_of_shapes - 1) / double(max_columns - 1))));
+  }
+  return selection;
+}
+
+inline bool is_key_frame_time(const std::optional<double>& t, std::size_t K)
+{
+  return t && *t >= 0. && *t <= double(K - 1) && *t == std::floor(*t);
+}
+
+/// The preview: row one the key-frames and the in-betweens, row two vertex LERP.
+inline Preview make_preview(const Plan& plan, const Mesh& reference, const std::vector<Mesh>& key_frames,
+                            const Run_record& run, const std::vector<std::size_t>& selection,
+                            const std::vector<std::vector<std::array<double, 3>>>& method_points,
+                            const std::vector<std::vector<std::array<double, 3>>>& lerp_points)
+{
+  Preview preview;
+  preview.title = plan.is_demo ? std::string("Isometric interpolation (blue) vs vertex LERP (orange): ") + Demo::DESCRIPTION
+                               : "isometric_interpolation of " + std::to_string(key_frames.size()) + " key-frames";
+  for(Mesh::Face_index f : reference.faces()) {
+    std::array<std::size_t, 3> t;
+    int c = 0;
+    for(Mesh::Vertex_index v : vertices_around_face(reference.halfedge(f), reference)) t[c++] = std::size_t(v);
+    preview.triangles.push_back(t);
+  }
+  for(const Mesh& key_frame : key_frames) preview.view_shapes.push_back(points_of(key_frame));
+  preview.row_titles = {"isometric", "vertex LERP"};
+  preview.rows.resize(2);
+  const std::size_t K = key_frames.size();
+  auto key_panel = [&](std::size_t i) {
+    Preview_panel p;
+    p.points = points_of(key_frames[i]);
+    p.label = "key-frame " + std::to_string(i);
+    p.sublabel = "t = " + std::to_string(i);
+    p.style = Preview_panel::KEY_FRAME;
+    return p;
+  };
+  auto shape_panels = [&](std::size_t k) {
+    const Shape_record& s = run.shapes[selection[k]];
+    Preview_panel m, l;
+    m.points = method_points[k];
+    m.label = parameter_label(s);
+    m.sublabel = "edge rms " + percent(s.method);
+    m.style = Preview_panel::METHOD;
+    l.points = lerp_points[k];
+    l.label = "LERP " + parameter_label(s);
+    l.sublabel = "edge rms " + percent(s.lerp);
+    l.style = Preview_panel::LERP;
+    if(is_key_frame_time(s.time, K)) {
+      // The shape is the key-frame itself (both methods reproduce it): show it once.
+      m.style = Preview_panel::KEY_FRAME;
+      m.label = "key-frame " + std::to_string(std::size_t(*s.time));
+      m.sublabel = parameter_label(s);
+      preview.rows[0].push_back(m);
+      preview.rows[1].push_back(std::nullopt);
+    } else {
+      preview.rows[0].push_back(m);
+      preview.rows[1].push_back(l);
+    }
+  };
+  if(plan.is_sequence) {
+    for(std::size_t k = 0; k < selection.size(); ++k) shape_panels(k);
+  } else {
+    // The key-frames in order with the in-between at its place along the sequence
+    // (after them for a blend given by weights).
+    const Shape_record& s = run.shapes.front();
+    const double at = s.time ? *s.time : double(K);
+    bool is_placed = false;
+    for(std::size_t i = 0; i < K; ++i) {
+      if(!is_placed && at < double(i)) { shape_panels(0); is_placed = true; }
+      preview.rows[0].push_back(key_panel(i));
+      preview.rows[1].push_back(std::nullopt);
+    }
+    if(!is_placed) shape_panels(0);
+  }
+  return preview;
+}
+
+/// The interpolation itself, for one choice of solver traits.
+template <typename SolverTraits>
+int run(const Arguments& a, const Plan& plan, const std::vector<Mesh>& key_frames, Run_record& record, Clock::time_point start)
+{
+  typedef CGAL::Isometric_shape_interpolation<Mesh, CGAL::Default, SolverTraits> Interpolation;
+  const Mesh& reference = key_frames.front();
+  const std::size_t K = key_frames.size();
+
+  Clock::time_point clock = Clock::now();
+  std::optional<Interpolation> interpolation;
+  try {
+    interpolation.emplace(reference, a.options);
+  } catch(const CGAL::Isometric_shape_interpolation_error& e) {
+    throw Usage_error(plan.key_frames[0] + ": " + e.what());
+  }
+  for(std::size_t i = 0; i < K; ++i) {
+    try {
+      interpolation->add_key_frame(key_frames[i]);
+    } catch(const CGAL::Isometric_shape_interpolation_error& e) {
+      std::string message = plan.key_frames[i] + ": " + e.what();
+      if(i > 0 && message.find("connectivity") != std::string::npos)
+        message += " (the reference mesh is the first key-frame, " + plan.key_frames[0] + ")";
+      throw Usage_error(message);
+    }
+  }
+  record.set_up_seconds = seconds_since(clock);
+  record.number_of_components = interpolation->number_of_connected_components();
+
+  // Key-frame positions for vertex LERP, in the order of the reference's vertices.
+  std::vector<std::vector<Kernel::Vector_3>> key_positions(K);
+  for(std::size_t i = 0; i < K; ++i)
+    for(Mesh::Vertex_index v : key_frames[i].vertices()) key_positions[i].push_back(key_frames[i].point(v) - CGAL::ORIGIN);
+
+  const bool wants_preview = !plan.preview.empty();
+  const std::vector<std::size_t> selection = preview_selection(plan.shapes.size());
+  std::vector<std::vector<std::array<double, 3>>> method_points, lerp_points;
+  const bool shows_progress = plan.is_sequence && !a.is_quiet && ::isatty(STDERR_FILENO);
+  if(!plan.output_directory.empty()) make_output_directory(plan.output_directory);
+
+  Mesh shape(reference), lerp(reference);
+  for(std::size_t k = 0; k < plan.shapes.size(); ++k) {
+    const Plan::Shape& entry = plan.shapes[k];
+    Shape_record s;
+    s.time = entry.time;
+    s.weights = entry.weights ? *entry.weights : interpolation->time_weights(*entry.time);
+    if(shows_progress) std::cerr << "\rshape " << (k + 1) << "/" << plan.shapes.size() << std::flush;
+
+    clock = Clock::now();
+    const CGAL::Isometric_shape_interpolation_report report = interpolation->blend(s.weights, shape);
+    s.number_of_clamped_faces = report.number_of_clamped_faces;
+    s.frame_solver_iterations = report.frame_solver_iterations;
+    s.used_direct_frame_solver_fallback = report.used_direct_frame_solver_fallback;
+    s.polish_iterations = report.polish_iterations;
+    s.polish_initial_energy = report.polish_initial_energy;
+    s.polish_final_energy = report.polish_final_energy;
+    s.blend_seconds = seconds_since(clock);
+
+    clock = Clock::now();
+    std::size_t index = 0;
+    for(Mesh::Vertex_index v : lerp.vertices()) {
+      Kernel::Vector_3 p = CGAL::NULL_VECTOR;
+      for(std::size_t i = 0; i < K; ++i) p = p + s.weights[i] * key_positions[i][index];
+      lerp.point(v) = CGAL::ORIGIN + p;
+      ++index;
+    }
+    const CGAL::Isometry_invariant_coordinates target = interpolation->blended_coordinates(s.weights);
+    s.method = measure(shape, target);
+    s.lerp = measure(lerp, target);
+    s.measure_seconds = seconds_since(clock);
+
+    if(!entry.file.empty()) {
+      clock = Clock::now();
+      write_atomically(entry.file, [&](const std::string& temporary) {
+        return CGAL::IO::write_polygon_mesh(temporary, shape, CGAL::parameters::stream_precision(17));
+      });
+      s.file = entry.file;
+      s.write_seconds = seconds_since(clock);
+    }
+    if(wants_preview && std::find(selection.begin(), selection.end(), k) != selection.end()) {
+      method_points.push_back(points_of(shape));
+      lerp_points.push_back(points_of(lerp));
+    }
+    if(s.number_of_clamped_faces > 0 && !a.is_quiet)
+      std::cerr << (shows_progress ? "\n" : "") << "warning: " << parameter_label(s) << ": " << s.number_of_clamped_faces
+                << " faces had blended lengths violating the triangle inequality and were clamped\n";
+    record.shapes.push_back(std::move(s));
+  }
+  if(shows_progress) std::cerr << "\n";
+
+  if(wants_preview)
+    write_text_atomically(plan.preview, render_svg(make_preview(plan, reference, key_frames, record, selection,
+                                                                method_points, lerp_points)), std::cout);
+  record.total_seconds = seconds_since(start);
+  if(!plan.report.empty()) write_text_atomically(plan.report, to_json(record), std::cout);
+  return 0;
+}
+
+/// The worst rms edge-length error over the shapes that are not key-frames.
+inline double worst_rms(const Run_record& run, bool is_lerp)
+{
+  double worst = 0.;
+  for(const Shape_record& s : run.shapes) {
+    const Measured_errors& m = is_lerp ? s.lerp : s.method;
+    if(m.errors) worst = (std::max)(worst, m.errors->edge_length_rms);
+  }
+  return worst;
+}
+
+inline void print_summary(const Plan& plan, const Run_record& run, std::ostream& out)
+{
+  const auto at = [](double x) { std::ostringstream o; o.precision(3); o << 100. * x << " %"; return o.str(); };
+  if(plan.is_demo) {
+    const Shape_record& middle = run.shapes[run.shapes.size() / 2];
+    out << "Isometric shape interpolation demo: " << Demo::DESCRIPTION << " (" << run.number_of_faces << " faces).\n"
+        << "  key-frames:  " << plan.key_frames[0] << ", " << plan.key_frames[1] << "\n"
+        << "  in-betweens: " << run.shapes.front().file << " ... " << run.shapes.back().file << " (" << run.shapes.size()
+        << " shapes, t = 0 ... 1)\n"
+        << "  preview:     " << plan.preview << "\n"
+        << "  report:      " << plan.report << "\n"
+        << "Edge-length error (rms over the edges, relative to the blended lengths):\n"
+        << "  at " << parameter_label(middle) << ":        isometric " << percent(middle.method) << "   vertex LERP "
+        << percent(middle.lerp) << "\n"
+        << "  worst in-between: isometric " << at(worst_rms(run, false)) << "   vertex LERP " << at(worst_rms(run, true)) << "\n"
+        << "Your own key-frames: isometric_interpolation -n 7 -o DIR --preview DIR/preview.svg A.off B.off\n";
+    return;
+  }
+  if(plan.is_sequence) {
+    out << run.shapes.size() << " shapes";
+    if(!plan.output_directory.empty()) out << " written to " << run.shapes.front().file << " ... " << run.shapes.back().file;
+    out << "; edge-length error rms at worst " << at(worst_rms(run, false)) << " (vertex LERP " << at(worst_rms(run, true)) << ")\n";
+  } else {
+    const Shape_record& s = run.shapes.front();
+    out << (s.file.empty() ? std::string("computed") : "wrote " + s.file) << " at " << parameter_label(s)
+        << ": edge-length error rms " << percent(s.method) << " (vertex LERP " << percent(s.lerp) << ")\n";
+  }
+}
+
+inline std::string version_text()
+{
+  std::string solvers;
+  for(const std::string& s : available_solvers()) solvers += (solvers.empty() ? "" : ", ") + s;
+  std::ostringstream out;
+  out << "isometric_interpolation " << ISI_VERSION << " (CGAL " << CGAL_VERSION_STR << ", Eigen " << EIGEN_WORLD_VERSION
+      << "." << EIGEN_MAJOR_VERSION << "." << EIGEN_MINOR_VERSION << "; solvers: " << solvers << ")\n";
+  return out.str();
+}
+
+inline int main_with_exit_codes(int argc, char* argv[])
+{
+  const Clock::time_point start = Clock::now();
+  const std::string program = "isometric_interpolation";
+  try {
+    const Arguments a = parse_command_line(argc, argv);
+    if(a.wants_help) { std::cout << help_text(program); return 0; }
+    if(a.wants_version) { std::cout << version_text(); return 0; }
+    const Plan plan = make_plan(a);
+    remove_temporaries_on_signals();
+
+    Run_record record;
+    record.version = ISI_VERSION;
+    record.is_demo = plan.is_demo;
+    record.key_frames = plan.key_frames;
+    record.curve = curve_name(a.options.time_curve);
+    record.phi = phi_name(a.options.in_plane_angle);
+    record.placement = placement_name(a.options.placement);
+    record.solver = a.solver;
+    record.refinement_iterations = a.options.refinement_iterations;
+    record.frame_solver = a.options.frame_solver == CGAL::Frame_solver::DIRECT ? "direct" : "cg";
+    record.polish = a.options.polish;
+    record.polish_iterations = a.options.polish_iterations;
+    record.bending_weight = a.options.bending_weight;
+
+    Clock::time_point clock = Clock::now();
+    std::vector<Mesh> key_frames(plan.key_frames.size());
+    if(plan.is_demo) {
+      const std::vector<ISI_support::Triangle_soup> soups = Demo::key_frames();
+      make_output_directory(plan.output_directory);
+      for(std::size_t i = 0; i < soups.size(); ++i) {
+        key_frames[i] = ISI_support::to_mesh<Mesh>(soups[i]);
+        write_atomically(plan.key_frames[i], [&](const std::string& temporary) {
+          return CGAL::IO::write_polygon_mesh(temporary, key_frames[i], CGAL::parameters::stream_precision(17));
+        });
+      }
+    } else {
+      for(std::size_t i = 0; i < key_frames.size(); ++i) CGAL::IO::read_key_frame(plan.key_frames[i], key_frames[i]);
+    }
+    record.read_seconds = seconds_since(clock);
+    record.number_of_vertices = num_vertices(key_frames[0]);
+    record.number_of_faces = num_faces(key_frames[0]);
+    record.number_of_edges = num_edges(key_frames[0]);
+
+    const int status = with_solver(a.solver, [&](auto tag) {
+      return run<typename decltype(tag)::type>(a, plan, key_frames, record, start);
+    });
+    // The demo's summary is its main output; elsewhere stdout is kept for `--report -`.
+    if(!a.is_quiet) print_summary(plan, record, plan.is_demo && plan.report != "-" ? std::cout : std::cerr);
+    return status;
+  } catch(const Usage_error& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch(const CGAL::Isometric_shape_interpolation_error& e) {
+    // Bad input: the reader's messages start with the file name.
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch(const Write_error& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  } catch(const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+} // namespace ISI_tool
+
+int main(int argc, char* argv[])
+{
+  return ISI_tool::main_with_exit_codes(argc, argv);
+}

@@ -1,0 +1,133 @@
+// Copyright (c) 2026 The Isometric_shape_interpolation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s): The Isometric_shape_interpolation authors
+
+#ifndef CGAL_ISOMETRIC_SHAPE_INTERPOLATION_TOOL_REPORT_H
+#define CGAL_ISOMETRIC_SHAPE_INTERPOLATION_TOOL_REPORT_H
+
+// What a run of the tool measured, and its JSON form (`--report`). Errors are relative edge
+// lengths (fractions, not percent) and dihedral angles in radians, measured against the
+// blended coordinates of each shape, for the method and for vertex LERP (METHOD.md section 9).
+
+#include <CGAL/Isometric_shape_interpolation/measure_interpolation_errors.h>
+
+#include <cmath>
+#include <cstdio>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace ISI_tool {
+
+/// The errors of one shape; empty when the shape could not be measured (a degenerate face,
+/// which vertex LERP produces easily), `problem` then says why.
+struct Measured_errors
+{
+  std::optional<CGAL::Isometric_interpolation_errors> errors;
+  std::string problem;
+};
+
+struct Shape_record
+{
+  std::optional<double> time;  // the parameter along the sequence, if the shape has one
+  std::vector<double> weights; // the blend weights (from the time, or given)
+  std::string file;            // where it was written ("" if nowhere)
+  std::size_t number_of_clamped_faces = 0;
+  std::size_t frame_solver_iterations = 0; // conjugate-gradient iterations (0: direct solve)
+  bool used_direct_frame_solver_fallback = false;
+  std::size_t polish_iterations = 0;
+  double polish_initial_energy = 0., polish_final_energy = 0.;
+  Measured_errors method, lerp;
+  double blend_seconds = 0., measure_seconds = 0., write_seconds = 0.;
+};
+
+struct Run_record
+{
+  std::string version;
+  std::vector<std::string> key_frames;
+  bool is_demo = false;
+  std::size_t number_of_vertices = 0, number_of_faces = 0, number_of_edges = 0, number_of_components = 0;
+  std::string curve, phi, placement, solver;
+  unsigned int refinement_iterations = 0;
+  std::string frame_solver;
+  bool polish = false;
+  unsigned int polish_iterations = 0;
+  double bending_weight = 0.;
+  double read_seconds = 0., set_up_seconds = 0., total_seconds = 0.;
+  std::vector<Shape_record> shapes;
+};
+
+namespace report_internal {
+
+inline std::string number(double x)
+{
+  if(!std::isfinite(x)) return "null";
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%.10g", x);
+  return buffer;
+}
+
+inline std::string string(const std::string& s)
+{
+  std::string out = "\"";
+  for(unsigned char c : s) {
+    if(c == '"' || c == '\\') { out += '\\'; out += char(c); }
+    else if(c < 0x20) { char b[8]; std::snprintf(b, sizeof(b), "\\u%04x", c); out += b; }
+    else out += char(c);
+  }
+  return out + "\"";
+}
+
+inline std::string errors(const Measured_errors& m)
+{
+  if(!m.errors) return "{\"edge_length\": null, \"dihedral\": null, \"problem\": " + string(m.problem) + "}";
+  const CGAL::Isometric_interpolation_errors& e = *m.errors;
+  return "{\"edge_length\": {\"mean\": " + number(e.edge_length_mean) + ", \"rms\": " + number(e.edge_length_rms) +
+         ", \"max\": " + number(e.edge_length_max) + "}, \"dihedral\": {\"mean\": " + number(e.dihedral_mean) +
+         ", \"max\": " + number(e.dihedral_max) + "}}";
+}
+
+} // namespace report_internal
+
+/// The JSON text of a run.
+inline std::string to_json(const Run_record& run)
+{
+  namespace in = report_internal;
+  std::ostringstream out;
+  out << "{\n  \"tool\": \"isometric_interpolation\",\n  \"version\": " << in::string(run.version) << ",\n"
+      << "  \"units\": {\"edge_length\": \"relative error |l - l*| / l*\", \"dihedral\": \"radians\", \"time\": \"seconds\"},\n"
+      << "  \"demo\": " << (run.is_demo ? "true" : "false") << ",\n  \"key_frames\": [";
+  for(std::size_t i = 0; i < run.key_frames.size(); ++i) out << (i ? ", " : "") << in::string(run.key_frames[i]);
+  out << "],\n  \"mesh\": {\"vertices\": " << run.number_of_vertices << ", \"faces\": " << run.number_of_faces
+      << ", \"edges\": " << run.number_of_edges << ", \"components\": " << run.number_of_components << "},\n"
+      << "  \"options\": {\"curve\": " << in::string(run.curve) << ", \"phi\": " << in::string(run.phi)
+      << ", \"placement\": " << in::string(run.placement) << ", \"refine\": " << run.refinement_iterations
+      << ", \"solver\": " << in::string(run.solver) << ", \"frame_solver\": " << in::string(run.frame_solver)
+      << ", \"polish\": " << (run.polish ? "true" : "false") << ", \"polish_iterations\": " << run.polish_iterations
+      << ", \"bending_weight\": " << in::number(run.bending_weight) << "},\n"
+      << "  \"timings\": {\"read\": " << in::number(run.read_seconds) << ", \"set_up\": " << in::number(run.set_up_seconds)
+      << ", \"total\": " << in::number(run.total_seconds) << "},\n  \"shapes\": [";
+  for(std::size_t i = 0; i < run.shapes.size(); ++i) {
+    const Shape_record& s = run.shapes[i];
+    out << (i ? "," : "") << "\n    {\"index\": " << i << ", \"time\": " << (s.time ? in::number(*s.time) : "null")
+        << ", \"weights\": [";
+    for(std::size_t k = 0; k < s.weights.size(); ++k) out << (k ? ", " : "") << in::number(s.weights[k]);
+    out << "], \"file\": " << (s.file.empty() ? "null" : in::string(s.file))
+        << ", \"clamped_faces\": " << s.number_of_clamped_faces
+        << ", \"frame_solver_iterations\": " << s.frame_solver_iterations
+        << ", \"direct_frame_solver_fallback\": " << (s.used_direct_frame_solver_fallback ? "true" : "false")
+        << ", \"polish\": {\"iterations\": " << s.polish_iterations << ", \"initial_energy\": "
+        << in::number(s.polish_initial_energy) << ", \"final_energy\": " << in::number(s.polish_final_energy) << "}"
+        << ",\n     \"method\": " << in::errors(s.method)
+        << ",\n     \"lerp\": " << in::errors(s.lerp)
+        << ",\n     \"timings\": {\"blend\": " << in::number(s.blend_seconds) << ", \"measure\": "
+        << in::number(s.measure_seconds) << ", \"write\": " << in::number(s.write_seconds) << "}}";
+  }
+  out << "\n  ]\n}\n";
+  return out.str();
+}
+
+} // namespace ISI_tool
+
+#endif // CGAL_ISOMETRIC_SHAPE_INTERPOLATION_TOOL_REPORT_H

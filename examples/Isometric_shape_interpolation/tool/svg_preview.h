@@ -1,0 +1,225 @@
+// Copyright (c) 2026 The Isometric_shape_interpolation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s): The Isometric_shape_interpolation authors
+
+#ifndef CGAL_ISOMETRIC_SHAPE_INTERPOLATION_TOOL_SVG_PREVIEW_H
+#define CGAL_ISOMETRIC_SHAPE_INTERPOLATION_TOOL_SVG_PREVIEW_H
+
+// A small, dependency-free SVG picture of several shapes with one connectivity, in a grid of
+// labelled panels: orthographic projection along one view direction for all panels, flat
+// shading with a Lambert light, faces drawn back to front (painter's algorithm). Back faces
+// are culled on closed meshes and drawn darker on open ones (their inside is visible).
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <numeric>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace ISI_tool {
+
+struct Preview_panel
+{
+  enum Style { KEY_FRAME, METHOD, LERP };
+  std::vector<std::array<double, 3>> points;
+  std::string label;    // first line under the shape, e.g. "t = 0.50"
+  std::string sublabel; // second line, e.g. "edge rms 0.9 %"
+  Style style = METHOD;
+};
+
+struct Preview
+{
+  std::string title;
+  std::vector<std::array<std::size_t, 3>> triangles;      // shared by all panels
+  std::vector<std::string> row_titles;                    // one per row
+  std::vector<std::vector<std::optional<Preview_panel>>> rows; // the grid; empty cells allowed
+  /// The shapes that choose the view direction (e.g. the key-frames, so that every preview of
+  /// the same key-frames has the same view); empty: all panels.
+  std::vector<std::vector<std::array<double, 3>>> view_shapes;
+  double panel_size = 170.;
+};
+
+namespace svg_preview_internal {
+
+typedef Eigen::Vector3d Vector3;
+
+inline Vector3 to_vector(const std::array<double, 3>& p) { return Vector3(p[0], p[1], p[2]); }
+
+/// The view: screen right, screen up and the direction towards the viewer, fixed for every
+/// panel. From the principal axes of all shapes (each centred): up along the largest one,
+/// looking along the smallest, then turned a little to show depth.
+inline std::array<Vector3, 3> view_basis(const Preview& preview)
+{
+  Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
+  auto add = [&C](const std::vector<std::array<double, 3>>& points) {
+    if(points.empty()) return;
+    Vector3 c = Vector3::Zero();
+    for(const auto& p : points) c += to_vector(p);
+    c /= double(points.size());
+    for(const auto& p : points) { const Vector3 d = to_vector(p) - c; C += d * d.transpose(); }
+  };
+  for(const auto& shape : preview.view_shapes) add(shape);
+  if(preview.view_shapes.empty())
+    for(const auto& row : preview.rows)
+      for(const auto& panel : row)
+        if(panel) add(panel->points);
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(C);
+  Vector3 up = eigen.eigenvectors().col(2), right = eigen.eigenvectors().col(1);
+  // Deterministic signs: the largest component positive.
+  auto orient = [](Vector3 v) { Eigen::Index i; v.cwiseAbs().maxCoeff(&i); return v[i] < 0 ? Vector3(-v) : v; };
+  up = orient(up);
+  right = orient(right);
+  Vector3 towards_viewer = right.cross(up);
+  // A three-quarter view: 25 degrees about the up axis, then 20 degrees down from above.
+  const Eigen::Matrix3d turn = (Eigen::AngleAxisd(0.35, right) * Eigen::AngleAxisd(0.45, up)).toRotationMatrix();
+  return {turn * right, turn * up, turn * towards_viewer};
+}
+
+inline std::string color(const Vector3& rgb)
+{
+  char buffer[8];
+  std::snprintf(buffer, sizeof(buffer), "#%02x%02x%02x", int(std::lround(std::clamp(rgb[0], 0., 1.) * 255)),
+                int(std::lround(std::clamp(rgb[1], 0., 1.) * 255)), int(std::lround(std::clamp(rgb[2], 0., 1.) * 255)));
+  return buffer;
+}
+
+inline Vector3 base_color(Preview_panel::Style style)
+{
+  switch(style) {
+  case Preview_panel::KEY_FRAME: return Vector3(0.62, 0.66, 0.72);
+  case Preview_panel::METHOD: return Vector3(0.30, 0.52, 0.82);
+  default: return Vector3(0.88, 0.45, 0.30);
+  }
+}
+
+inline std::string escape(const std::string& s)
+{
+  std::string out;
+  for(char c : s) {
+    if(c == '<') out += "&lt;";
+    else if(c == '>') out += "&gt;";
+    else if(c == '&') out += "&amp;";
+    else out += c;
+  }
+  return out;
+}
+
+/// Whether every edge has two faces (then back faces are hidden and can be culled).
+inline bool is_closed(const std::vector<std::array<std::size_t, 3>>& triangles)
+{
+  std::vector<std::pair<std::size_t, std::size_t>> half;
+  for(const auto& t : triangles)
+    for(int c = 0; c < 3; ++c) half.push_back({t[c], t[(c + 1) % 3]});
+  std::sort(half.begin(), half.end());
+  for(const auto& h : half)
+    if(!std::binary_search(half.begin(), half.end(), std::make_pair(h.second, h.first))) return false;
+  return !triangles.empty();
+}
+
+} // namespace svg_preview_internal
+
+/// The SVG text of the preview.
+inline std::string render_svg(const Preview& preview)
+{
+  namespace in = svg_preview_internal;
+  typedef in::Vector3 Vector3;
+  const std::array<Vector3, 3> view = in::view_basis(preview);
+  // The light comes from the upper left, behind the viewer (in view coordinates).
+  const Vector3 light = Vector3(-0.45, 0.6, 0.85).normalized();
+  const bool is_closed = in::is_closed(preview.triangles);
+
+  // One scale for every panel, so that sizes compare: the largest projected extent fits.
+  double extent = 0.;
+  for(const auto& row : preview.rows)
+    for(const auto& panel : row) {
+      if(!panel || panel->points.empty()) continue;
+      Eigen::Vector2d lo(1e300, 1e300), hi(-1e300, -1e300);
+      for(const auto& p : panel->points) {
+        const Eigen::Vector2d q(in::to_vector(p).dot(view[0]), in::to_vector(p).dot(view[1]));
+        lo = lo.cwiseMin(q);
+        hi = hi.cwiseMax(q);
+      }
+      extent = (std::max)({extent, hi[0] - lo[0], hi[1] - lo[1]});
+    }
+  const double size = preview.panel_size, margin_left = 70., margin_top = 44., label_height = 34.;
+  const double scale = extent > 0. ? 0.86 * size / extent : 1.;
+  std::size_t columns = 0;
+  for(const auto& row : preview.rows) columns = (std::max)(columns, row.size());
+  const double width = margin_left + double(columns) * size + 10.;
+  const double height = margin_top + double(preview.rows.size()) * (size + label_height) + 6.;
+
+  std::ostringstream svg;
+  svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << height
+      << "\" viewBox=\"0 0 " << width << " " << height << "\" font-family=\"Helvetica, Arial, sans-serif\">\n"
+      << "<rect width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>\n"
+      << "<text x=\"" << margin_left << "\" y=\"26\" font-size=\"16\" fill=\"#222\">" << in::escape(preview.title) << "</text>\n";
+  char buffer[96];
+  for(std::size_t r = 0; r < preview.rows.size(); ++r) {
+    const double top = margin_top + double(r) * (size + label_height);
+    if(r < preview.row_titles.size())
+      svg << "<text transform=\"translate(" << 0.45 * margin_left << "," << top + 0.5 * size
+          << ") rotate(-90)\" text-anchor=\"middle\" font-size=\"14\" fill=\"#333\">" << in::escape(preview.row_titles[r]) << "</text>\n";
+    for(std::size_t c = 0; c < preview.rows[r].size(); ++c) {
+      const auto& panel = preview.rows[r][c];
+      if(!panel || panel->points.empty()) continue;
+      const double left = margin_left + double(c) * size;
+      // Project, centre the panel on its bounding box.
+      std::vector<Vector3> q(panel->points.size());
+      Eigen::Vector2d lo(1e300, 1e300), hi(-1e300, -1e300);
+      for(std::size_t i = 0; i < q.size(); ++i) {
+        const Vector3 p = in::to_vector(panel->points[i]);
+        q[i] = Vector3(p.dot(view[0]), p.dot(view[1]), p.dot(view[2]));
+        lo = lo.cwiseMin(q[i].head<2>());
+        hi = hi.cwiseMax(q[i].head<2>());
+      }
+      const Eigen::Vector2d centre = 0.5 * (lo + hi);
+      // Faces far to near; culled back faces of closed meshes never enter the list.
+      std::vector<std::pair<double, std::size_t>> order;
+      std::vector<Vector3> normals(preview.triangles.size());
+      for(std::size_t f = 0; f < preview.triangles.size(); ++f) {
+        const auto& t = preview.triangles[f];
+        const Vector3 n = (q[t[1]] - q[t[0]]).cross(q[t[2]] - q[t[0]]);
+        if(!(n.norm() > 0.) || (is_closed && n[2] <= 0.)) continue;
+        normals[f] = n.normalized();
+        order.push_back({q[t[0]][2] + q[t[1]][2] + q[t[2]][2], f});
+      }
+      std::sort(order.begin(), order.end());
+      const Vector3 base = in::base_color(panel->style);
+      svg << "<g transform=\"translate(" << left + 0.5 * size << "," << top + 0.5 * size << ")\" stroke-width=\"0.35\" stroke-linejoin=\"round\">\n";
+      for(const auto& entry : order) {
+        const auto& t = preview.triangles[entry.second];
+        Vector3 n = normals[entry.second];
+        const bool is_back = n[2] < 0.;
+        if(is_back) n = -n;
+        const double lambert = (std::max)(0., n.dot(light));
+        const Vector3 shade = base * ((is_back ? 0.55 : 1.) * (0.28 + 0.72 * lambert));
+        const std::string fill = in::color(shade);
+        svg << "<polygon points=\"";
+        for(int k = 0; k < 3; ++k) {
+          const Vector3& p = q[t[k]];
+          std::snprintf(buffer, sizeof(buffer), "%s%.1f,%.1f", k ? " " : "", scale * (p[0] - centre[0]), -scale * (p[1] - centre[1]));
+          svg << buffer;
+        }
+        svg << "\" fill=\"" << fill << "\" stroke=\"" << fill << "\"/>\n";
+      }
+      svg << "</g>\n";
+      svg << "<text x=\"" << left + 0.5 * size << "\" y=\"" << top + size + 12. << "\" text-anchor=\"middle\" font-size=\"12\" fill=\"#222\">"
+          << in::escape(panel->label) << "</text>\n";
+      if(!panel->sublabel.empty())
+        svg << "<text x=\"" << left + 0.5 * size << "\" y=\"" << top + size + 27. << "\" text-anchor=\"middle\" font-size=\"11\" fill=\"#555\">"
+            << in::escape(panel->sublabel) << "</text>\n";
+    }
+  }
+  svg << "</svg>\n";
+  return svg.str();
+}
+
+} // namespace ISI_tool
+
+#endif // CGAL_ISOMETRIC_SHAPE_INTERPOLATION_TOOL_SVG_PREVIEW_H

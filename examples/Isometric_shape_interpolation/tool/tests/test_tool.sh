@@ -1,0 +1,362 @@
+#!/usr/bin/env bash
+# Copyright (c) 2026 The Isometric_shape_interpolation authors.
+# SPDX-License-Identifier: GPL-3.0-or-later
+#
+# Tests of the command-line tool, one case per ctest test:
+#   test_tool.sh CASE TOOL WORK_DIRECTORY
+# The case "demo" runs the demo in WORK_DIRECTORY/demo; the other cases use the key-frames it
+# wrote there. Each case works in WORK_DIRECTORY/CASE, emptied first. Only bash and python3.
+set -u
+case_name=$1
+tool=$2
+work=$3
+demo_dir=$work/demo/isometric_interpolation_demo
+k0=$demo_dir/key_frame_0.off
+k1=$demo_dir/key_frame_1.off
+
+dir=$work/$case_name
+rm -rf "$dir"
+mkdir -p "$dir"
+cd "$dir" || exit 1
+
+failures=0
+fail() { echo "FAIL [$case_name]: $*" >&2; failures=$((failures + 1)); }
+
+# run ARGS...: runs the tool; sets $status, stdout in out.txt, stderr in err.txt.
+run() {
+  last="isometric_interpolation $*"
+  "$tool" "$@" >out.txt 2>err.txt
+  status=$?
+}
+expect_status() {
+  [ "$status" -eq "$1" ] || { fail "exit status $status, expected $1: $last"; sed 's/^/  stderr: /' err.txt >&2; }
+}
+# expect_error WORD...: exit status 2, stderr starts with "error:" and names every WORD.
+expect_error() {
+  expect_status 2
+  head -c 6 err.txt | grep -q '^error:' || fail "stderr does not start with 'error:': $last"
+  for word in "$@"; do
+    grep -qF -- "$word" err.txt || fail "the message does not name '$word': $last: $(cat err.txt)"
+  done
+}
+# expect_only NAME...: nothing in the directory but the captured streams and the NAMEs.
+expect_only() {
+  local f keep extra=""
+  for f in $(ls -A); do
+    keep=0
+    for name in out.txt err.txt "$@"; do [ "$f" = "$name" ] && keep=1; done
+    [ "$keep" -eq 1 ] || extra="$extra $f"
+  done
+  [ -z "$extra" ] || fail "files left behind:$extra: $last"
+}
+# json_check FILE EXPRESSION...: every Python EXPRESSION on the parsed JSON `r` is true (one run).
+json_check() {
+  local file=$1
+  shift
+  python3 - "$file" "$@" >py_err.txt 2>&1 <<'EOF'
+import json, sys
+r = json.load(open(sys.argv[1]))
+for expression in sys.argv[2:]:
+    try:
+        ok = eval(expression)
+    except Exception:
+        ok = False
+    if not ok:
+        print(expression)
+EOF
+  [ -s py_err.txt ] && fail "JSON checks on $file failed: $(tr '\n' ';' <py_err.txt)"
+  rm -f py_err.txt
+}
+
+case "$case_name" in
+demo)
+  run
+  expect_status 0
+  for f in key_frame_0.off key_frame_1.off preview.svg report.json frame_0000.off frame_0006.off; do
+    [ -s "$demo_dir/$f" ] || fail "the demo did not write $f"
+  done
+  [ -e "$demo_dir/frame_0007.off" ] && fail "the demo wrote more than 7 frames"
+  grep -q "vertex LERP" out.txt || fail "the summary does not compare with vertex LERP"
+  grep -q "isometric_interpolation_demo/preview.svg" out.txt || fail "the summary does not say where the preview is"
+  python3 -m json.tool "$demo_dir/report.json" >/dev/null || fail "report.json does not parse"
+  # The point of the demo: at t = 0.5 the method keeps the lengths, LERP does not.
+  json_check "$demo_dir/report.json" "r['shapes'][3]['time'] == 0.5" \
+    "r['shapes'][3]['method']['edge_length']['rms'] < 0.01" "r['shapes'][3]['lerp']['edge_length']['rms'] > 0.1"
+  ls "$demo_dir" | grep -q partial && fail "temporary files left in the demo directory"
+  ;;
+good_input)
+  for ext in off obj ply stl; do
+    run -t 0.25 -o "out.$ext" "$k0" "$k1"
+    expect_status 0
+    [ -s "out.$ext" ] || fail "out.$ext not written"
+  done
+  # The OFF output has the key-frames' vertices and faces.
+  run -o again.off "$k0" "$k1"
+  expect_status 0
+  [ "$(sed -n 2p again.off | awk '{print $1, $2}')" = "$(sed -n 2p "$k0" | awk '{print $1, $2}')" ] ||
+    fail "the output does not have the key-frames' counts of vertices and faces"
+  # The written shape is itself a valid key-frame for the tool.
+  run -t 0.5 -o twice.off again.off "$k1"
+  expect_status 0
+  ;;
+weights)
+  run -w 0.5,0.5 -o mid.off "$k0" "$k1"
+  expect_status 0
+  run -t 0.5 -o mid_t.off "$k0" "$k1"
+  expect_status 0
+  cmp -s mid.off mid_t.off || fail "-w 0.5,0.5 and -t 0.5 differ"
+  run -w 1.5,-0.5 -o extrapolated.off "$k0" "$k1" # extrapolation
+  expect_status 0
+  [ -s extrapolated.off ] || fail "extrapolated.off not written"
+  run --weights=-0.5,1.5 -o extrapolated2.off "$k0" "$k1"
+  expect_status 0
+  ;;
+missing_file)
+  run -o out.off "$k0" no_such_file.off
+  expect_error no_such_file.off "cannot open"
+  expect_only
+  ;;
+empty_file)
+  : >empty.off
+  run -o out.off "$k0" empty.off
+  expect_error empty.off empty
+  expect_only empty.off
+  ;;
+non_mesh_file)
+  echo "this is not a mesh" >text.off
+  run -o out.off text.off "$k1"
+  expect_error "text.off: " # the reader's own wording of the problem follows the name
+  expect_only text.off
+  ;;
+mismatched_connectivity)
+  printf 'OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n' >tetrahedron.off
+  run -o out.off "$k0" tetrahedron.off
+  expect_error tetrahedron.off connectivity key_frame_0.off
+  expect_only tetrahedron.off
+  ;;
+bad_option_values)
+  run --curve quadratic "$k0" "$k1" -o out.off
+  expect_error --curve quadratic
+  run --phi sometimes "$k0" "$k1" -o out.off
+  expect_error --phi
+  run --placement here "$k0" "$k1" -o out.off
+  expect_error --placement
+  run -t abc "$k0" "$k1" -o out.off
+  expect_error -t abc
+  run -t inf "$k0" "$k1" -o out.off
+  expect_error -t inf
+  run -n 1 "$k0" "$k1" -o seq
+  expect_error -n
+  run --refine -3 "$k0" "$k1" -o out.off
+  expect_error --refine
+  run --solver magic "$k0" "$k1" -o out.off
+  expect_error --solver magic ldlt
+  run --frobnicate "$k0" "$k1" -o out.off
+  expect_error --frobnicate
+  run -t 0.5 -n 3 "$k0" "$k1" -o out.off
+  expect_error exclude
+  run -t
+  expect_error -t
+  run -o out.xyz "$k0" "$k1"
+  expect_error out.xyz format
+  run --preview picture.png "$k0" "$k1"
+  expect_error picture.png svg
+  run "$k0"
+  expect_error key_frame_0.off "at least two"
+  run "$k0" "$k1"
+  expect_error "nothing to write"
+  expect_only
+  ;;
+wrong_number_of_weights)
+  run -w 0.2,0.3,0.5 -o out.off "$k0" "$k1"
+  expect_error --weights "3 weights" "2 key-frames"
+  run -w 0.2,0.3 -o out.off "$k0" "$k1"
+  expect_error --weights "sum"
+  expect_only
+  ;;
+missing_output_directory)
+  run -o no_such_directory/out.off "$k0" "$k1"
+  expect_error no_such_directory
+  run -n 3 -o no_such_directory/deeper "$k0" "$k1"
+  expect_error no_such_directory
+  run --report no_such_directory/r.json "$k0" "$k1"
+  expect_error no_such_directory
+  run --preview no_such_directory/p.svg -o out.off "$k0" "$k1"
+  expect_error no_such_directory
+  mkdir a_directory
+  run -o a_directory "$k0" "$k1"
+  expect_error a_directory directory
+  expect_only a_directory
+  [ -z "$(ls -A a_directory)" ] || fail "something was written into a_directory"
+  ;;
+no_partial_output)
+  # A failure after the output checks (bad second key-frame): no file, no temporary, and an
+  # existing output keeps its content.
+  echo "previous content" >out.off
+  printf 'OFF\n3 1 0\n0 0 0\n1 0 0\nnan 1 0\n3 0 1 2\n' >bad.off
+  run -o out.off "$k0" bad.off
+  expect_error bad.off
+  [ "$(cat out.off)" = "previous content" ] || fail "the existing output was changed by a failed run"
+  run -n 4 -o sequence "$k0" bad.off
+  expect_error bad.off
+  [ -e sequence ] && fail "a failed run created the output directory"
+  # A key-frame that reads but fails in the interpolation (vertex 1 moved onto vertex 0).
+  python3 - "$k1" <<'EOF'
+import sys
+lines = open(sys.argv[1]).read().split('\n')
+first = next(i for i in range(2, len(lines)) if lines[i].strip())
+lines[first + 1] = lines[first]
+open('degenerate.off', 'w').write('\n'.join(lines))
+EOF
+  run -n 4 -o sequence --report r.json --preview p.svg "$k0" degenerate.off
+  expect_error degenerate.off "zero area"
+  run -o out.off "$k0" degenerate.off
+  expect_error degenerate.off "zero area"
+  [ "$(cat out.off)" = "previous content" ] || fail "the existing output was changed by a failed run"
+  expect_only out.off bad.off degenerate.off
+  ;;
+report)
+  run -t 0.3 -o out.off --report report.json "$k0" "$k1"
+  expect_status 0
+  python3 -m json.tool report.json >/dev/null || fail "report.json does not parse"
+  json_check report.json "r['shapes'][0]['time'] == 0.3" "abs(sum(r['shapes'][0]['weights']) - 1) < 1e-12" \
+    "set(r['shapes'][0]['method']['edge_length']) == {'mean', 'rms', 'max'}" \
+    "set(r['shapes'][0]['method']['dihedral']) == {'mean', 'max'}" \
+    "set(r['shapes'][0]['lerp']['edge_length']) == {'mean', 'rms', 'max'}" \
+    "r['shapes'][0]['lerp']['edge_length']['rms'] > r['shapes'][0]['method']['edge_length']['rms']" \
+    "r['shapes'][0]['clamped_faces'] == 0" "r['shapes'][0]['file'] == 'out.off'" \
+    "isinstance(r['shapes'][0]['frame_solver_iterations'], int)" \
+    "'blend' in r['shapes'][0]['timings'] and 'total' in r['timings']" \
+    "r['mesh']['faces'] == 1312" "r['options']['solver'] == 'ldlt'" "len(r['key_frames']) == 2"
+  # Weights instead of a time; the report on standard output.
+  run -w 1.5,-0.5 --report - "$k0" "$k1"
+  expect_status 0
+  json_check out.txt "r['shapes'][0]['time'] is None and r['shapes'][0]['weights'] == [1.5, -0.5]" \
+    "r['shapes'][0]['file'] is None"
+  ;;
+frames)
+  run -n 5 -o sequence "$k0" "$k1" --report r.json
+  expect_status 0
+  [ "$(ls sequence | wc -l)" -eq 5 ] || fail "-n 5 wrote $(ls sequence | wc -l) files"
+  for i in 0 1 2 3 4; do [ -s "sequence/frame_000$i.off" ] || fail "sequence/frame_000$i.off missing"; done
+  json_check r.json "[s['time'] for s in r['shapes']] == [0, 0.25, 0.5, 0.75, 1]"
+  run -n 3 --format ply -o sequence_ply "$k0" "$k1"
+  expect_status 0
+  [ "$(ls sequence_ply)" = "$(printf 'frame_0000.ply\nframe_0001.ply\nframe_0002.ply')" ] || fail "--format ply: $(ls sequence_ply)"
+  # Three key-frames: N shapes over [0, 2].
+  run -n 5 --curve cubic --report r3.json "$k0" "$k1" "$k0"
+  expect_status 0
+  json_check r3.json "[s['time'] for s in r['shapes']] == [0, 0.5, 1, 1.5, 2]"
+  ;;
+preview)
+  run -t 0.5 --preview p.svg "$k0" "$k1"
+  expect_status 0
+  head -c 4 p.svg | grep -q '<svg' || fail "p.svg is not an SVG"
+  grep -q 'LERP' p.svg || fail "the preview has no LERP panel"
+  [ "$(grep -c '<polygon' p.svg)" -gt 1000 ] || fail "the preview has too few faces"
+  python3 -c "import xml.dom.minidom,sys; xml.dom.minidom.parse(sys.argv[1])" p.svg || fail "p.svg is not well-formed XML"
+  run -n 20 --preview many.svg "$k0" "$k1"
+  expect_status 0
+  [ "$(grep -c 'LERP t' many.svg)" -le 9 ] || fail "the preview of 20 shapes has more than 9 columns"
+  ;;
+quiet_and_progress)
+  # stderr is a file here, not a terminal: no progress, only the one-line summary.
+  run -n 4 -o seq "$k0" "$k1"
+  expect_status 0
+  grep -q 'shape 1/4' err.txt && fail "progress printed although stderr is not a terminal"
+  [ "$(wc -l <err.txt)" -eq 1 ] || fail "expected a one-line summary on stderr, got: $(cat err.txt)"
+  run -q -n 4 -o seq2 "$k0" "$k1"
+  expect_status 0
+  [ -s err.txt ] && fail "--quiet still printed: $(cat err.txt)"
+  [ -s out.txt ] && fail "--quiet still printed on stdout: $(cat out.txt)"
+  ;;
+version_and_help)
+  run --version
+  expect_status 0
+  grep -q '^isometric_interpolation [0-9]' out.txt || fail "--version: $(cat out.txt)"
+  run --help
+  expect_status 0
+  for word in usage: --time --weights --frames --output --curve --phi --placement --refine --solver --report \
+              --preview --quiet --format; do
+    grep -qF -- "$word" out.txt || fail "--help does not mention $word"
+  done
+  run -h
+  expect_status 0
+  ;;
+solvers)
+  # Every solver the build lists gives the same shape.
+  run --version
+  solvers=$(sed 's/.*solvers: \(.*\))/\1/' out.txt | tr -d ',')
+  for s in $solvers; do
+    run --solver "$s" -o "$s.off" --report "$s.json" "$k0" "$k1"
+    expect_status 0
+  done
+  for s in $solvers; do
+    python3 - "ldlt.off" "$s.off" <<'EOF' || fail "--solver $s differs from ldlt"
+import sys
+a = open(sys.argv[1]).read().split()
+b = open(sys.argv[2]).read().split()
+assert len(a) == len(b)
+d = max((abs(float(x) - float(y)) for x, y in zip(a[1:], b[1:])), default=0)
+assert d < 1e-8, d
+EOF
+  done
+  run --refine 2 --placement anchor --phi blended -o options.off "$k0" "$k1"
+  expect_status 0
+  ;;
+frame_solvers)
+  # Conjugate gradients (the default) and the direct frame solve give the same shape.
+  run -o cg.off --report cg.json "$k0" "$k1"
+  expect_status 0
+  run --frame-solver direct -o direct.off --report direct.json "$k0" "$k1"
+  expect_status 0
+  python3 - cg.off direct.off <<'EOF' || fail "--frame-solver direct differs from cg"
+import sys
+a = open(sys.argv[1]).read().split()
+b = open(sys.argv[2]).read().split()
+assert len(a) == len(b)
+d = max((abs(float(x) - float(y)) for x, y in zip(a[1:], b[1:])), default=0)
+assert d < 1e-6, d
+EOF
+  python3 -c "import json; r=json.load(open('direct.json')); assert r['options']['frame_solver']=='direct'; assert r['shapes'][0]['frame_solver_iterations']==0" \
+    || fail "the report of --frame-solver direct is wrong"
+  run --frame-solver gauss "$k0" "$k1" -o x.off
+  expect_error --frame-solver gauss
+  ;;
+polish)
+  # The polish lowers the energy and the edge-length error, and reports its iterations.
+  run -o linear.off --report linear.json "$k0" "$k1"
+  expect_status 0
+  run --polish --polish-iterations 5 --bending-weight 1e-3 -o polished.off --report polished.json "$k0" "$k1"
+  expect_status 0
+  python3 - <<'EOF' || fail "the polish did not lower the error or its report is wrong"
+import json
+lin = json.load(open('linear.json'))['shapes'][0]
+pol = json.load(open('polished.json'))
+s = pol['shapes'][0]
+assert pol['options']['polish'] is True and pol['options']['polish_iterations'] == 5
+assert 1 <= s['polish']['iterations'] <= 5, s['polish']
+assert s['polish']['final_energy'] <= s['polish']['initial_energy'], s['polish']
+assert s['method']['edge_length']['rms'] <= lin['method']['edge_length']['rms'], (s['method'], lin['method'])
+EOF
+  run --bending-weight -1 "$k0" "$k1" -o x.off
+  expect_error --bending-weight
+  ;;
+demo_options)
+  # The demo with its own directory and number of frames.
+  run -q -n 3 -o my_demo
+  expect_status 0
+  [ "$(ls my_demo | grep -c '^frame_')" -eq 3 ] || fail "demo -n 3 wrote $(ls my_demo | grep -c '^frame_') frames"
+  [ -s my_demo/preview.svg ] || fail "demo -o my_demo: no preview"
+  run -t 0.5
+  expect_error -t
+  run -o no_such_directory/demo
+  expect_error no_such_directory
+  ;;
+*)
+  fail "unknown case"
+  ;;
+esac
+
+[ "$failures" -eq 0 ] && echo "PASS [$case_name]"
+[ "$failures" -eq 0 ]
