@@ -116,17 +116,25 @@ private:
     m_direct->solve(problem, m_frames);
   }
 
-  /// Frames of the faces of P; a face that collapsed keeps its last solved frame.
+  /// The soft targets of the refinement: per face, the rotation that best maps the target
+  /// local triangle onto the face of P (its edge vectors, plus the normal onto z so that the
+  /// rotation is determined). Not the frame of the face of P: that lines the frame up with the
+  /// first edge, which is the best fit only when P already has the target shape. A face that
+  /// collapsed keeps its last solved frame.
   void current_frames(const Positions& P)
   {
     const Mesh_topology& topo = *m_topo;
     m_current_frames.resize(topo.number_of_faces());
     parallel_for<ConcurrencyTag>(topo.number_of_faces(), [&](std::size_t f) {
       const auto& fv = topo.face_vertices[f];
-      const Matrix3 F = triangle_frame(P.col(fv[0]), P.col(fv[1]), P.col(fv[2]));
-      // Eigen normalizes a zero vector to zero, so a collapsed face has a zero column.
-      const bool is_frame = F.allFinite() && F.col(0).squaredNorm() > 0.5 && F.col(2).squaredNorm() > 0.5;
-      m_current_frames[f] = is_frame ? F : m_frames[f];
+      Matrix3 H = Matrix3::Zero();
+      for(int c = 0; c < 3; ++c)
+        H += (P.col(fv[(c + 1) % 3]) - P.col(fv[c])) * m_triangles[f].d(c).transpose();
+      const Vector3 n = (P.col(fv[1]) - P.col(fv[0])).cross(P.col(fv[2]) - P.col(fv[0]));
+      const double n_norm = n.norm();
+      if(!(n_norm > 0.) || !H.allFinite()) { m_current_frames[f] = m_frames[f]; return; }
+      H += (H.norm() / n_norm) * n * Vector3::UnitZ().transpose();
+      m_current_frames[f] = nearest_rotation(H);
     });
   }
 

@@ -1,0 +1,473 @@
+// Copyright (c) 2026 The Isometric_shape_interpolation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s): The Isometric_shape_interpolation authors
+
+// Bad input (issue 2): every case raises CGAL::Isometric_shape_interpolation_error with a
+// message naming the problem and where it is; the example program interpolate_two_meshes
+// exits with status 2 on bad input and writes nothing.
+
+#include "test_support.h"
+
+#include <CGAL/Isometric_shape_interpolation/IO/read_key_frame.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+
+#include <gmock/gmock.h>
+
+#include <limits>
+#include <sys/wait.h>
+
+using namespace ISI_test;
+using ::testing::AllOf;
+using ::testing::HasSubstr;
+using ::testing::StartsWith;
+
+namespace {
+
+const double NaN = std::numeric_limits<double>::quiet_NaN();
+const double INF = std::numeric_limits<double>::infinity();
+
+/// The message of the Isometric_shape_interpolation_error that `f` throws; fails the test if
+/// it throws nothing or another type.
+template <typename F>
+std::string error_message(F f)
+{
+  try {
+    f();
+  } catch(const CGAL::Isometric_shape_interpolation_error& e) {
+    std::cout << "[ message ] " << e.what() << std::endl; // the log shows what a user would read
+    return e.what();
+  } catch(const std::exception& e) {
+    ADD_FAILURE() << "threw another exception: " << e.what();
+    return std::string();
+  }
+  ADD_FAILURE() << "threw nothing";
+  return std::string();
+}
+
+Triangle_soup strip() { return ISI_support::rolled_strip(6, 3, 3., 1., 0.5); }
+Mesh strip_mesh() { return ISI_support::to_mesh<Mesh>(strip()); }
+
+/// A strip with a moved vertex.
+Mesh moved(std::size_t vertex, double x, double y, double z)
+{
+  Triangle_soup s = strip();
+  s.points[vertex] = {x, y, z};
+  return ISI_support::to_mesh<Mesh>(s);
+}
+
+/// An interpolation of the strip with two key-frames.
+struct Two_keys
+{
+  Mesh k0 = strip_mesh();
+  Mesh k1 = ISI_support::to_mesh<Mesh>(ISI_support::rolled_strip(6, 3, 3., 1., 1.5));
+  Interpolation interpolation{k0};
+  Two_keys()
+  {
+    interpolation.add_key_frame(k0);
+    interpolation.add_key_frame(k1);
+  }
+};
+
+} // namespace
+
+// =============================================================================================
+// Meshes and key-frames
+
+TEST(Bad_mesh, NonTriangleFace)
+{
+  Mesh tm;
+  std::vector<Mesh::Vertex_index> v;
+  for(const auto& p : std::vector<Point_3>{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {2, 0, 0}})
+    v.push_back(tm.add_vertex(p));
+  tm.add_face(v[0], v[4], v[1]); // face 0: a triangle
+  tm.add_face(v[0], v[1], v[2], v[3]); // face 1: a quad
+  const std::string m = error_message([&] { Interpolation interpolation(tm); });
+  EXPECT_THAT(m, AllOf(HasSubstr("face 1"), HasSubstr("4 vertices"), HasSubstr("triangle")));
+  EXPECT_THAT(error_message([&] { CGAL::compute_isometry_invariant_coordinates(tm); }), HasSubstr("face 1"));
+}
+
+TEST(Bad_mesh, NoFace)
+{
+  Mesh tm;
+  tm.add_vertex(Point_3(0, 0, 0));
+  EXPECT_THAT(error_message([&] { Interpolation interpolation(tm); }), HasSubstr("no faces"));
+}
+
+TEST(Bad_key_frame, DifferentVertexCount)
+{
+  const Mesh k0 = strip_mesh();
+  Mesh k1 = strip_mesh();
+  k1.add_vertex(Point_3(5, 5, 5));
+  Interpolation interpolation(k0);
+  interpolation.add_key_frame(k0);
+  const std::string m = error_message([&] { interpolation.add_key_frame(k1); });
+  EXPECT_THAT(m, AllOf(HasSubstr("key-frame 1"), HasSubstr("connectivity"), HasSubstr("vertices")));
+  EXPECT_EQ(interpolation.number_of_key_frames(), 1u) << "a refused key-frame must not be added";
+}
+
+TEST(Bad_key_frame, DifferentConnectivity)
+{
+  // Same vertices and face count; one quad's diagonal flipped.
+  Triangle_soup s = strip();
+  const std::size_t a = s.triangles[4][0], b = s.triangles[4][1], c = s.triangles[4][2], d = s.triangles[5][2];
+  s.triangles[4] = {a, b, d};
+  s.triangles[5] = {b, c, d};
+  const Mesh k0 = strip_mesh(), k1 = ISI_support::to_mesh<Mesh>(s);
+  ASSERT_EQ(num_faces(k1), num_faces(k0));
+  ASSERT_EQ(num_vertices(k1), num_vertices(k0));
+  Interpolation interpolation(k0);
+  interpolation.add_key_frame(k0);
+  const std::string m = error_message([&] { interpolation.add_key_frame(k1); });
+  EXPECT_THAT(m, AllOf(HasSubstr("key-frame 1"), HasSubstr("face 4")));
+  // The one-call function refuses it too and leaves its output untouched.
+  Mesh out = strip_mesh();
+  const Positions before = positions(out);
+  EXPECT_THAT(error_message([&] { CGAL::interpolate_isometrically(k0, k1, 0.5, out); }), HasSubstr("face 4"));
+  EXPECT_EQ(max_distance(positions(out), before), 0.);
+}
+
+TEST(Bad_key_frame, NonFiniteCoordinates)
+{
+  const Mesh k0 = strip_mesh();
+  for(double bad : {NaN, INF, -INF}) {
+    SCOPED_TRACE(bad);
+    Interpolation interpolation(k0);
+    interpolation.add_key_frame(k0);
+    const Mesh k1 = moved(5, 0.5, bad, 0.);
+    EXPECT_THAT(error_message([&] { interpolation.add_key_frame(k1); }),
+                AllOf(HasSubstr("key-frame 1"), HasSubstr("vertex 5"), HasSubstr("non-finite")));
+    // Through a vertex point map of the reference mesh.
+    EXPECT_THAT(error_message([&] { interpolation.add_key_frame(get(CGAL::vertex_point, k1)); }),
+                AllOf(HasSubstr("key-frame 1"), HasSubstr("vertex 5"), HasSubstr("non-finite")));
+    EXPECT_EQ(interpolation.number_of_key_frames(), 1u);
+    EXPECT_THAT(error_message([&] { CGAL::compute_isometry_invariant_coordinates(k1); }), HasSubstr("vertex 5"));
+  }
+}
+
+TEST(Bad_key_frame, ZeroAreaFace)
+{
+  // Vertex 8 moved onto the line through two other corners of face f: find a face using it.
+  Triangle_soup s = strip();
+  std::size_t f = 0;
+  while(s.triangles[f][0] != 8 && s.triangles[f][1] != 8 && s.triangles[f][2] != 8) ++f;
+  std::size_t others[2], n = 0;
+  for(std::size_t c : s.triangles[f]) if(c != 8) others[n++] = c;
+  for(int i = 0; i < 3; ++i) s.points[8][i] = 0.5 * (s.points[others[0]][i] + s.points[others[1]][i]);
+  const Mesh k0 = strip_mesh(), k1 = ISI_support::to_mesh<Mesh>(s);
+  Interpolation interpolation(k0);
+  interpolation.add_key_frame(k0);
+  const std::string m = error_message([&] { interpolation.add_key_frame(k1); });
+  EXPECT_THAT(m, AllOf(HasSubstr("key-frame 1"), HasSubstr("face " + std::to_string(f)), HasSubstr("zero area")));
+  // The reference's own key-frame is checked too (it is key-frame 0).
+  Interpolation other(k1);
+  EXPECT_THAT(error_message([&] { other.add_key_frame(k1); }), AllOf(HasSubstr("key-frame 0"), HasSubstr("zero area")));
+  // Coinciding vertices are zero-area faces as well.
+  const Mesh k2 = moved(8, s.points[others[0]][0], s.points[others[0]][1], s.points[others[0]][2]);
+  EXPECT_THAT(error_message([&] { interpolation.add_key_frame(k2); }), HasSubstr("zero area"));
+}
+
+TEST(Bad_key_frame, OutputMeshWithOtherConnectivity)
+{
+  Two_keys c;
+  Mesh out = c.k0;
+  out.add_vertex(Point_3(0, 0, 0));
+  EXPECT_THAT(error_message([&] { c.interpolation.interpolate(0.5, out); }), HasSubstr("the output mesh"));
+}
+
+// =============================================================================================
+// Weights, time, options, coordinates
+
+TEST(Bad_weights, EmptyNonFiniteWrongCountNotSummingToOne)
+{
+  Two_keys c;
+  Mesh out = c.k0;
+  auto vpm = get(CGAL::vertex_point, out);
+  EXPECT_THAT(error_message([&] { c.interpolation.blend({}, out); }), HasSubstr("none given"));
+  EXPECT_THAT(error_message([&] { c.interpolation.blend({0.5, NaN}, out); }),
+              AllOf(HasSubstr("weight 1"), HasSubstr("not finite")));
+  EXPECT_THAT(error_message([&] { c.interpolation.blend({INF, 0.5}, vpm); }),
+              AllOf(HasSubstr("weight 0"), HasSubstr("not finite")));
+  EXPECT_THAT(error_message([&] { c.interpolation.blend({0.2, 0.3, 0.5}, out); }),
+              AllOf(HasSubstr("3 weights"), HasSubstr("2 key-frames")));
+  EXPECT_THAT(error_message([&] { c.interpolation.blend({1.}, vpm); }), AllOf(HasSubstr("1 weights"), HasSubstr("2 key-frames")));
+  EXPECT_THAT(error_message([&] { c.interpolation.blend({0.5, 0.6}, out); }), AllOf(HasSubstr("sum to 1.1"), HasSubstr("not to 1")));
+  EXPECT_THAT(error_message([&] { c.interpolation.blended_coordinates({0.5, 0.6}); }), HasSubstr("sum to"));
+  EXPECT_THAT(error_message([&] { c.interpolation.blended_coordinates({0.5}); }), HasSubstr("1 weights"));
+  // A refused blend leaves the output untouched.
+  Mesh untouched = c.k0;
+  const Positions before = positions(untouched);
+  error_message([&] { c.interpolation.blend({0.5, 0.6}, untouched); });
+  EXPECT_EQ(max_distance(positions(untouched), before), 0.);
+}
+
+TEST(Bad_weights, NoKeyFrame)
+{
+  const Mesh k0 = strip_mesh();
+  Interpolation interpolation(k0);
+  Mesh out = k0;
+  EXPECT_THAT(error_message([&] { interpolation.interpolate(0.5, out); }), HasSubstr("no key-frame"));
+  EXPECT_THAT(error_message([&] { interpolation.blend({1.}, out); }), HasSubstr("no key-frame"));
+}
+
+TEST(Bad_time, NonFiniteTime)
+{
+  Two_keys c;
+  Mesh out = c.k0;
+  for(double t : {NaN, INF, -INF}) {
+    EXPECT_THAT(error_message([&] { c.interpolation.interpolate(t, out); }), HasSubstr("invalid time parameter"));
+    EXPECT_THAT(error_message([&] { c.interpolation.interpolate(t, get(CGAL::vertex_point, out)); }), HasSubstr("not finite"));
+    EXPECT_THAT(error_message([&] { c.interpolation.time_weights(t); }), HasSubstr("invalid time parameter"));
+    EXPECT_THAT(error_message([&] { CGAL::interpolate_isometrically(c.k0, c.k1, t, out); }), HasSubstr("time"));
+  }
+}
+
+TEST(Bad_options, AnchorFaces)
+{
+  const Mesh tm = strip_mesh(); // one component, 36 faces
+  Options options;
+  options.anchor_faces = {999};
+  EXPECT_THAT(error_message([&] { Interpolation i(tm, options); }),
+              AllOf(HasSubstr("anchor face 999"), HasSubstr("does not exist"), HasSubstr("36 faces")));
+  options.anchor_faces = {1, 2};
+  EXPECT_THAT(error_message([&] { Interpolation i(tm, options); }),
+              AllOf(HasSubstr("2 anchor faces"), HasSubstr("1 connected components")));
+  // Two components, both anchors in the first.
+  const Triangle_soup two = concatenated(strip(), translated(strip(), 0., 5., 0.));
+  const Mesh tm2 = ISI_support::to_mesh<Mesh>(two);
+  options.anchor_faces = {3, 7};
+  EXPECT_THAT(error_message([&] { Interpolation i(tm2, options); }),
+              AllOf(HasSubstr("anchor face 7"), HasSubstr("already has an anchor face")));
+  options.anchor_faces = {3, 40};
+  EXPECT_NO_THROW(Interpolation i(tm2, options));
+}
+
+TEST(Bad_options, RefinementWeight)
+{
+  const Mesh tm = strip_mesh();
+  for(double w : {0., -1., NaN, INF}) {
+    Options options;
+    options.refinement_weight = w;
+    EXPECT_THAT(error_message([&] { Interpolation i(tm, options); }), HasSubstr("refinement_weight"));
+  }
+}
+
+TEST(Bad_coordinates, WrongSizeOrNonFinite)
+{
+  Two_keys c;
+  Mesh out = c.k0;
+  CGAL::Isometry_invariant_coordinates x = c.interpolation.key_frame_coordinates(1);
+  x.lengths.pop_back();
+  EXPECT_THAT(error_message([&] { c.interpolation.reconstruct(x, get(CGAL::vertex_point, out)); }),
+              AllOf(HasSubstr("invalid coordinates"), HasSubstr("edges")));
+  x = c.interpolation.key_frame_coordinates(1);
+  x.dihedral_angles[7] = NaN;
+  EXPECT_THAT(error_message([&] { c.interpolation.reconstruct(x, get(CGAL::vertex_point, out)); }),
+              AllOf(HasSubstr("edge 7"), HasSubstr("non-finite")));
+}
+
+// =============================================================================================
+// Files: CGAL::IO::read_key_frame on small files written here
+
+namespace {
+
+/// Writes `text` to a file of the temporary directory and returns the message read_key_frame throws.
+std::string read_error(const Temporary_directory& dir, const std::string& name, const std::string& text)
+{
+  const std::string fname = dir.file(name);
+  write_text(fname, text);
+  Mesh tm = ISI_support::to_mesh<Mesh>(strip());
+  const std::size_t before = num_vertices(tm);
+  const std::string m = error_message([&] { CGAL::IO::read_key_frame(fname, tm); });
+  EXPECT_THAT(m, StartsWith(fname)) << "the message must start with the file name";
+  EXPECT_EQ(num_vertices(tm), before) << "a refused file must leave the mesh unchanged";
+  return m;
+}
+
+/// What a file that is not a mesh of its format is refused with (the reader names the format's problem).
+::testing::Matcher<std::string> not_a_mesh()
+{
+  return ::testing::AnyOf(HasSubstr("not a readable"), HasSubstr("not an OFF file"), HasSubstr("malformed"));
+}
+
+} // namespace
+
+TEST(Bad_file, InconsistentOrientation)
+{
+  Temporary_directory dir;
+  // Faces 0 and 1 both use the edge 0 -> 1.
+  EXPECT_THAT(read_error(dir, "flipped.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n0 -1 0\n3 0 1 2\n3 0 1 3\n"),
+              AllOf(HasSubstr("faces 0 and 1"), HasSubstr("inconsistently oriented")));
+}
+
+TEST(Bad_file, NonManifoldEdge)
+{
+  Temporary_directory dir;
+  // Three faces on the edge 0-1 (orientations as consistent as they can be).
+  EXPECT_THAT(read_error(dir, "fin.off",
+                         "OFF\n5 3 0\n0 0 0\n1 0 0\n0 1 0\n0 -1 0\n0 0 1\n3 0 1 2\n3 1 0 3\n3 1 0 4\n"),
+              AllOf(HasSubstr("edge"), HasSubstr("non-manifold")));
+}
+
+TEST(Bad_file, NonManifoldVertex)
+{
+  Temporary_directory dir;
+  // Two triangles touching at vertex 0 only (a bow tie).
+  EXPECT_THAT(read_error(dir, "bowtie.off", "OFF\n5 2 0\n0 0 0\n1 0 0\n1 1 0\n-1 0 0\n-1 -1 0\n3 0 1 2\n3 0 3 4\n"),
+              AllOf(HasSubstr("vertex 0"), HasSubstr("non-manifold")));
+}
+
+TEST(Bad_file, NonTriangleFaceAndBadIndex)
+{
+  Temporary_directory dir;
+  EXPECT_THAT(read_error(dir, "quad.off", "OFF\n5 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n2 0 0\n3 0 4 1\n4 0 1 2 3\n"),
+              AllOf(HasSubstr("face 1"), HasSubstr("4 vertices")));
+  // An index past the vertex list: the message names the face, the index and the vertex count.
+  EXPECT_THAT(read_error(dir, "index.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n"),
+              AllOf(HasSubstr("face 0"), HasSubstr("7"), HasSubstr("3 vertices")));
+  EXPECT_THAT(read_error(dir, "repeated.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 1\n"),
+              AllOf(HasSubstr("face 0"), HasSubstr("twice")));
+}
+
+TEST(Bad_file, NonFiniteCoordinate)
+{
+  Temporary_directory dir;
+  EXPECT_THAT(read_error(dir, "nan.off", "OFF\n3 1 0\n0 0 0\n1 nan 0\n0 1 0\n3 0 1 2\n"),
+              AllOf(HasSubstr("vertex 1"), HasSubstr("non-finite")));
+  // CGAL's OBJ parser refuses "inf" itself; either refusal is fine, a silent read is not.
+  EXPECT_THAT(read_error(dir, "inf.obj", "v 0 0 0\nv 1 inf 0\nv 0 1 0\nf 1 2 3\n"),
+              ::testing::AnyOf(AllOf(HasSubstr("vertex 1"), HasSubstr("non-finite")), not_a_mesh()));
+}
+
+TEST(Bad_file, MissingEmptyNotAMeshNoFaces)
+{
+  Temporary_directory dir;
+  const std::string missing = dir.file("does_not_exist.off");
+  Mesh tm;
+  EXPECT_THAT(error_message([&] { CGAL::IO::read_key_frame(missing, tm); }),
+              AllOf(StartsWith(missing), HasSubstr("cannot open")));
+  EXPECT_THAT(read_error(dir, "empty.off", ""), HasSubstr("empty"));
+  EXPECT_THAT(read_error(dir, "garbage.off", "this is not a mesh\n"), not_a_mesh());
+  EXPECT_THAT(read_error(dir, "garbage.ply", "hello\n"), not_a_mesh());
+  // A face of an OBJ file referring to a vertex the file does not have.
+  EXPECT_THAT(read_error(dir, "dangling.obj", "v 0 0 0\nv 1 0 0\nf 1 2 3\n"), ::testing::AnyOf(HasSubstr("face 0"), not_a_mesh()));
+  EXPECT_THAT(read_error(dir, "points.off", "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n"), HasSubstr("no faces"));
+}
+
+TEST(Good_file, ReadKeyFrameReadsAValidFile)
+{
+  Temporary_directory dir;
+  const Mesh k0 = strip_mesh();
+  const std::string fname = dir.file("strip.off");
+  ASSERT_TRUE(CGAL::IO::write_polygon_mesh(fname, k0, CGAL::parameters::stream_precision(17)));
+  Mesh tm;
+  CGAL::IO::read_key_frame(fname, tm);
+  EXPECT_EQ(num_vertices(tm), num_vertices(k0));
+  EXPECT_EQ(num_faces(tm), num_faces(k0));
+  EXPECT_EQ(max_distance(positions(tm), positions(k0)), 0.);
+}
+
+// =============================================================================================
+// The example program interpolate_two_meshes
+
+#ifdef ISI_INTERPOLATE_TWO_MESHES
+
+namespace {
+
+/// Runs interpolate_two_meshes with `arguments` and returns its exit status (-1 if it did not exit).
+int run_example(const std::string& arguments)
+{
+  const std::string command = std::string("\"") + ISI_INTERPOLATE_TWO_MESHES + "\" " + arguments + " 2>&1";
+  std::cout << "running: " << command << std::endl;
+  const int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string in_quotes(const std::string& s) { return "\"" + s + "\""; }
+
+struct Example_files
+{
+  Temporary_directory dir;
+  std::string source = dir.file("source.off"), target = dir.file("target.ply"), output = dir.file("out.obj");
+  Example_files()
+  {
+    const Mesh k0 = ISI_support::to_mesh<Mesh>(ISI_support::rolled_strip(20, 4, 4., 1., 0.));
+    const Mesh k1 = ISI_support::to_mesh<Mesh>(ISI_support::rolled_strip(20, 4, 4., 1., 1.5 * PI));
+    EXPECT_TRUE(CGAL::IO::write_polygon_mesh(source, k0, CGAL::parameters::stream_precision(17)));
+    EXPECT_TRUE(CGAL::IO::write_polygon_mesh(target, k1, CGAL::parameters::stream_precision(17)));
+  }
+  /// No output file, nor any temporary left behind.
+  bool wrote_nothing() const
+  {
+    for(const auto& entry : std::filesystem::directory_iterator(dir.path()))
+      if(entry.path().string() != source && entry.path().string() != target && entry.path().string() != output &&
+         entry.path().filename().string().rfind("bad", 0) != 0) {
+        std::cout << "left behind: " << entry.path() << std::endl;
+        return false;
+      }
+    return !std::filesystem::exists(output);
+  }
+};
+
+} // namespace
+
+TEST(Example_program, InterpolatesAGoodPair)
+{
+  Example_files files;
+  ASSERT_EQ(run_example(in_quotes(files.source) + " " + in_quotes(files.target) + " 0.5 " + in_quotes(files.output)), 0);
+  ASSERT_TRUE(std::filesystem::exists(files.output));
+  Mesh out;
+  CGAL::IO::read_key_frame(files.output, out);
+  Mesh k0;
+  CGAL::IO::read_key_frame(files.source, k0);
+  ASSERT_EQ(num_vertices(out), num_vertices(k0));
+  ASSERT_EQ(num_faces(out), num_faces(k0));
+  // It is the in-between of the library, not a copy of an input.
+  Mesh k1, expected;
+  CGAL::IO::read_key_frame(files.target, k1);
+  CGAL::interpolate_isometrically(k0, k1, 0.5, expected);
+  EXPECT_LE(max_distance(positions(out), positions(expected)), 1e-9 * bbox_diagonal(positions(k0)));
+  // No temporary file is left next to the output.
+  std::size_t n = 0;
+  for(const auto& entry : std::filesystem::directory_iterator(files.dir.path())) { (void)entry; ++n; }
+  EXPECT_EQ(n, 3u);
+}
+
+TEST(Example_program, ReturnsTwoAndWritesNothingOnBadInput)
+{
+  Example_files files;
+  const std::string out = in_quotes(files.output);
+  const std::string bad_orientation = files.dir.file("bad_orientation.off");
+  write_text(bad_orientation, "OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n0 -1 0\n3 0 1 2\n3 0 1 3\n");
+  const std::string other_connectivity = files.dir.file("bad_other.off");
+  write_text(other_connectivity, "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  const std::string empty = files.dir.file("bad_empty.off");
+  write_text(empty, "");
+
+  EXPECT_EQ(run_example(in_quotes(files.dir.file("missing.off")) + " " + in_quotes(files.target) + " 0.5 " + out), 2);
+  EXPECT_TRUE(files.wrote_nothing());
+  EXPECT_EQ(run_example(in_quotes(files.source) + " " + in_quotes(bad_orientation) + " 0.5 " + out), 2);
+  EXPECT_TRUE(files.wrote_nothing());
+  EXPECT_EQ(run_example(in_quotes(files.source) + " " + in_quotes(other_connectivity) + " 0.5 " + out), 2);
+  EXPECT_TRUE(files.wrote_nothing());
+  EXPECT_EQ(run_example(in_quotes(empty) + " " + in_quotes(files.target) + " 0.5 " + out), 2);
+  EXPECT_TRUE(files.wrote_nothing());
+  EXPECT_EQ(run_example(in_quotes(files.source) + " " + in_quotes(files.target) + " nan " + out), 2);
+  EXPECT_TRUE(files.wrote_nothing());
+  EXPECT_EQ(run_example(in_quotes(files.source) + " " + in_quotes(files.target) + " 0.5x " + out), 2);
+  EXPECT_TRUE(files.wrote_nothing());
+  EXPECT_EQ(run_example(in_quotes(files.source) + " " + in_quotes(files.target) + " 0.5"), 2);
+  EXPECT_TRUE(files.wrote_nothing());
+  // An output format it cannot write.
+  EXPECT_EQ(run_example(in_quotes(files.source) + " " + in_quotes(files.target) + " 0.5 " + in_quotes(files.dir.file("out.xyz"))), 2);
+  EXPECT_TRUE(files.wrote_nothing());
+  EXPECT_FALSE(std::filesystem::exists(files.dir.file("out.xyz")));
+}
+
+#else
+
+TEST(Example_program, NotBuilt)
+{
+  GTEST_SKIP() << "interpolate_two_meshes is not built (ISI_BUILD_EXAMPLES=OFF): skipping its tests";
+}
+
+#endif

@@ -1,0 +1,94 @@
+// Copyright (c) 2026 The Isometric_shape_interpolation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s): The Isometric_shape_interpolation authors
+
+// Property tests over random small meshes and random rigid motions (fixed seeds, so a failure
+// reproduces): invariance of the coordinates, round trip, reproduction of key-frames, and
+// finite outputs for arbitrary (also extrapolating) weights.
+
+#include "test_support.h"
+
+using namespace ISI_test;
+
+namespace {
+
+Eigen::Matrix3d random_rotation(std::mt19937& rng)
+{
+  std::normal_distribution<double> normal;
+  Eigen::Quaterniond q(normal(rng), normal(rng), normal(rng), normal(rng));
+  return q.normalized().toRotationMatrix();
+}
+
+/// A random small mesh: one of the procedural shapes at a random size, its vertices jittered.
+Triangle_soup random_soup(std::mt19937& rng, double jitter)
+{
+  std::uniform_int_distribution<int> kind(0, 3), size(2, 7);
+  std::uniform_real_distribution<double> uniform(-1., 1.);
+  Triangle_soup s;
+  switch(kind(rng)) {
+    case 0: s = ISI_support::rolled_strip(std::size_t(size(rng)), std::size_t(size(rng)), 2., 1., 0.); break;
+    case 1: s = ISI_support::bent_tube(std::size_t(size(rng) + 1), std::size_t(size(rng)), 0.5, 3., 0., 0., true); break;
+    case 2: s = ISI_support::twisted_bar(std::size_t(size(rng)), 1., 3., 0.); break;
+    default: s = ISI_support::rolled_strip(1, 1, 1., 1., 0.); break; // two triangles
+  }
+  for(auto& p : s.points)
+    for(double& c : p) c += jitter * uniform(rng);
+  return s;
+}
+
+Positions moved(const Positions& P, const Eigen::Matrix3d& R, const Eigen::Vector3d& t)
+{
+  return (R * P).colwise() + t;
+}
+
+} // namespace
+
+TEST(Properties, Random_meshes_and_rigid_motions)
+{
+  std::mt19937 rng(20261214);
+  std::uniform_real_distribution<double> uniform(-1., 1.);
+  int cases = 0;
+  for(int trial = 0; trial < 60; ++trial) {
+    const Triangle_soup soup = random_soup(rng, 0.05);
+    const Mesh mesh = ISI_support::to_mesh<Mesh>(soup);
+    const Positions P = positions(mesh);
+    const double diagonal = bbox_diagonal(P);
+    SCOPED_TRACE("trial " + std::to_string(trial) + ", " + std::to_string(num_faces(mesh)) + " faces");
+
+    // Invariance under a random rigid motion.
+    const Eigen::Matrix3d R = random_rotation(rng);
+    const Eigen::Vector3d t(10. * uniform(rng), 10. * uniform(rng), 10. * uniform(rng));
+    const Mesh moved_mesh = with_positions(mesh, moved(P, R, t));
+    const auto x = CGAL::compute_isometry_invariant_coordinates(mesh);
+    const auto y = CGAL::compute_isometry_invariant_coordinates(moved_mesh);
+    EXPECT_LE(max_relative_length_difference(x, y), 1e-12);
+    for(std::size_t k = 0; k < x.number_of_edges(); ++k) {
+      EXPECT_LE(angle_distance(x.dihedral_angles[k], y.dihedral_angles[k]), 1e-9) << "edge " << k;
+      EXPECT_LE(angle_distance(x.in_plane_angles[k], y.in_plane_angles[k]), 1e-9) << "edge " << k;
+    }
+
+    // Round trip, and reproduction of key-frames: the second key-frame is another random
+    // jitter of the same connectivity, moved rigidly.
+    Triangle_soup other = soup;
+    for(auto& p : other.points)
+      for(double& c : p) c += 0.05 * uniform(rng);
+    const Mesh key_1 = with_positions(mesh, moved(positions(other), random_rotation(rng), t));
+    Interpolation interpolation(mesh);
+    interpolation.add_key_frame(mesh);
+    interpolation.add_key_frame(key_1);
+    Mesh out(mesh);
+    interpolation.reconstruct(x, out.points());
+    EXPECT_LE(rigid_distance(positions(out), P), 1e-9 * diagonal);
+    interpolation.interpolate(0., out);
+    EXPECT_LE(max_distance(positions(out), P), 1e-9 * diagonal);
+    interpolation.interpolate(1., out);
+    EXPECT_LE(max_distance(positions(out), positions(key_1)), 1e-9 * bbox_diagonal(positions(key_1)));
+
+    // Arbitrary weights, extrapolating ones included: always finite.
+    const double w = 6. * uniform(rng);
+    interpolation.blend({1. - w, w}, out);
+    EXPECT_TRUE(all_finite(positions(out))) << "weights " << 1. - w << ", " << w;
+    ++cases;
+  }
+  report_figure("property_test_cases", cases);
+}

@@ -1,0 +1,219 @@
+// Copyright (c) 2026 The Isometric_shape_interpolation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s): The Isometric_shape_interpolation authors
+
+// The interchangeable numerical paths give the same results: conjugate-gradient and direct
+// frame solves, sequential and TBB runs, Eigen and CHOLMOD factorizations; and the nonlinear
+// polish does what it promises (monotone energy, key-frames kept, finite outputs).
+
+#include "test_support.h"
+
+#include <CGAL/Isometric_shape_interpolation/internal/Nonlinear_polish.h>
+#ifdef CGAL_ISI_HAS_CHOLMOD
+#include <CGAL/Isometric_shape_interpolation/Cholmod_solver_traits.h>
+#endif
+
+using namespace ISI_test;
+
+namespace {
+
+struct Key_frame_pair
+{
+  std::string name;
+  Triangle_soup a, b;
+};
+
+/// A square grid rolled about y (A) or about x (B): the two rolls are isometric to the flat
+/// square, their blend is doubly curved and has no isometric realisation.
+Triangle_soup rolled_square(std::size_t n, double roll, bool about_x)
+{
+  if(!about_x) return ISI_support::rolled_strip(n, n, 1., 1., roll);
+  Triangle_soup s = ISI_support::rolled_strip(n, n, 1., 1., 0.); // flat: points (u, v, 0)
+  const double R = 1. / roll;
+  for(auto& p : s.points) {
+    const double v = p[1];
+    p[1] = R * std::sin(v / R);
+    p[2] = R * (1. - std::cos(v / R));
+  }
+  return s;
+}
+
+std::vector<Key_frame_pair> cases()
+{
+  using namespace ISI_support;
+  std::vector<Key_frame_pair> c;
+  c.push_back({"tube bent by 270 degrees", bent_tube(16, 48, 0.5, 10., 0.), bent_tube(16, 48, 0.5, 10., 1.5 * PI)});
+  c.push_back({"twisted bar", twisted_bar(40, 1., 10., 0.), twisted_bar(40, 1., 10., PI)});
+  c.push_back({"strip rolled", rolled_strip(40, 8, 6., 1., 0.), rolled_strip(40, 8, 6., 1., 1.8 * PI)});
+  return c;
+}
+
+template <typename Interp>
+Positions in_between(const Mesh& a, const Mesh& b, const Options& options, double t,
+                     CGAL::Isometric_shape_interpolation_report* report = nullptr)
+{
+  Interp interpolation(a, options);
+  interpolation.add_key_frame(a);
+  interpolation.add_key_frame(b);
+  Mesh out(a);
+  const auto r = interpolation.interpolate(t, out);
+  if(report != nullptr) *report = r;
+  return positions(out);
+}
+
+} // namespace
+
+TEST(Frame_solvers, Conjugate_gradients_agree_with_the_direct_solve)
+{
+  for(const Key_frame_pair& c : cases()) {
+    const Mesh a = ISI_support::to_mesh<Mesh>(c.a), b = ISI_support::to_mesh<Mesh>(c.b);
+    Options cg, direct;
+    cg.frame_solver = CGAL::Frame_solver::CONJUGATE_GRADIENT;
+    direct.frame_solver = CGAL::Frame_solver::DIRECT;
+    for(double t : {0.25, 0.5, 1.7}) {
+      CGAL::Isometric_shape_interpolation_report report;
+      const Positions P_cg = in_between<Interpolation>(a, b, cg, t, &report);
+      const Positions P_direct = in_between<Interpolation>(a, b, direct, t);
+      const double d = max_distance(P_cg, P_direct) / bbox_diagonal(positions(a));
+      EXPECT_LE(d, 1e-6) << c.name << " at t = " << t;
+      EXPECT_FALSE(report.used_direct_frame_solver_fallback) << c.name;
+      EXPECT_GT(report.frame_solver_iterations, 0u) << c.name;
+      if(t == 0.5) {
+        report_figure("cg_vs_direct_" + std::to_string(&c - &cases()[0]) + "_relative_distance", d);
+        std::cout << c.name << ": " << report.frame_solver_iterations << " CG iterations" << std::endl;
+      }
+    }
+  }
+}
+
+TEST(Frame_solvers, Refinement_iterations_agree_across_frame_solvers)
+{
+  const Key_frame_pair c = cases()[0];
+  const Mesh a = ISI_support::to_mesh<Mesh>(c.a), b = ISI_support::to_mesh<Mesh>(c.b);
+  Options cg, direct;
+  cg.refinement_iterations = direct.refinement_iterations = 2;
+  direct.frame_solver = CGAL::Frame_solver::DIRECT;
+  const double d = max_distance(in_between<Interpolation>(a, b, cg, 0.5), in_between<Interpolation>(a, b, direct, 0.5));
+  EXPECT_LE(d / bbox_diagonal(positions(a)), 1e-6);
+}
+
+#ifdef CGAL_LINKED_WITH_TBB
+TEST(Concurrency, Parallel_runs_give_identical_positions)
+{
+  typedef CGAL::Isometric_shape_interpolation<Mesh, CGAL::Default, CGAL::Default, CGAL::Default, CGAL::Parallel_tag>
+    Parallel_interpolation;
+  // Large enough for the parallel loops to split (they stay sequential below 1024 elements).
+  const Mesh a = ISI_support::to_mesh<Mesh>(ISI_support::bent_tube(32, 96, 0.5, 10., 0.));
+  const Mesh b = ISI_support::to_mesh<Mesh>(ISI_support::bent_tube(32, 96, 0.5, 10., 1.5 * PI));
+  for(CGAL::Frame_solver solver : {CGAL::Frame_solver::CONJUGATE_GRADIENT, CGAL::Frame_solver::DIRECT}) {
+    Options options;
+    options.frame_solver = solver;
+    options.refinement_iterations = 1;
+    const Positions sequential = in_between<Interpolation>(a, b, options, 0.4);
+    const Positions parallel = in_between<Parallel_interpolation>(a, b, options, 0.4);
+    EXPECT_EQ(max_distance(sequential, parallel), 0.);
+  }
+}
+#else
+TEST(Concurrency, Parallel_runs_give_identical_positions)
+{
+  GTEST_SKIP() << "built without TBB: CGAL::Parallel_tag is not available";
+}
+#endif
+
+#ifdef CGAL_ISI_HAS_CHOLMOD
+TEST(Solver_traits, Cholmod_agrees_with_the_default)
+{
+  typedef CGAL::Isometric_shape_interpolation<Mesh, CGAL::Default, CGAL::Cholmod_supernodal_solver_traits>
+    Cholmod_interpolation;
+  for(const Key_frame_pair& c : cases()) {
+    const Mesh a = ISI_support::to_mesh<Mesh>(c.a), b = ISI_support::to_mesh<Mesh>(c.b);
+    for(CGAL::Frame_solver solver : {CGAL::Frame_solver::CONJUGATE_GRADIENT, CGAL::Frame_solver::DIRECT}) {
+      Options options;
+      options.frame_solver = solver;
+      const double d = max_distance(in_between<Interpolation>(a, b, options, 0.5),
+                                    in_between<Cholmod_interpolation>(a, b, options, 0.5));
+      EXPECT_LE(d / bbox_diagonal(positions(a)), 1e-9) << c.name;
+    }
+  }
+}
+#endif
+
+TEST(Polish, Dihedral_gradient_matches_finite_differences)
+{
+  using namespace CGAL::Isometric_interpolation::internal;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> uniform(-1., 1.);
+  for(int trial = 0; trial < 20; ++trial) {
+    std::array<Vector3, 4> p;
+    for(Vector3& q : p) q = Vector3(uniform(rng), uniform(rng), uniform(rng));
+    std::array<Vector3, 4> grad;
+    ASSERT_TRUE(dihedral_gradient(p[0], p[1], p[2], p[3], grad));
+    for(int v = 0; v < 4; ++v)
+      for(int c = 0; c < 3; ++c) {
+        std::array<Vector3, 4> plus = p, minus = p;
+        const double h = 1e-6;
+        plus[v][c] += h;
+        minus[v][c] -= h;
+        const double fd = wrap_angle(dihedral_angle(plus[0], plus[1], plus[2], plus[3]) -
+                                     dihedral_angle(minus[0], minus[1], minus[2], minus[3])) / (2. * h);
+        EXPECT_NEAR(grad[v][c], fd, 1e-6 * (1. + std::abs(fd))) << "vertex " << v << " coordinate " << c;
+      }
+  }
+}
+
+TEST(Polish, Lowers_the_energy_monotonically_and_the_length_error)
+{
+  const Mesh a = ISI_support::to_mesh<Mesh>(rolled_square(12, 0.8 * PI, false));
+  const Mesh b = ISI_support::to_mesh<Mesh>(rolled_square(12, 0.8 * PI, true));
+  Interpolation linear(a);
+  linear.add_key_frame(a);
+  linear.add_key_frame(b);
+  Mesh out(a);
+  linear.interpolate(0.5, out);
+  const auto target = linear.blended_coordinates({0.5, 0.5});
+  const double linear_rms = CGAL::measure_interpolation_errors(out, target).edge_length_rms;
+
+  double previous = std::numeric_limits<double>::infinity();
+  for(unsigned int iterations = 1; iterations <= 6; ++iterations) {
+    Options options;
+    options.polish = true;
+    options.polish_iterations = iterations;
+    options.polish_tolerance = 0.; // run every iteration asked for
+    Interpolation polished(a, options);
+    polished.add_key_frame(a);
+    polished.add_key_frame(b);
+    const auto report = polished.interpolate(0.5, out);
+    EXPECT_TRUE(all_finite(positions(out)));
+    EXPECT_LE(report.polish_final_energy, report.polish_initial_energy);
+    EXPECT_LE(report.polish_final_energy, previous * (1. + 1e-12)) << iterations << " iterations";
+    previous = report.polish_final_energy;
+    if(iterations == 6) {
+      const double polished_rms = CGAL::measure_interpolation_errors(out, target).edge_length_rms;
+      report_figure("doubly_curved_linear_rms", linear_rms);
+      report_figure("doubly_curved_polished_rms", polished_rms);
+      EXPECT_LT(polished_rms, 0.5 * linear_rms);
+    }
+  }
+}
+
+TEST(Polish, Keeps_key_frames_and_extrapolations_finite)
+{
+  const Mesh a = ISI_support::to_mesh<Mesh>(ISI_support::bent_tube(12, 30, 0.5, 6., 0.));
+  const Mesh b = ISI_support::to_mesh<Mesh>(ISI_support::bent_tube(12, 30, 0.5, 6., PI));
+  Options options;
+  options.polish = true;
+  Interpolation interpolation(a, options);
+  interpolation.add_key_frame(a);
+  interpolation.add_key_frame(b);
+  const double diagonal = bbox_diagonal(positions(b));
+  Mesh out(a);
+  interpolation.interpolate(0., out);
+  EXPECT_LE(max_distance(positions(out), positions(a)), 1e-9 * diagonal);
+  interpolation.interpolate(1., out);
+  EXPECT_LE(max_distance(positions(out), positions(b)), 1e-9 * diagonal);
+  for(double t : {-3., 4.}) {
+    interpolation.interpolate(t, out);
+    EXPECT_TRUE(all_finite(positions(out))) << "t = " << t;
+  }
+}

@@ -1,0 +1,230 @@
+// Copyright (c) 2026 The Isometric_shape_interpolation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s): The Isometric_shape_interpolation authors
+
+#ifndef CGAL_ISOMETRIC_SHAPE_INTERPOLATION_TEST_SUPPORT_H
+#define CGAL_ISOMETRIC_SHAPE_INTERPOLATION_TEST_SUPPORT_H
+
+// Measurements shared by the test executables: positions of a mesh, distances between shapes
+// (plain and up to a rigid motion), vertex LERP, temporary files. The procedural key-frames
+// come from the examples' support header, shared with the demo and the benchmarks.
+//
+// The rigid alignment here is written independently of the library's placement code on
+// purpose: a test oracle that shared the code under test could not catch its bugs.
+
+#include "../../examples/Isometric_shape_interpolation/support/generated_key_frames.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <CGAL/Isometric_shape_interpolation.h>
+#include <CGAL/Isometric_shape_interpolation/measure_interpolation_errors.h>
+
+#include <Eigen/Dense>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace ISI_test {
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel Kernel;
+typedef Kernel::Point_3 Point_3;
+typedef CGAL::Surface_mesh<Point_3> Mesh;
+typedef Eigen::Matrix<double, 3, Eigen::Dynamic> Positions; // one column per vertex
+typedef CGAL::Isometric_shape_interpolation<Mesh> Interpolation;
+typedef CGAL::Isometric_shape_interpolation_options Options;
+
+using ISI_support::PI;
+using ISI_support::Triangle_soup;
+
+/// Positions of the vertices of `tm`, in `vertices(tm)` order.
+template <typename TriangleMesh>
+Positions positions(const TriangleMesh& tm)
+{
+  Positions P(3, Eigen::Index(num_vertices(tm)));
+  const auto vpm = get(CGAL::vertex_point, tm);
+  Eigen::Index i = 0;
+  for(auto v : vertices(tm)) {
+    const auto& p = get(vpm, v);
+    P.col(i++) = Eigen::Vector3d(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+  }
+  return P;
+}
+
+/// Positions of the points of a soup.
+inline Positions positions(const Triangle_soup& s)
+{
+  Positions P(3, Eigen::Index(s.points.size()));
+  for(std::size_t i = 0; i < s.points.size(); ++i)
+    P.col(Eigen::Index(i)) = Eigen::Vector3d(s.points[i][0], s.points[i][1], s.points[i][2]);
+  return P;
+}
+
+/// A copy of `tm` whose vertex i (in `vertices(tm)` order) is moved to column i of P.
+template <typename TriangleMesh>
+TriangleMesh with_positions(const TriangleMesh& tm, const Positions& P)
+{
+  typedef typename boost::property_traits<
+    typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::type>::value_type Point;
+  TriangleMesh result(tm);
+  auto vpm = get(CGAL::vertex_point, result);
+  Eigen::Index i = 0;
+  for(auto v : vertices(result)) {
+    put(vpm, v, Point(P(0, i), P(1, i), P(2, i)));
+    ++i;
+  }
+  return result;
+}
+
+inline double bbox_diagonal(const Positions& P)
+{
+  return (P.rowwise().maxCoeff() - P.rowwise().minCoeff()).norm();
+}
+
+inline double max_distance(const Positions& A, const Positions& B)
+{
+  EXPECT_EQ(A.cols(), B.cols());
+  return (A - B).colwise().norm().maxCoeff();
+}
+
+inline bool all_finite(const Positions& P) { return P.allFinite(); }
+
+/// All vertex indices 0..n-1.
+inline std::vector<std::size_t> all_indices(Eigen::Index n)
+{
+  std::vector<std::size_t> idx(static_cast<std::size_t>(n));
+  for(std::size_t i = 0; i < idx.size(); ++i) idx[i] = i;
+  return idx;
+}
+
+/// The rotation R and translation c minimizing sum |R (A_i - cA) + cB - B_i|^2 (Kabsch, no scale).
+struct Rigid_motion
+{
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d cA = Eigen::Vector3d::Zero(), cB = Eigen::Vector3d::Zero();
+  Eigen::Vector3d operator()(const Eigen::Vector3d& p) const { return R * (p - cA) + cB; }
+};
+
+inline Rigid_motion best_rigid_motion(const Positions& A, const Positions& B, const std::vector<std::size_t>& idx)
+{
+  Rigid_motion m;
+  for(std::size_t i : idx) { m.cA += A.col(Eigen::Index(i)); m.cB += B.col(Eigen::Index(i)); }
+  m.cA /= double(idx.size());
+  m.cB /= double(idx.size());
+  Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
+  for(std::size_t i : idx) H += (B.col(Eigen::Index(i)) - m.cB) * (A.col(Eigen::Index(i)) - m.cA).transpose();
+  Eigen::JacobiSVD<Eigen::Matrix3d> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::Matrix3d D = Eigen::Matrix3d::Identity();
+  if((svd.matrixU() * svd.matrixV().transpose()).determinant() < 0.) D(2, 2) = -1.;
+  m.R = svd.matrixU() * D * svd.matrixV().transpose();
+  return m;
+}
+
+/// The largest vertex distance between B and A moved rigidly onto B (vertices `idx` only).
+inline double rigid_distance(const Positions& A, const Positions& B, const std::vector<std::size_t>& idx)
+{
+  const Rigid_motion m = best_rigid_motion(A, B, idx);
+  double d = 0.;
+  for(std::size_t i : idx) d = (std::max)(d, (m(A.col(Eigen::Index(i))) - B.col(Eigen::Index(i))).norm());
+  return d;
+}
+
+inline double rigid_distance(const Positions& A, const Positions& B)
+{
+  return rigid_distance(A, B, all_indices(A.cols()));
+}
+
+/// Vertex LERP of two key-frames, the baseline every test compares with.
+inline Positions lerp(const Positions& A, const Positions& B, double t) { return (1. - t) * A + t * B; }
+
+/// The largest relative difference of the edge lengths of two coordinate sets.
+inline double max_relative_length_difference(const CGAL::Isometry_invariant_coordinates& x,
+                                             const CGAL::Isometry_invariant_coordinates& y)
+{
+  EXPECT_EQ(x.number_of_edges(), y.number_of_edges());
+  double d = 0.;
+  for(std::size_t k = 0; k < x.number_of_edges(); ++k)
+    d = (std::max)(d, std::abs(x.lengths[k] - y.lengths[k]) / y.lengths[k]);
+  return d;
+}
+
+/// |a - b| for angles, modulo 2 pi.
+inline double angle_distance(double a, double b)
+{
+  const double d = std::remainder(a - b, 2. * PI);
+  return std::abs(d);
+}
+
+/// The soup of two soups side by side (two connected components).
+inline Triangle_soup concatenated(const Triangle_soup& a, const Triangle_soup& b)
+{
+  Triangle_soup s = a;
+  const std::size_t offset = a.points.size();
+  s.points.insert(s.points.end(), b.points.begin(), b.points.end());
+  for(auto t : b.triangles) s.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
+  return s;
+}
+
+/// Translates every point of a soup.
+inline Triangle_soup translated(Triangle_soup s, double dx, double dy, double dz)
+{
+  for(auto& p : s.points) { p[0] += dx; p[1] += dy; p[2] += dz; }
+  return s;
+}
+
+/// Prints a measured figure so that it shows in the ctest log, and records it in the XML output.
+inline void report_figure(const std::string& name, double value)
+{
+  std::ostringstream out;
+  out.precision(4);
+  out << value;
+  std::cout << "[ ISI figure ] " << name << " = " << out.str() << std::endl;
+  ::testing::Test::RecordProperty(name, out.str());
+}
+
+/// A fresh temporary directory, removed with its content at the end of the scope.
+class Temporary_directory
+{
+public:
+  Temporary_directory()
+  {
+    std::string pattern = (std::filesystem::temp_directory_path() / "isi_test_XXXXXX").string();
+    std::vector<char> buffer(pattern.begin(), pattern.end());
+    buffer.push_back('\0');
+    if(mkdtemp(buffer.data()) == nullptr) throw std::runtime_error("cannot create a temporary directory");
+    m_path = buffer.data();
+  }
+  ~Temporary_directory()
+  {
+    std::error_code ec;
+    std::filesystem::remove_all(m_path, ec);
+  }
+  Temporary_directory(const Temporary_directory&) = delete;
+  Temporary_directory& operator=(const Temporary_directory&) = delete;
+
+  std::string file(const std::string& name) const { return (m_path / name).string(); }
+  const std::filesystem::path& path() const { return m_path; }
+
+private:
+  std::filesystem::path m_path;
+};
+
+inline void write_text(const std::string& fname, const std::string& text)
+{
+  std::ofstream out(fname);
+  out << text;
+  ASSERT_TRUE(out.good()) << "cannot write " << fname;
+}
+
+} // namespace ISI_test
+
+#endif // CGAL_ISOMETRIC_SHAPE_INTERPOLATION_TEST_SUPPORT_H
