@@ -15,15 +15,19 @@ fuzz_only=false
 if ! $fuzz_only; then
   echo "== tests under AddressSanitizer + UndefinedBehaviorSanitizer (build-sanitize/)"
   if [ ! -f build-sanitize/CMakeCache.txt ]; then
-    cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    # -O1, assertions on, no debug information: the sanitizers need no more, and CGAL compiles faster.
+    cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1" \
       -DCMAKE_CXX_FLAGS="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer" \
       -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
       -DISI_BUILD_BENCHMARKS=OFF -DISI_BUILD_DOC=OFF -DISI_SANITIZER_BUILD=ON
   fi
-  cmake --build build-sanitize --parallel "$jobs"
+  # Only the GoogleTest executables (label "unit") and the example they run: the rest adds
+  # build time and no coverage the sanitizers need.
+  cmake --build build-sanitize --parallel "$jobs" \
+    --target test_core test_bad_input test_real_data test_numerics interpolate_two_meshes
   (cd build-sanitize &&
    ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-   ctest --output-on-failure --parallel "$jobs" --timeout 1500)
+   ctest -L unit --output-on-failure --parallel "$jobs" --timeout 1500)
 fi
 
 echo "== bounded libFuzzer run over the key-frame readers (build-fuzz/)"

@@ -42,8 +42,9 @@ class Sparse_solver
 public:
   bool factor(const Sparse_matrix& A)
   {
-    m_matrix.reset(new typename SolverTraits::Matrix(static_cast<std::size_t>(A.rows()),
-                                                     static_cast<std::size_t>(A.cols())));
+    // The square constructor: CGAL 5.5's (rows, columns) constructor of Eigen_sparse_matrix
+    // reads a member before initializing it (reported by UndefinedBehaviorSanitizer).
+    m_matrix.reset(new typename SolverTraits::Matrix(static_cast<std::size_t>(A.rows())));
     for(Eigen::Index c = 0; c < A.outerSize(); ++c)
       for(Sparse_matrix::InnerIterator it(A, c); it; ++it)
         m_matrix->set_coef(static_cast<std::size_t>(it.row()), static_cast<std::size_t>(it.col()), it.value(), true);

@@ -1,0 +1,507 @@
+// Copyright (c) 2026 The Isometric_shape_interpolation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s): The Isometric_shape_interpolation authors
+
+// The quality report: every method of methods.h on generated key-frames with known answers and
+// on the real key-frames of ../shared/data (when present), at s = 0.25, 0.5, 0.75 of the
+// key-frame sequence (t = s (K - 1) for K key-frames).
+//
+//   quality [--quick] [--check] [--data DIR] [--out DIR] [--repeat N] [--case SUBSTRING] [--s LIST]
+//
+// Every method is judged against the same target: the blended coordinates of our method with
+// the default options (`blended_coordinates()`), measured by `CGAL::measure_interpolation_errors()`.
+// Writes quality.csv and quality.md into the output directory (default: the current one).
+// --quick keeps the small cases only (ctest); --check asserts the known answers and exits 1
+// when one fails. --s 0.1,0.2,... evaluates other parameters (the summaries are at s = 0.5).
+
+#include "methods.h"
+
+#include "support/generated_key_frames.h"
+
+#include <CGAL/Isometric_shape_interpolation/IO/read_key_frame.h>
+#include <CGAL/Isometric_shape_interpolation/measure_interpolation_errors.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <ctime>
+#include <limits>
+#include <map>
+#include <sstream>
+#include <string>
+#include <sys/stat.h>
+#include <vector>
+
+#ifndef ISI_SOURCE_DIR
+#define ISI_SOURCE_DIR "."
+#endif
+
+namespace {
+
+using namespace ISI_bench;
+
+const double NaN = std::numeric_limits<double>::quiet_NaN();
+std::vector<double> SEQUENCE_PARAMETERS = {0.25, 0.5, 0.75}; // --s
+
+struct Case
+{
+  std::string name, group, description;
+  Key_frames keys;
+};
+
+struct Row
+{
+  std::string case_name, group, method;
+  std::size_t faces = 0, vertices = 0, keys = 0;
+  double s = 0., t = 0.;
+  CGAL::Isometric_interpolation_errors errors;
+  std::string status = "ok"; // or the reason of a failure
+  std::size_t clamped = 0, frame_iterations = 0;
+  bool fallback = false;
+  double time_ms = NaN, setup_ms = NaN;
+  double first_ms = NaN; // the first in-between after set-up (ours also analyses the frame pattern there)
+
+  bool ok() const { return status == "ok"; }
+};
+
+/// CPU time of the process (all threads), in seconds: on a shared machine wall-clock times
+/// measure the other users as much as the method.
+double cpu_seconds()
+{
+  timespec ts;
+  ::clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
+
+bool file_exists(const std::string& name)
+{
+  struct stat st;
+  return ::stat(name.c_str(), &st) == 0;
+}
+
+std::vector<Case> generated_cases()
+{
+  using namespace ISI_support;
+  std::vector<Case> cases;
+  auto add = [&](const std::string& name, const std::string& description, const std::vector<Triangle_soup>& soups) {
+    Case c{name, "generated", description, {}};
+    for(const Triangle_soup& s : soups) c.keys.push_back(to_mesh<Mesh>(s));
+    cases.push_back(std::move(c));
+  };
+  add("strip_roll", "flat strip 60x10 rolled by 1.8 pi (exact isometry)",
+      {rolled_strip(60, 10, 6., 1., 0.), rolled_strip(60, 10, 6., 1., 1.8 * PI)});
+  for(int degrees : {90, 180, 270})
+    add("tube_bend_" + std::to_string(degrees),
+        "open tube 24x48 (r 0.5, L 6), straight to bent by " + std::to_string(degrees) + " degrees",
+        {bent_tube(24, 48, 0.5, 6., 0.), bent_tube(24, 48, 0.5, 6., degrees * PI / 180.)});
+  add("twisted_bar", "closed square bar (60 segments, side 1, L 8), straight to twisted by pi",
+      {twisted_bar(60, 1., 8., 0.), twisted_bar(60, 1., 8., PI)});
+  {
+    const Triangle_soup tube = bent_tube(24, 48, 0.5, 6., 0.5 * PI, 0., true);
+    const double u = 1. / std::sqrt(3.);
+    add("rigid_rotation", "closed capped tube bent by 90 degrees, rotated by 120 degrees about (1,1,1)",
+        {tube, rotated(tube, u, u, u, 2. * PI / 3.)});
+  }
+  return cases;
+}
+
+struct Data_case
+{
+  std::string name, description;
+  bool is_small; // kept by --quick
+  std::vector<std::string> files;
+};
+
+std::vector<Case> data_cases(const std::string& data_dir, bool quick)
+{
+  const std::vector<Data_case> table = {
+    {"finger", "finger0 -> finger1 (closed, articulated bend)", false,
+     {"goast/finger/finger0.ply", "goast/finger/finger1.ply"}},
+    {"cactus01", "cactus0 -> cactus1 (closed)", false, {"goast/cactus/cactus0.ply", "goast/cactus/cactus1.ply"}},
+    {"cactus_seq", "cactus0 ... cactus5, 6 key-frames (t = 5 s)", false,
+     {"goast/cactus/cactus0.ply", "goast/cactus/cactus1.ply", "goast/cactus/cactus2.ply",
+      "goast/cactus/cactus3.ply", "goast/cactus/cactus4.ply", "goast/cactus/cactus5.ply"}},
+    {"plate121_AB", "plate121 rolledA -> rolledB (rolls in two directions)", true,
+     {"goast/plate/plate121_rolledA.ply", "goast/plate/plate121_rolledB.ply"}},
+    {"plate4SD_AB", "plate4SD rolledA -> rolledB (the same, finer)", false,
+     {"goast/plate/plate4SD_rolledA.ply", "goast/plate/plate4SD_rolledB.ply"}},
+    {"leaf_seq", "leaf original, bend-0, bend-1, bend-2, 4 key-frames (t = 3 s)", false,
+     {"leaf/original.obj", "leaf/bend-0.obj", "leaf/bend-1.obj", "leaf/bend-2.obj"}},
+    {"faces", "neutral -> smile (open, long boundary)", false, {"goast/faces/neutral.ply", "goast/faces/smile.ply"}},
+    {"rigid_cylinders", "xcylinder -> ycylinder (exact rigid rotation)", true,
+     {"rigid/xcylinder.obj", "rigid/ycylinder.obj"}},
+    {"monkey_saddle", "monkey_saddle_1 -> its mirror image _2 (isometric, not rigid)", true,
+     {"goast/hyperbolic/monkey_saddle_1.ply", "goast/hyperbolic/monkey_saddle_2.ply"}},
+  };
+  std::vector<Case> cases;
+  if(!file_exists(data_dir)) {
+    std::cout << "skipping the real key-frames: " << data_dir << " not found (use --data DIR)\n";
+    return cases;
+  }
+  for(const Data_case& d : table) {
+    if(quick && !d.is_small) continue;
+    Case c{d.name, "data", d.description, {}};
+    try {
+      for(const std::string& f : d.files) {
+        const std::string path = data_dir + "/" + f;
+        if(!file_exists(path)) throw std::runtime_error(path + " not found");
+        Mesh m;
+        CGAL::IO::read_key_frame(path, m);
+        c.keys.push_back(std::move(m));
+      }
+    } catch(const std::exception& e) {
+      std::cout << "skipping case " << d.name << ": " << e.what() << "\n";
+      continue;
+    }
+    cases.push_back(std::move(c));
+  }
+  return cases;
+}
+
+bool all_points_finite(const Mesh& m)
+{
+  for(auto v : vertices(m)) {
+    const Kernel::Point_3& p = m.point(v);
+    if(!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z())) return false;
+  }
+  return true;
+}
+
+std::vector<Row> evaluate(const Case& c, const std::vector<Method>& methods, int repeat)
+{
+  std::vector<Row> rows;
+  // The judge: our method with the default options gives every method the same target.
+  CGAL::Isometric_shape_interpolation<Mesh> judge(c.keys.front());
+  for(const Mesh& key : c.keys) judge.add_key_frame(key);
+  const double K = double(c.keys.size());
+  std::vector<std::vector<double>> weights;
+  std::vector<CGAL::Isometry_invariant_coordinates> targets;
+  for(double s : SEQUENCE_PARAMETERS) {
+    weights.push_back(judge.time_weights(s * (K - 1.)));
+    targets.push_back(judge.blended_coordinates(weights.back()));
+  }
+  for(const Method& method : methods) {
+    Row proto;
+    proto.case_name = c.name;
+    proto.group = c.group;
+    proto.method = method.name;
+    proto.faces = num_faces(c.keys.front());
+    proto.vertices = num_vertices(c.keys.front());
+    proto.keys = c.keys.size();
+    std::unique_ptr<Interpolation_method> m;
+    std::string setup_failure;
+    const double start = cpu_seconds();
+    try {
+      m = method.set_up(c.keys);
+    } catch(const std::exception& e) {
+      setup_failure = std::string("set-up failed: ") + e.what();
+    }
+    proto.setup_ms = 1e3 * (cpu_seconds() - start);
+    Mesh out = c.keys.front();
+    // The first in-between is timed apart: it may do one-time work (our method analyses the
+    // sparsity pattern of the frame system there), the table reports steady-state in-betweens.
+    if(m) {
+      try {
+        const double t0 = cpu_seconds();
+        m->blend(weights.front(), out);
+        proto.first_ms = 1e3 * (cpu_seconds() - t0);
+      } catch(const std::exception&) {
+        // reported below, at the timed in-between
+      }
+    }
+    for(std::size_t k = 0; k < SEQUENCE_PARAMETERS.size(); ++k) {
+      Row row = proto;
+      row.s = SEQUENCE_PARAMETERS[k];
+      row.t = row.s * (K - 1.);
+      if(!m) {
+        row.status = setup_failure;
+        rows.push_back(row);
+        continue;
+      }
+      try {
+        double best = std::numeric_limits<double>::infinity();
+        for(int r = 0; r < repeat; ++r) {
+          const double t0 = cpu_seconds();
+          const Blend_info info = m->blend(weights[k], out);
+          row.clamped = info.clamped_faces;
+          row.frame_iterations = info.frame_solver_iterations;
+          row.fallback = info.used_direct_fallback;
+          best = (std::min)(best, cpu_seconds() - t0);
+        }
+        row.time_ms = 1e3 * best;
+        if(!all_points_finite(out)) throw std::runtime_error("non-finite output");
+      } catch(const std::exception& e) {
+        row.status = std::string("failed: ") + e.what();
+      }
+      if(row.ok()) {
+        try {
+          row.errors = CGAL::measure_interpolation_errors(out, targets[k]);
+        } catch(const std::exception& e) {
+          // A valid outcome of a method, not a failure of the benchmark: e.g. LERP collapses faces.
+          row.status = std::string("degenerate output: ") + e.what();
+        }
+      }
+      rows.push_back(row);
+    }
+    std::cout << "  " << c.name << " / " << method.name << " done\n" << std::flush;
+  }
+  return rows;
+}
+
+std::string fmt(double x, const char* format = "%.3g")
+{
+  if(std::isnan(x)) return "n/a";
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, format, x);
+  return buffer;
+}
+
+/// "degenerate" or "failed", for the summary tables (the full table has the message).
+std::string short_status(const Row& r)
+{
+  return r.status.rfind("degenerate", 0) == 0 ? "degenerate" : "failed";
+}
+
+std::string csv_escape(std::string s)
+{
+  if(s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for(char ch : s) out += (ch == '"') ? std::string("\"\"") : std::string(1, ch);
+  return out + "\"";
+}
+
+void write_csv(const std::vector<Row>& rows, const std::string& name)
+{
+  std::ofstream out(name);
+  out << "case,group,faces,vertices,keys,method,s,t,edge_length_mean,edge_length_rms,edge_length_max,"
+         "dihedral_mean,dihedral_max,clamped_faces,frame_solver_iterations,direct_fallback,time_ms,setup_ms,"
+         "first_inbetween_ms,status\n";
+  out.precision(6);
+  for(const Row& r : rows) {
+    const bool ok = r.ok();
+    out << r.case_name << ',' << r.group << ',' << r.faces << ',' << r.vertices << ',' << r.keys << ','
+        << r.method << ',' << r.s << ',' << r.t << ',' << (ok ? r.errors.edge_length_mean : NaN) << ','
+        << (ok ? r.errors.edge_length_rms : NaN) << ',' << (ok ? r.errors.edge_length_max : NaN) << ','
+        << (ok ? r.errors.dihedral_mean : NaN) << ',' << (ok ? r.errors.dihedral_max : NaN) << ',' << r.clamped
+        << ',' << r.frame_iterations << ',' << (r.fallback ? 1 : 0) << ',' << r.time_ms << ',' << r.setup_ms << ',' << r.first_ms << ',' << csv_escape(r.status) << '\n';
+  }
+}
+
+const Row* find_row(const std::vector<Row>& rows, const std::string& c, const std::string& m, double s)
+{
+  for(const Row& r : rows)
+    if(r.case_name == c && r.method == m && r.s == s) return &r;
+  return nullptr;
+}
+
+/// Methods whose value (rms edge error or mean dihedral error) is clearly below ours; values
+/// within 0.1 % of each other, or closer than 1e-12 (rounding), are ties.
+std::string beaten_by(const std::vector<Row>& rows, const std::vector<Method>& methods, const std::string& c,
+                      double s, bool dihedral)
+{
+  const Row* ours = find_row(rows, c, "ISI", s);
+  if(ours == nullptr || !ours->ok()) return "n/a";
+  auto value = [&](const Row& r) { return dihedral ? r.errors.dihedral_mean : r.errors.edge_length_rms; };
+  std::string list;
+  for(const Method& m : methods) {
+    if(m.name == "ISI") continue;
+    const Row* r = find_row(rows, c, m.name, s);
+    if(r == nullptr || !r->ok()) continue;
+    const double a = value(*ours), b = value(*r);
+    if(b < a * (1. - 1e-3) && a - b > 1e-12)
+      list += (list.empty() ? "" : ", ") + ("**" + m.name + "** (" + fmt(dihedral ? b : 100. * b) + ")");
+  }
+  return list.empty() ? "none" : list;
+}
+
+void write_markdown(const std::vector<Row>& rows, const std::vector<Case>& cases, const std::vector<Method>& methods,
+                    const std::string& command, const std::string& name)
+{
+  std::ofstream out(name);
+  out << "# Quality report\n\n"
+      << "Made by `" << command << "`.\n\n"
+      << "Target of every method: the blended coordinates of our method with the default options "
+         "(`blended_coordinates()` of `CGAL::Isometric_shape_interpolation`, consistent in-plane angles), "
+         "measured by `CGAL::measure_interpolation_errors()`: relative edge-length error "
+         "|l - l*| / l* over all edges, dihedral error |wrap(theta - theta*)| over interior edges. "
+         "For K key-frames the in-between is at t = s (K - 1).\n\n";
+  out << "Methods:\n\n";
+  for(const Method& m : methods) out << "- **" << m.name << "**: " << m.description << "\n";
+  out << "\nCases:\n\n";
+  for(const Case& c : cases)
+    out << "- **" << c.name << "** (" << c.group << ", " << num_faces(c.keys.front()) << " faces, "
+        << c.keys.size() << " key-frames): " << c.description << "\n";
+
+  const double s_half = 0.5;
+  auto summary = [&](const std::string& title, bool dihedral) {
+    out << "\n## " << title << " at s = 0.5\n\n| case | faces |";
+    for(const Method& m : methods) out << ' ' << m.name << " |";
+    out << " ISI loses to |\n|---|---|";
+    for(std::size_t i = 0; i <= methods.size(); ++i) out << "---|";
+    out << '\n';
+    for(const Case& c : cases) {
+      out << "| " << c.name << " | " << num_faces(c.keys.front()) << " |";
+      for(const Method& m : methods) {
+        const Row* r = find_row(rows, c.name, m.name, s_half);
+        out << ' '
+            << (r == nullptr ? std::string("n/a") : !r->ok() ? short_status(*r)
+                                         : fmt(dihedral ? r->errors.dihedral_mean : 100. * r->errors.edge_length_rms))
+            << " |";
+      }
+      out << ' ' << beaten_by(rows, methods, c.name, s_half, dihedral) << " |\n";
+    }
+  };
+  summary("RMS edge-length error (%)", false);
+  summary("Mean dihedral error (rad)", true);
+
+  out << "\n## CPU time (ms): set-up / first in-between / one in-between at s = 0.5\n\n"
+         "Set-up: for ours construction + add_key_frame() of every key-frame; for DG topology, polar "
+         "decompositions and the factorization. Our first in-between also analyses the sparsity pattern of the "
+         "frame system. Single runs on a shared machine: read them as orders of magnitude; the speed ladder "
+         "measures properly.\n\n| case | faces |";
+  for(const Method& m : methods) out << ' ' << m.name << " |";
+  out << "\n|---|---|";
+  for(std::size_t i = 0; i < methods.size(); ++i) out << "---|";
+  out << '\n';
+  for(const Case& c : cases) {
+    out << "| " << c.name << " | " << num_faces(c.keys.front()) << " |";
+    for(const Method& m : methods) {
+      const Row* r = find_row(rows, c.name, m.name, s_half);
+      out << ' ' << (r == nullptr ? std::string("n/a") : fmt(r->setup_ms) + " / " + fmt(r->first_ms) + " / " + fmt(r->time_ms))
+          << " |";
+    }
+    out << '\n';
+  }
+
+  out << "\n## All results\n\n"
+         "| case | method | s | t | edge mean % | edge rms % | edge max % | dihedral mean | dihedral max | "
+         "clamped | CG iterations | in-between CPU ms |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for(const Row& r : rows) {
+    out << "| " << r.case_name << " | " << r.method << " | " << r.s << " | " << fmt(r.t, "%.4g") << " | ";
+    if(r.ok())
+      out << fmt(100. * r.errors.edge_length_mean) << " | " << fmt(100. * r.errors.edge_length_rms) << " | "
+          << fmt(100. * r.errors.edge_length_max) << " | " << fmt(r.errors.dihedral_mean) << " | "
+          << fmt(r.errors.dihedral_max) << " | " << r.clamped << " | " << r.frame_iterations
+          << (r.fallback ? " (fell back to direct)" : "") << " | " << fmt(r.time_ms) << " |\n";
+    else
+      out << r.status << " | | | | | | | |\n";
+  }
+}
+
+/// The known answers of the generated cases (and of the rigid data case, when present).
+bool check(const std::vector<Row>& rows)
+{
+  bool ok = true;
+  auto fail = [&](const std::string& what) {
+    std::cout << "CHECK FAILED: " << what << "\n";
+    ok = false;
+  };
+  std::size_t checked = 0;
+  for(const Row& r : rows) {
+    const std::string where = r.case_name + " / " + r.method + " at s = " + fmt(r.s);
+    const bool is_ours = r.method.rfind("ISI", 0) == 0;
+    // Baselines may legitimately collapse faces (LERP does); ours must always give a valid shape.
+    if(!r.ok()) {
+      if(is_ours || r.status.rfind("degenerate", 0) != 0) fail(where + ": " + r.status);
+      continue;
+    }
+    const CGAL::Isometric_interpolation_errors& e = r.errors;
+    if(!std::isfinite(e.edge_length_rms) || !std::isfinite(e.edge_length_max) || !std::isfinite(e.dihedral_max))
+      fail(where + ": non-finite errors");
+    if(r.case_name == "strip_roll" && r.method == "ISI") {
+      ++checked;
+      if(!(e.edge_length_rms < 1e-3)) fail(where + ": rms edge error " + fmt(e.edge_length_rms) + " >= 1e-3 on an isometry");
+    }
+    if(r.case_name == "strip_roll" && r.method == "LERP") {
+      ++checked;
+      if(!(e.edge_length_rms > 1e-2)) fail(where + ": LERP rms edge error " + fmt(e.edge_length_rms) + " <= 1e-2 on a roll");
+    }
+    if(r.case_name == "rigid_rotation" || r.case_name == "rigid_cylinders") {
+      ++checked;
+      if(is_ours || r.method == "DG") {
+        if(!(e.edge_length_max < 1e-9 && e.dihedral_max < 1e-8))
+          fail(where + ": a rigid motion is not reproduced (edge max " + fmt(e.edge_length_max) + ", dihedral max " +
+               fmt(e.dihedral_max) + ")");
+      } else if(r.method == "LERP" && !(e.edge_length_rms > 1e-2)) {
+        fail(where + ": LERP rms edge error " + fmt(e.edge_length_rms) + " <= 1e-2 on a large rotation");
+      }
+    }
+  }
+  if(checked == 0) fail("no known-answer case was evaluated");
+  std::cout << (ok ? "all checks passed (" : "checks failed (") << checked << " known-answer rows)\n";
+  return ok;
+}
+
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  bool quick = false, do_check = false;
+  int repeat = 1;
+  std::string data_dir = std::string(ISI_SOURCE_DIR) + "/../shared/data", out_dir = ".", only;
+  std::string command = "quality";
+  for(int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    command += " " + a;
+    auto value = [&]() -> std::string {
+      if(i + 1 >= argc) {
+        std::cerr << "error: " << a << " needs a value\n";
+        std::exit(2);
+      }
+      command += std::string(" ") + argv[i + 1];
+      return argv[++i];
+    };
+    if(a == "--quick") quick = true;
+    else if(a == "--check") do_check = true;
+    else if(a == "--data") data_dir = value();
+    else if(a == "--out") out_dir = value();
+    else if(a == "--repeat") repeat = (std::max)(1, std::atoi(value().c_str()));
+    else if(a == "--case") only = value();
+    else if(a == "--s") {
+      SEQUENCE_PARAMETERS.clear();
+      std::stringstream in(value());
+      std::string part;
+      while(std::getline(in, part, ',')) SEQUENCE_PARAMETERS.push_back(std::atof(part.c_str()));
+      if(SEQUENCE_PARAMETERS.empty()) {
+        std::cerr << "error: --s needs a comma-separated list of parameters\n";
+        return 2;
+      }
+    }
+    else {
+      std::cerr << "usage: " << argv[0] << " [--quick] [--check] [--data DIR] [--out DIR] [--repeat N] [--case SUBSTRING] [--s LIST]\n";
+      return 2;
+    }
+  }
+  ::mkdir(out_dir.c_str(), 0755);
+
+  std::vector<Method> methods;
+  for(const Method& m : interpolation_methods())
+    if(m.use & IN_QUALITY) methods.push_back(m);
+
+  std::vector<Case> cases = generated_cases();
+  for(Case& c : data_cases(data_dir, quick)) cases.push_back(std::move(c));
+  if(!only.empty())
+    cases.erase(std::remove_if(cases.begin(), cases.end(),
+                               [&](const Case& c) { return c.name.find(only) == std::string::npos; }),
+                cases.end());
+
+  std::vector<Row> rows;
+  for(const Case& c : cases) {
+    std::cout << c.name << " (" << num_faces(c.keys.front()) << " faces, " << c.keys.size() << " key-frames)\n";
+    try {
+      for(const Row& r : evaluate(c, methods, repeat)) rows.push_back(r);
+    } catch(const std::exception& e) {
+      // The judge itself failed (invalid key-frames): the case cannot be scored.
+      std::cout << "  case " << c.name << " skipped: " << e.what() << "\n";
+    }
+  }
+
+  write_csv(rows, out_dir + "/quality.csv");
+  write_markdown(rows, cases, methods, command, out_dir + "/quality.md");
+  std::cout << "wrote " << out_dir << "/quality.csv and " << out_dir << "/quality.md\n";
+  if(do_check && !check(rows)) return 1;
+  return 0;
+}

@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# Copyright (c) 2026 The Isometric_shape_interpolation authors.
+# SPDX-License-Identifier: GPL-3.0-or-later
+# The quality report: builds `quality`, runs it and makes the plots.
+#   run_quality.sh [--build DIR] [--out DIR] [any option of quality: --data DIR --quick --repeat N --case NAME]
+# Default build directory <repo>/build-bench, output <build>/benchmark-results/quality:
+# quality.md, quality.csv, quality_edge_rms.png, quality_dihedral.png, quality_along_t.png.
+set -euo pipefail
+source "$(dirname "$0")/common.sh"
+build="$root/build-bench"
+out=""
+args=()
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --build) build="$2"; shift 2 ;;
+    --out) out="$2"; shift 2 ;;
+    *) args+=("$1"); shift ;;
+  esac
+done
+[ -n "$out" ] || out="$build/benchmark-results/quality"
+mkdir -p "$out"
+isi_prepare "$build" quality
+"$build/bin/quality" --out "$out" ${args[@]+"${args[@]}"}
+"$python" "$here/report.py" quality "$out"
