@@ -201,8 +201,8 @@ std::vector<Row> evaluate(const Case& c, const std::vector<Method>& methods, int
     }
     proto.setup_ms = 1e3 * (cpu_seconds() - start);
     Mesh out = c.keys.front();
-    // The first in-between is timed apart: it may do one-time work (our method analyses the
-    // sparsity pattern of the frame system there), the table reports steady-state in-betweens.
+    // The first in-between is timed apart: it may do one-time work (the direct frame solve
+    // analyses the sparsity pattern there); the tables report steady-state in-betweens.
     if(m) {
       try {
         const double t0 = cpu_seconds();
@@ -359,8 +359,8 @@ void write_markdown(const std::vector<Row>& rows, const std::vector<Case>& cases
 
   out << "\n## CPU time (ms): set-up / first in-between / one in-between at s = 0.5\n\n"
          "Set-up: for ours construction + add_key_frame() of every key-frame; for DG topology, polar "
-         "decompositions and the factorization. Our first in-between also analyses the sparsity pattern of the "
-         "frame system. Single runs on a shared machine: read them as orders of magnitude; the speed ladder "
+         "decompositions and the factorization. The first in-between after set-up may do one-time work (the "
+         "direct frame solve analyses the sparsity pattern there). Single runs on a shared machine: read them as orders of magnitude; the speed ladder "
          "measures properly.\n\n| case | faces |";
   for(const Method& m : methods) out << ' ' << m.name << " |";
   out << "\n|---|---|";

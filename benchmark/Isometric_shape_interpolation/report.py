@@ -182,8 +182,8 @@ def speed(directory):
 
     out.append("## Set-up (ms)\n")
     out.append("ISI: construction + add_key_frame() of both key-frames. DG: topology, polar decompositions, "
-               "factorization of the Laplacian. Our first in-between also analyses the sparsity "
-               "pattern of the frame system: see the probes below.\n")
+               "factorization of the Laplacian. The first in-between after set-up may do one-time "
+               "work (the direct frame solve analyses the sparsity pattern there): see the probes below.\n")
     out.append("| faces | ISI set-up | DG set-up |")
     out.append("|---|---|---|")
     for f in sizes:

@@ -141,8 +141,8 @@ struct Cache
       method = m.set_up(k);
       method_key = key;
       out = std::make_unique<Mesh>(k.front());
-      // Untimed: the first in-between may do one-time work (ours analyses the sparsity pattern
-      // of the frame system there); the probes time it apart.
+      // Untimed: the first in-between may do one-time work (the direct frame solve analyses the
+      // sparsity pattern there); the probes time it apart.
       method->blend(weights_at(0.5), *out);
     }
     return *method;
