@@ -92,3 +92,44 @@ TEST(Properties, Random_meshes_and_rigid_motions)
   }
   report_figure("property_test_cases", cases);
 }
+
+TEST(Robustness, Sliver_faces_work_and_give_finite_output)
+{
+  // Two triangles, one of them a sliver whose area is 1e-8 of its longest edge squared: far above
+  // the degeneracy threshold (1e-14), so it must be accepted and reconstructed.
+  Triangle_soup s;
+  s.points = {{0., 0., 0.}, {1., 0., 0.}, {0.5, 1e-8, 0.}, {0.5, -1., 0.}};
+  s.triangles = {{0, 1, 2}, {1, 0, 3}};
+  const Mesh a = ISI_support::to_mesh<Mesh>(s);
+  const Mesh b = ISI_support::to_mesh<Mesh>(ISI_support::rotated(s, 0., 0., 1., 2.));
+  Interpolation interpolation(a);
+  interpolation.add_key_frame(a);
+  interpolation.add_key_frame(b);
+  Mesh out(a);
+  for(double t : {0., 0.5, 1., -10., 10.}) {
+    interpolation.interpolate(t, out);
+    EXPECT_TRUE(all_finite(positions(out))) << "t = " << t;
+  }
+  interpolation.interpolate(1., out);
+  EXPECT_LE(max_distance(positions(out), positions(b)), 1e-9);
+}
+
+TEST(Robustness, Extreme_extrapolation_is_finite_and_counts_clamped_faces)
+{
+  const Mesh a = ISI_support::to_mesh<Mesh>(ISI_support::bent_tube(12, 24, 0.5, 6., 0.));
+  const Mesh b = ISI_support::to_mesh<Mesh>(ISI_support::bent_tube(12, 24, 0.5, 6., PI, 0.5));
+  Interpolation interpolation(a);
+  interpolation.add_key_frame(a);
+  interpolation.add_key_frame(b);
+  Mesh out(a);
+  for(double t : {-10., 10.}) {
+    const auto report = interpolation.interpolate(t, out);
+    EXPECT_TRUE(all_finite(positions(out))) << "t = " << t;
+    EXPECT_LE(report.number_of_clamped_faces, num_faces(a));
+    std::cout << "t = " << t << ": " << report.number_of_clamped_faces << " clamped faces, "
+              << report.frame_solver_iterations << " CG iterations" << std::endl;
+  }
+  const auto report = interpolation.blend({5., -4.}, out);
+  EXPECT_TRUE(all_finite(positions(out)));
+  std::cout << "weights (5, -4): " << report.number_of_clamped_faces << " clamped faces" << std::endl;
+}
