@@ -207,8 +207,14 @@ inline std::vector<Method> interpolation_methods()
                      [](const Key_frames& k) -> std::unique_ptr<Interpolation_method> {
                        return std::make_unique<Lerp_method>(k);
                      }});
-  // Issue 6 (nonlinear refinement) adds its rows here: the refinement started from "ISI", and
+  // Issue 6: the nonlinear polish started from "ISI" (default polish options). Still to add:
   // the same Gauss-Newton started from key-frame 0.
+  methods.push_back({"ISI-polish", "our method, default options plus the nonlinear polish (mu = 1e-3)", IN_QUALITY,
+                     [](const Key_frames& k) -> std::unique_ptr<Interpolation_method> {
+                       CGAL::Isometric_shape_interpolation_options options;
+                       options.polish = true;
+                       return std::make_unique<Isometric_method>(k, options);
+                     }});
   return methods;
 }
 
