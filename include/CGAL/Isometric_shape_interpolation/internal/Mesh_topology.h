@@ -248,6 +248,22 @@ inline void find_components(Mesh_topology& topo, const std::vector<std::size_t>&
     topo.component_anchor_vertex[c] = topo.face_vertices[topo.component_anchor_face[c]][0];
 }
 
+/// Numbers the vertices whose positions are solved for (neither a component's anchor vertex,
+/// which fixes the translation, nor isolated): `unknown[v]` is the row of v, NONE otherwise.
+/// Returns their number. Shared by the vertex solve and the polish, which must agree.
+inline std::size_t number_free_vertices(const Mesh_topology& topo, std::vector<std::size_t>& unknown)
+{
+  const std::size_t nv = topo.number_of_vertices;
+  unknown.assign(nv, NONE);
+  std::vector<bool> is_fixed(nv, false);
+  for(std::size_t v : topo.component_anchor_vertex) is_fixed[v] = true;
+  for(std::size_t v : topo.isolated_vertices) is_fixed[v] = true;
+  std::size_t n = 0;
+  for(std::size_t v = 0; v < nv; ++v)
+    if(!is_fixed[v]) unknown[v] = n++;
+  return n;
+}
+
 /// Checks that `tm` has the connectivity of `topo` (same vertex count, same faces in the same
 /// order, each with the same cyclic vertex sequence) and names the first difference.
 /// `what` names the mesh in the message, e.g. "key-frame 2".

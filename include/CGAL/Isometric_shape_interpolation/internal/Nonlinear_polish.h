@@ -75,14 +75,7 @@ public:
   void set_up(const Mesh_topology& topo)
   {
     m_topo = &topo;
-    const std::size_t nv = topo.number_of_vertices;
-    m_unknown.assign(nv, NONE);
-    std::vector<bool> is_fixed(nv, false);
-    for(std::size_t v : topo.component_anchor_vertex) is_fixed[v] = true;
-    for(std::size_t v : topo.isolated_vertices) is_fixed[v] = true;
-    m_size = 0;
-    for(std::size_t v = 0; v < nv; ++v)
-      if(!is_fixed[v]) m_unknown[v] = m_size++;
+    m_size = number_free_vertices(topo, m_unknown);
     m_hinges.resize(topo.number_of_edges());
     for(std::size_t k = 0; k < topo.number_of_edges(); ++k) {
       Hinge& h = m_hinges[k];

@@ -28,14 +28,7 @@ public:
   void set_up(const Mesh_topology& topo)
   {
     m_topo = &topo;
-    const std::size_t nv = topo.number_of_vertices;
-    m_unknown.assign(nv, NONE);
-    std::vector<bool> is_fixed(nv, false);
-    for(std::size_t v : topo.component_anchor_vertex) is_fixed[v] = true;
-    for(std::size_t v : topo.isolated_vertices) is_fixed[v] = true;
-    std::size_t n = 0;
-    for(std::size_t v = 0; v < nv; ++v)
-      if(!is_fixed[v]) m_unknown[v] = n++;
+    const std::size_t n = number_free_vertices(topo, m_unknown);
 
     std::vector<Eigen::Triplet<double>> entries;
     entries.reserve(12 * topo.number_of_faces());
