@@ -18,6 +18,7 @@
 
 #include <CGAL/Isometric_shape_interpolation/internal/Geometry.h>
 #include <CGAL/Isometric_shape_interpolation/internal/Mesh_topology.h>
+#include <CGAL/Isometric_shape_interpolation/internal/Vertex_system.h>
 
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
@@ -41,31 +42,10 @@ public:
   /// Builds and factors the Laplacian of `topo` (which must outlive the object).
   void set_up(const ISI_internal::Mesh_topology& topo)
   {
-    const std::size_t NONE = ISI_internal::NONE;
     m_topo = &topo;
-    const std::size_t nv = topo.number_of_vertices;
-    m_unknown.assign(nv, NONE);
-    std::vector<bool> is_fixed(nv, false);
-    for(std::size_t v : topo.component_anchor_vertex) is_fixed[v] = true;
-    for(std::size_t v : topo.isolated_vertices) is_fixed[v] = true;
-    std::size_t n = 0;
-    for(std::size_t v = 0; v < nv; ++v)
-      if(!is_fixed[v]) m_unknown[v] = n++;
-    std::vector<Eigen::Triplet<double>> entries;
-    entries.reserve(12 * topo.number_of_faces());
-    for(const auto& fv : topo.face_vertices)
-      for(int c = 0; c < 3; ++c) {
-        const std::size_t i = m_unknown[fv[c]], j = m_unknown[fv[(c + 1) % 3]];
-        if(i != NONE) entries.emplace_back(int(i), int(i), 1.);
-        if(j != NONE) entries.emplace_back(int(j), int(j), 1.);
-        if(i != NONE && j != NONE) {
-          entries.emplace_back(int(i), int(j), -1.);
-          entries.emplace_back(int(j), int(i), -1.);
-        }
-      }
-    m_matrix.resize(Eigen::Index(n), Eigen::Index(n));
-    m_matrix.setFromTriplets(entries.begin(), entries.end());
-    m_matrix.makeCompressed();
+    // The same matrix as our vertex solve: both fit halfedge vectors in the least-squares sense.
+    const std::size_t n = ISI_internal::number_free_vertices(topo, m_unknown);
+    m_matrix = ISI_internal::vertex_laplacian(topo, m_unknown, n);
     if(n > 0) {
       m_solver.compute(m_matrix);
       if(m_solver.info() != Eigen::Success) throw std::runtime_error("Poisson baseline: factorization failed");

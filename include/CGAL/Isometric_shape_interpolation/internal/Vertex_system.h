@@ -21,6 +21,30 @@ namespace CGAL {
 namespace Isometric_interpolation {
 namespace internal {
 
+/// The matrix of the vertex solve on the `n` vertices numbered by `unknown` (see
+/// number_free_vertices()): the graph Laplacian with edge weight = number of incident faces.
+/// It depends on connectivity only; any least-squares fit of halfedge vectors shares it.
+inline Sparse_matrix vertex_laplacian(const Mesh_topology& topo, const std::vector<std::size_t>& unknown,
+                                      std::size_t n)
+{
+  std::vector<Eigen::Triplet<double>> entries;
+  entries.reserve(12 * topo.number_of_faces());
+  for(const auto& fv : topo.face_vertices)
+    for(int c = 0; c < 3; ++c) {
+      const std::size_t i = unknown[fv[c]], j = unknown[fv[(c + 1) % 3]];
+      if(i != NONE) entries.emplace_back(int(i), int(i), 1.);
+      if(j != NONE) entries.emplace_back(int(j), int(j), 1.);
+      if(i != NONE && j != NONE) {
+        entries.emplace_back(int(i), int(j), -1.);
+        entries.emplace_back(int(j), int(i), -1.);
+      }
+    }
+  Sparse_matrix L(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
+  L.setFromTriplets(entries.begin(), entries.end());
+  L.makeCompressed();
+  return L;
+}
+
 template <typename SolverTraits, typename ConcurrencyTag>
 class Vertex_system
 {
@@ -29,22 +53,7 @@ public:
   {
     m_topo = &topo;
     const std::size_t n = number_free_vertices(topo, m_unknown);
-
-    std::vector<Eigen::Triplet<double>> entries;
-    entries.reserve(12 * topo.number_of_faces());
-    for(const auto& fv : topo.face_vertices)
-      for(int c = 0; c < 3; ++c) {
-        const std::size_t i = m_unknown[fv[c]], j = m_unknown[fv[(c + 1) % 3]];
-        if(i != NONE) entries.emplace_back(int(i), int(i), 1.);
-        if(j != NONE) entries.emplace_back(int(j), int(j), 1.);
-        if(i != NONE && j != NONE) {
-          entries.emplace_back(int(i), int(j), -1.);
-          entries.emplace_back(int(j), int(i), -1.);
-        }
-      }
-    m_matrix.resize(Eigen::Index(n), Eigen::Index(n));
-    m_matrix.setFromTriplets(entries.begin(), entries.end());
-    m_matrix.makeCompressed();
+    m_matrix = vertex_laplacian(topo, m_unknown, n);
     if(n > 0 && !m_solver.factor(m_matrix)) throw solver_error("vertex system");
   }
 
