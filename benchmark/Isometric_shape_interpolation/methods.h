@@ -171,7 +171,7 @@ public:
     return Blend_info();
   }
 
-  const Deformation_gradient_interpolation& baseline() const { return m_dg; }
+  Deformation_gradient_interpolation& baseline() { return m_dg; }
 
 private:
   Key_frame_arrays m_arrays; // before m_dg: it refers to the topology

@@ -7,8 +7,9 @@
 //   setup/<method>      the one-time work for two key-frames (construction + add_key_frame for ours)
 //   inbetween/<method>  one in-between, t cycling through 0.25, 0.5, 0.75
 //   floor/backsub3      one back-substitution of the vertex Laplacian with three right-hand sides
-//                       (Eigen SimplicialLDLT, the library's default solver): what every global
-//                       linear method pays per in-between at least
+//                       (Eigen SimplicialLDLT, the library's default solver, through the library's
+//                       row-wise multi-right-hand-side kernel): what every global linear method
+//                       pays per in-between at least
 // Google Benchmark reports wall-clock and process CPU time (all threads). On a shared machine
 // the CPU time is the robust figure; compare figures of one run only.
 //
@@ -191,12 +192,15 @@ void register_benchmarks(const std::vector<Size>& sizes, const std::vector<Metho
         // Right after DG: its cached object holds the factored Laplacian.
         benchmark::RegisterBenchmark(("floor/backsub3" + suffix).c_str(), [size, m](benchmark::State& state) {
           auto& dg = dynamic_cast<Deformation_gradient_method&>(cache.set_up(size, m));
-          const Edge_vector_poisson_solver& solver = dg.baseline().poisson_solver();
+          Edge_vector_poisson_solver& solver = dg.baseline().poisson_solver();
           // The cost of a back-substitution does not depend on the values of the right-hand side.
-          const Eigen::MatrixXd B = Eigen::MatrixXd::Random(solver.size(), 3);
-          Eigen::MatrixXd X;
+          // It solves in place, so each iteration copies the right-hand sides first (a copy of
+          // 3 doubles per vertex, negligible against the two passes over the factor).
+          const Edge_vector_poisson_solver::Row_matrix B = Eigen::MatrixXd::Random(solver.size(), 3);
+          Edge_vector_poisson_solver::Row_matrix X;
           for(auto _ : state) {
-            solver.back_substitute(B, X);
+            X = B;
+            solver.back_substitute(X);
             benchmark::DoNotOptimize(X.data());
           }
           set_counters(state, size);

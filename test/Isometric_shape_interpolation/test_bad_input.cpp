@@ -2,9 +2,46 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Author(s): The Isometric_shape_interpolation authors
 
-// Bad input (issue 2): every case raises CGAL::Isometric_shape_interpolation_error with a
-// message naming the problem and where it is; the example program interpolate_two_meshes
+// Bad input (issues 2 and 5): every case raises CGAL::Isometric_shape_interpolation_error with
+// a message naming the problem and where it is; the example program interpolate_two_meshes
 // exits with status 2 on bad input and writes nothing.
+//
+// The cases of issue 5 and their tests (here unless named otherwise; tool_* are the ctest
+// cases of examples/Isometric_shape_interpolation/tool/tests/test_tool.sh):
+//
+// | input                                          | tests                                                    |
+// |------------------------------------------------|----------------------------------------------------------|
+// | missing, empty, truncated or non-mesh file     | Bad_file.MissingEmptyNotAMeshNoFaces, Bad_file.TruncatedFiles, |
+// |                                                | Example_program.ReturnsTwoAndWritesNothingOnBadInput,    |
+// |                                                | tool_missing_file, tool_empty_file, tool_truncated_file, |
+// |                                                | tool_non_mesh_file                                       |
+// | header counts above the data, negative or      | Bad_file.HeaderCountsLargerThanTheData,                  |
+// | out-of-range indices, 10^12 declared elements  | Bad_file.NegativeAndOutOfRangeIndices,                   |
+// |                                                | Bad_file.NonTriangleFaceAndBadIndex, Bad_file.ObjFiles,  |
+// |                                                | Bad_file.HugeDeclaredCountsAreRefusedWithoutAllocating   |
+// | quads or polygons                              | Bad_mesh.NonTriangleFace, Bad_file.NonTriangleFaceAndBadIndex, |
+// |                                                | Bad_file.ObjFiles, Bad_file.StlFiles                     |
+// | other vertex count, face count or face lists   | Bad_key_frame.DifferentVertexCount,                      |
+// |                                                | Bad_key_frame.DifferentFaceCountNamesTheFirstDifferingFace, |
+// |                                                | Bad_key_frame.DifferentConnectivity, tool_mismatched_connectivity |
+// | NaN or infinite coordinates                    | Bad_key_frame.NonFiniteCoordinates, Bad_file.NonFiniteCoordinate, |
+// |                                                | Bad_file.ObjFiles, Bad_file.StlFiles, tool_no_partial_output |
+// | zero-area or collinear face; sliver            | Bad_key_frame.ZeroAreaFace, tool_no_partial_output;      |
+// |                                                | Robustness.Sliver_faces_work_and_give_finite_output (test_properties.cpp) |
+// | non-manifold edge or vertex, inconsistent      | Bad_file.NonManifoldEdge, Bad_file.NonManifoldVertex,    |
+// | orientation                                    | Bad_file.InconsistentOrientation                         |
+// | isolated vertices: carried through, kept in    | Robust_file.IsolatedVerticesAreKeptInFileOrder,          |
+// | file order, placed at the blend of positions   | Robust_file.IsolatedVerticesAreCarriedThroughAsTheBlendOfTheirPositions, |
+// |                                                | tool_isolated_vertex                                     |
+// | several components, open boundaries, one or    | Robustness.Single_triangle_two_triangles_open_boundaries_and_several_components_work |
+// | two triangles                                  | (test_properties.cpp); Round_trip.*, Key_frames.EachComponentIsPlacedOnItsOwn (test_core.cpp) |
+// | extreme extrapolation (t = +-10, weights 5/-4) | Robustness.Extreme_extrapolation_is_finite_and_counts_clamped_faces, |
+// |                                                | Properties.Random_meshes_and_rigid_motions (test_properties.cpp), |
+// |                                                | Options.ExtrapolationClampsFacesAndNeverGivesNaN (test_core.cpp), tool_weights |
+// | mirror-image key-frames (goast/hyperbolic)     | Real_data.MirrorImageKeyFramesGiveFiniteInBetweensWithTheDocumentedError |
+// |                                                | (test_real_data.cpp)                                     |
+// | output in a missing or read-only directory     | tool_missing_output_directory, tool_read_only_output_directory, |
+// |                                                | tool_no_partial_output, Example_program.ReturnsTwoAndWritesNothingOnBadInput |
 
 #include "test_support.h"
 
@@ -13,8 +50,13 @@
 
 #include <gmock/gmock.h>
 
+#include <chrono>
+#include <cstdint>
+#include <cstring>
 #include <limits>
+#include <sys/resource.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 using namespace ISI_test;
 using ::testing::AllOf;
@@ -124,6 +166,45 @@ TEST(Bad_key_frame, DifferentConnectivity)
   const Positions before = positions(out);
   EXPECT_THAT(error_message([&] { CGAL::interpolate_isometrically(k0, k1, 0.5, out); }), HasSubstr("face 4"));
   EXPECT_EQ(max_distance(positions(out), before), 0.);
+}
+
+TEST(Bad_key_frame, DifferentFaceCountNamesTheFirstDifferingFace)
+{
+  // The strip without one interior face (all its corners interior, so the rest stays manifold):
+  // the face lists agree up to that face.
+  const Mesh k0 = strip_mesh();
+  std::size_t removed = 0;
+  for(Mesh::Face_index f : k0.faces()) {
+    bool is_interior = true;
+    for(Mesh::Vertex_index v : vertices_around_face(k0.halfedge(f), k0)) is_interior = is_interior && !k0.is_border(v);
+    if(is_interior) break;
+    ++removed;
+  }
+  ASSERT_LT(removed, num_faces(k0));
+  Triangle_soup s = strip();
+  s.triangles.erase(s.triangles.begin() + std::ptrdiff_t(removed));
+  const Mesh holed = ISI_support::to_mesh<Mesh>(s);
+  ASSERT_EQ(num_vertices(holed), num_vertices(k0));
+  ASSERT_EQ(num_faces(holed) + 1, num_faces(k0));
+  const std::string face = "face " + std::to_string(removed);
+  // A key-frame with one face less, given third.
+  Interpolation interpolation(k0);
+  interpolation.add_key_frame(k0);
+  interpolation.add_key_frame(k0);
+  EXPECT_THAT(error_message([&] { interpolation.add_key_frame(holed); }),
+              AllOf(HasSubstr("key-frame 2"), HasSubstr("35 faces"), HasSubstr("36"), HasSubstr(face)));
+  EXPECT_EQ(interpolation.number_of_key_frames(), 2u);
+  // A key-frame with one face more.
+  Interpolation other(holed);
+  EXPECT_THAT(error_message([&] { other.add_key_frame(k0); }),
+              AllOf(HasSubstr("key-frame 0"), HasSubstr("36 faces"), HasSubstr("35"), HasSubstr(face)));
+  // Without its last face (a corner of the strip, whose vertex is then in no face): the faces
+  // agree as far as both go, and the first differing face is the one only the reference has.
+  Triangle_soup shorter = strip();
+  shorter.triangles.pop_back();
+  const Mesh k_shorter = ISI_support::to_mesh<Mesh>(shorter);
+  EXPECT_THAT(error_message([&] { interpolation.add_key_frame(k_shorter); }),
+              AllOf(HasSubstr("key-frame 2"), HasSubstr("35 faces"), HasSubstr("face 35")));
 }
 
 TEST(Bad_key_frame, NonFiniteCoordinates)
@@ -364,6 +445,486 @@ TEST(Good_file, ReadKeyFrameReadsAValidFile)
   EXPECT_EQ(num_vertices(tm), num_vertices(k0));
   EXPECT_EQ(num_faces(tm), num_faces(k0));
   EXPECT_EQ(max_distance(positions(tm), positions(k0)), 0.);
+}
+
+// =============================================================================================
+// Files: truncated, forged and hostile (issue 5)
+
+namespace {
+
+/// The soup as ASCII OFF text (17 digits), with `comment` as a comment line after the counts.
+std::string off_text(const Triangle_soup& s, const std::string& comment = "")
+{
+  std::ostringstream out;
+  out.precision(17);
+  out << "OFF\n" << s.points.size() << " " << s.triangles.size() << " 0\n";
+  if(!comment.empty()) out << "# " << comment << "\n";
+  for(const auto& p : s.points) out << p[0] << " " << p[1] << " " << p[2] << "\n";
+  for(const auto& t : s.triangles) out << "3 " << t[0] << " " << t[1] << " " << t[2] << "\n";
+  return out.str();
+}
+
+std::string ply_header(std::size_t nv, std::size_t nf, const std::string& format = "ascii")
+{
+  return "ply\nformat " + format + " 1.0\nelement vertex " + std::to_string(nv) +
+         "\nproperty double x\nproperty double y\nproperty double z\nelement face " + std::to_string(nf) +
+         "\nproperty list uchar int vertex_indices\nend_header\n";
+}
+
+const std::string TRIANGLE = "0 0 0\n1 0 0\n0 1 0\n"; // three vertices, one per line
+
+/// The first `n` lines of `text`.
+std::string first_lines(const std::string& text, std::size_t n)
+{
+  std::size_t end = 0;
+  for(std::size_t i = 0; i < n; ++i) end = text.find('\n', end) + 1;
+  return text.substr(0, end);
+}
+
+std::string file_content(const std::string& fname)
+{
+  std::ifstream in(fname, std::ios::binary);
+  std::ostringstream out;
+  out << in.rdbuf();
+  return out.str();
+}
+
+void write_bytes(const std::string& fname, const std::string& bytes)
+{
+  std::ofstream out(fname, std::ios::binary);
+  out << bytes;
+  ASSERT_TRUE(out.good()) << "cannot write " << fname;
+}
+
+/// The bytes of `tm` written by CGAL to a file named `name` (its format from the extension).
+std::string written_by_cgal(const Temporary_directory& dir, const std::string& name, const Mesh& tm, bool binary)
+{
+  const std::string fname = dir.file("cgal_" + name);
+  EXPECT_TRUE(CGAL::IO::write_polygon_mesh(fname, tm, CGAL::parameters::use_binary_mode(binary).stream_precision(17)));
+  const std::string bytes = file_content(fname);
+  std::filesystem::remove(fname);
+  return bytes;
+}
+
+/// Writes `bytes` to the file `name` and returns the mesh read_key_frame reads from it.
+Mesh read_good(const Temporary_directory& dir, const std::string& name, const std::string& bytes)
+{
+  const std::string fname = dir.file(name);
+  write_bytes(fname, bytes);
+  Mesh tm;
+  try {
+    CGAL::IO::read_key_frame(fname, tm);
+  } catch(const std::exception& e) {
+    ADD_FAILURE() << name << " refused: " << e.what();
+  }
+  return tm;
+}
+
+/// read_error() for bytes written in binary mode.
+std::string read_bytes_error(const Temporary_directory& dir, const std::string& name, const std::string& bytes)
+{
+  const std::string fname = dir.file(name);
+  write_bytes(fname, bytes);
+  Mesh tm = ISI_support::to_mesh<Mesh>(strip());
+  const std::size_t before = num_vertices(tm);
+  const std::string m = error_message([&] { CGAL::IO::read_key_frame(fname, tm); });
+  EXPECT_THAT(m, StartsWith(fname)) << "the message must start with the file name";
+  EXPECT_EQ(num_vertices(tm), before) << "a refused file must leave the mesh unchanged";
+  return m;
+}
+
+/// The vertex indices of every face, in face order.
+std::vector<std::vector<std::size_t>> face_lists(const Mesh& tm)
+{
+  std::vector<std::vector<std::size_t>> lists;
+  for(Mesh::Face_index f : tm.faces()) {
+    lists.emplace_back();
+    for(Mesh::Vertex_index v : vertices_around_face(tm.halfedge(f), tm)) lists.back().push_back(std::size_t(v));
+  }
+  return lists;
+}
+
+std::string little_endian_uint32(std::uint32_t n)
+{
+  std::string bytes(4, '\0');
+  for(int i = 0; i < 4; ++i) bytes[std::size_t(i)] = char((n >> (8 * i)) & 0xff);
+  return bytes;
+}
+
+std::string little_endian_float(float x)
+{
+  std::uint32_t bits;
+  std::memcpy(&bits, &x, sizeof bits);
+  return little_endian_uint32(bits);
+}
+
+/// A binary STL file: 80-byte header, the count (`declared`, or the number of triangles), and
+/// one 50-byte record per triangle.
+std::string binary_stl(const std::vector<std::array<std::array<float, 3>, 3>>& triangles, std::string header = "",
+                       long long declared = -1)
+{
+  header.resize(80, ' ');
+  std::string bytes = header + little_endian_uint32(std::uint32_t(declared < 0 ? triangles.size() : std::size_t(declared)));
+  for(const auto& t : triangles) {
+    for(int i = 0; i < 3; ++i) bytes += little_endian_float(0.f); // normal
+    for(const auto& p : t)
+      for(float x : p) bytes += little_endian_float(x);
+    bytes += std::string(2, '\0');
+  }
+  return bytes;
+}
+
+std::string ascii_stl_facet(const std::vector<std::string>& corners)
+{
+  std::string facet = "facet normal 0 0 1\n  outer loop\n";
+  for(const std::string& c : corners) facet += "    vertex " + c + "\n";
+  return facet + "  endloop\nendfacet\n";
+}
+
+} // namespace
+
+TEST(Bad_file, TruncatedFiles)
+{
+  Temporary_directory dir;
+  const Triangle_soup s = strip(); // 28 vertices, 36 faces
+  // A long comment keeps the byte count above what the header declares, so that the reader
+  // itself must notice the end of the data.
+  const std::string off = off_text(s, std::string(2000, '~'));
+  EXPECT_THAT(read_error(dir, "cut_in_vertices.off", first_lines(off, 3 + 14)),
+              AllOf(HasSubstr("after 14 of its 28 vertices"), HasSubstr("truncated")));
+  EXPECT_THAT(read_error(dir, "cut_in_faces.off", first_lines(off, 3 + 28 + 10)),
+              AllOf(HasSubstr("after 10 of its 36 faces"), HasSubstr("truncated")));
+  // Cut inside a line: a vertex with two coordinates, a face with one of its three indices.
+  const std::string vertex_line = first_lines(off, 3 + 14);
+  const std::string cut_vertex = vertex_line + off.substr(vertex_line.size(), off.find(' ', vertex_line.size() + 1) -
+                                                                                   vertex_line.size());
+  EXPECT_THAT(read_error(dir, "cut_in_a_vertex.off", cut_vertex + "\n"),
+              AllOf(HasSubstr("vertex 14"), HasSubstr("three numeric coordinates")));
+  const std::string face_lines = first_lines(off, 3 + 28 + 5);
+  EXPECT_THAT(read_error(dir, "cut_in_a_face.off", face_lines + off.substr(face_lines.size(), 4)),
+              AllOf(HasSubstr("face 5 declares 3 vertices but lists only 1"), HasSubstr("truncated")));
+  // Without the padding the header check refuses it before reading any vertex.
+  EXPECT_THAT(read_error(dir, "cut_short.off", first_lines(off_text(s), 2 + 3)),
+              AllOf(HasSubstr("declares 28 vertices and 36 faces"), HasSubstr("truncated")));
+
+  // PLY, ASCII and binary, cut in the face list and inside the last face.
+  const Mesh tm = strip_mesh();
+  const std::string ascii_ply = written_by_cgal(dir, "a.ply", tm, false);
+  const ::testing::Matcher<std::string> refused_ply = AnyOf(HasSubstr("truncated"), HasSubstr("not a readable ply"));
+  EXPECT_THAT(read_error(dir, "cut.ply", ascii_ply.substr(0, ascii_ply.size() - 40)), refused_ply);
+  const std::string binary_ply = written_by_cgal(dir, "b.ply", tm, true);
+  ASSERT_NE(binary_ply.find("binary_little_endian"), std::string::npos);
+  EXPECT_THAT(read_bytes_error(dir, "cut_binary.ply", binary_ply.substr(0, binary_ply.size() - 7)), refused_ply);
+  EXPECT_THAT(read_bytes_error(dir, "cut_binary_in_vertices.ply", binary_ply.substr(0, binary_ply.find("end_header") + 11 + 24 * 10 + 5)),
+              refused_ply);
+
+  // STL: binary cut inside a triangle record, ASCII cut inside a facet.
+  const std::string binary = written_by_cgal(dir, "b.stl", tm, true);
+  ASSERT_EQ(binary.size(), 84u + 50u * 36u);
+  EXPECT_THAT(read_bytes_error(dir, "cut_binary.stl", binary.substr(0, binary.size() - 20)),
+              AllOf(HasSubstr("36 triangles"), HasSubstr("truncated or not STL")));
+  const std::string ascii = written_by_cgal(dir, "a.stl", tm, false);
+  ASSERT_EQ(ascii.compare(0, 5, "solid"), 0);
+  EXPECT_THAT(read_error(dir, "cut.stl", ascii.substr(0, ascii.find("endloop", ascii.size() / 2))),
+              AllOf(HasSubstr("ends inside facet"), HasSubstr("truncated")));
+  EXPECT_THAT(read_error(dir, "no_endsolid.stl", ascii.substr(0, ascii.rfind("endsolid"))),
+              AllOf(HasSubstr("endsolid"), HasSubstr("truncated")));
+
+  // OBJ: cut inside a vertex line and inside a face line.
+  EXPECT_THAT(read_error(dir, "cut_vertex.obj", "v 0 0 0\nv 1 0 0\nv 0 1"),
+              AllOf(HasSubstr("line 3"), HasSubstr("vertex 2 has 2 numbers")));
+  EXPECT_THAT(read_error(dir, "cut_face.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 -1 0\nf 1 2 3\nf 2 1"),
+              AllOf(HasSubstr("face 1"), HasSubstr("2 vertices")));
+}
+
+TEST(Bad_file, HeaderCountsLargerThanTheData)
+{
+  Temporary_directory dir;
+  const std::string padding = "# " + std::string(200, '~') + "\n"; // past the byte check: the reader must notice
+  // OFF: 5 vertices declared, 3 given (the face line reads as a fourth vertex), or 4 faces declared, 1 given.
+  EXPECT_THAT(read_error(dir, "vertices.off", "OFF\n5 1 0\n" + padding + TRIANGLE + "3 0 1 2\n"),
+              AllOf(HasSubstr("after 4 of its 5 vertices"), HasSubstr("truncated")));
+  EXPECT_THAT(read_error(dir, "faces.off", "OFF\n3 4 0\n" + padding + TRIANGLE + "3 0 1 2\n"),
+              AllOf(HasSubstr("after 1 of its 4 faces"), HasSubstr("truncated")));
+  // PLY: more vertices or faces declared than given.
+  EXPECT_THAT(read_error(dir, "vertices.ply", ply_header(5, 1) + TRIANGLE + "3 0 1 2\n"), HasSubstr("not a readable ply"));
+  EXPECT_THAT(read_error(dir, "faces.ply", ply_header(3, 4) + TRIANGLE + "3 0 1 2\n"), HasSubstr("not a readable ply"));
+  // Negative or non-integer counts.
+  EXPECT_THAT(read_error(dir, "negative.off", "OFF\n-3 1 0\n" + TRIANGLE + "3 0 1 2\n"),
+              AllOf(HasSubstr("counts must be non-negative integers"), HasSubstr("-3")));
+  std::string header = ply_header(3, 1);
+  header.replace(header.find("vertex 3"), 8, "vertex -3");
+  EXPECT_THAT(read_error(dir, "negative.ply", header + TRIANGLE + "3 0 1 2\n"),
+              AllOf(HasSubstr("'vertex'"), HasSubstr("-3"), HasSubstr("not a non-negative integer")));
+}
+
+#if defined(__SANITIZE_ADDRESS__)
+#define ISI_TEST_UNDER_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define ISI_TEST_UNDER_ASAN 1
+#endif
+#endif
+
+TEST(Bad_file, HugeDeclaredCountsAreRefusedWithoutAllocating)
+{
+  Temporary_directory dir;
+  const std::string huge = "1000000000000"; // 10^12
+  struct Case
+  {
+    std::string name, bytes, count;
+  };
+  std::string ply_vertices = ply_header(3, 1), ply_faces = ply_header(3, 1);
+  ply_vertices.replace(ply_vertices.find("vertex 3"), 8, "vertex " + huge);
+  ply_faces.replace(ply_faces.find("face 1"), 6, "face " + huge);
+  const std::vector<Case> cases = {
+    {"vertices.off", "OFF\n" + huge + " 1 0\n" + TRIANGLE + "3 0 1 2\n", huge + " vertices"},
+    {"faces.off", "OFF\n3 " + huge + " 0\n" + TRIANGLE + "3 0 1 2\n", huge + " faces"},
+    {"vertices.ply", ply_vertices + TRIANGLE + "3 0 1 2\n", huge + " vertex"},
+    {"faces.ply", ply_faces + TRIANGLE + "3 0 1 2\n", huge + " face"},
+    {"triangles.stl", binary_stl({{{{{0, 0, 0}}, {{1, 0, 0}}, {{0, 1, 0}}}}}, "", 4000000000LL), "4000000000 triangles"}};
+  for(const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    const auto start = std::chrono::steady_clock::now();
+    const std::string m = read_bytes_error(dir, c.name, c.bytes);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_THAT(m, AllOf(HasSubstr(c.count), HasSubstr("truncated")));
+    // Reading, or merely allocating, 10^12 entries would take far longer (or fail with bad_alloc).
+    EXPECT_LT(seconds, 1.) << "the refusal took " << seconds << " s";
+  }
+
+#ifdef ISI_TEST_UNDER_ASAN
+  std::cout << "AddressSanitizer reserves terabytes of address space: skipping the run under an address-space limit" << std::endl;
+#else
+  // Under an address-space limit of 256 MB above the current size, reserving the 10^8 declared
+  // vertices (2.4 GB) throws std::bad_alloc: only a reader that refuses first passes.
+  for(const Case& c : {Case{"limited.off", "OFF\n100000000 1 0\n" + TRIANGLE + "3 0 1 2\n", ""},
+                       Case{"limited.ply", [] {
+                              std::string h = ply_header(3, 1);
+                              return h.replace(h.find("vertex 3"), 8, "vertex 100000000") + TRIANGLE + "3 0 1 2\n";
+                            }(), ""}}) {
+    SCOPED_TRACE(c.name);
+    const std::string fname = dir.file(c.name);
+    write_bytes(fname, c.bytes);
+    std::cout.flush();
+    const pid_t child = fork();
+    ASSERT_GE(child, 0);
+    if(child == 0) {
+      long pages = 0;
+      std::ifstream("/proc/self/statm") >> pages;
+      const rlim_t limit = rlim_t(pages) * rlim_t(sysconf(_SC_PAGESIZE)) + (rlim_t(256) << 20);
+      const struct rlimit r = {limit, limit};
+      if(setrlimit(RLIMIT_AS, &r) != 0) _exit(5);
+      Mesh tm;
+      try {
+        CGAL::IO::read_key_frame(fname, tm);
+      } catch(const CGAL::Isometric_shape_interpolation_error&) {
+        _exit(0);
+      } catch(const std::bad_alloc&) {
+        _exit(3);
+      } catch(...) {
+        _exit(4);
+      }
+      _exit(6);
+    }
+    int status = 0;
+    ASSERT_EQ(waitpid(child, &status, 0), child);
+    ASSERT_TRUE(WIFEXITED(status)) << "the reader was killed by signal " << WTERMSIG(status);
+    EXPECT_EQ(WEXITSTATUS(status), 0) << "3: std::bad_alloc (it allocated the declared size), 4: another exception, "
+                                         "5: setrlimit failed, 6: the file was accepted";
+  }
+#endif
+}
+
+TEST(Bad_file, NegativeAndOutOfRangeIndices)
+{
+  Temporary_directory dir;
+  EXPECT_THAT(read_error(dir, "negative.off", "OFF\n3 1 0\n" + TRIANGLE + "3 0 1 -1\n"),
+              AllOf(HasSubstr("face 0"), HasSubstr("'-1'"), HasSubstr("3 vertices")));
+  EXPECT_THAT(read_error(dir, "one_past.off", "OFF\n3 1 0\n" + TRIANGLE + "3 0 1 3\n"),
+              AllOf(HasSubstr("face 0"), HasSubstr("'3'"), HasSubstr("3 vertices")));
+  EXPECT_THAT(read_error(dir, "overflow.off", "OFF\n3 1 0\n" + TRIANGLE + "3 0 1 99999999999999999999\n"),
+              AllOf(HasSubstr("face 0"), HasSubstr("99999999999999999999"), HasSubstr("3 vertices")));
+  EXPECT_THAT(read_error(dir, "negative.ply", ply_header(3, 1) + TRIANGLE + "3 0 1 -1\n"),
+              AllOf(HasSubstr("face 0"), HasSubstr("vertex -1 (a negative index)"), HasSubstr("3 vertices")));
+  EXPECT_THAT(read_error(dir, "one_past.ply", ply_header(3, 1) + TRIANGLE + "3 0 1 3\n"),
+              AllOf(HasSubstr("face 0"), HasSubstr("vertex 3"), HasSubstr("3 vertices")));
+  // Binary PLY: two faces, the second with the index -2.
+  std::string binary = ply_header(4, 2, "binary_little_endian");
+  for(double x : {0., 0., 0., 1., 0., 0., 0., 1., 0., 0., -1., 0.}) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &x, sizeof bits);
+    binary += little_endian_uint32(std::uint32_t(bits)) + little_endian_uint32(std::uint32_t(bits >> 32));
+  }
+  auto face = [](int a, int b, int c) {
+    std::string bytes(1, char(3));
+    for(int i : {a, b, c}) bytes += little_endian_uint32(std::uint32_t(i));
+    return bytes;
+  };
+  EXPECT_THAT(read_bytes_error(dir, "negative_binary.ply", binary + face(0, 1, 2) + face(1, 0, -2)),
+              AllOf(HasSubstr("face 1"), HasSubstr("vertex -2 (a negative index)"), HasSubstr("4 vertices")));
+}
+
+TEST(Bad_file, ObjFiles)
+{
+  Temporary_directory dir;
+  const std::string v = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+  // Relative indices, texture and normal indices, tabs, CRLF, groups and materials: the same
+  // mesh as with plain 1-based indices.
+  const Mesh plain = read_good(dir, "plain.obj", v + "v 0 -1 0\nf 1 2 3\nf 2 1 4\n");
+  const Mesh forms = read_good(dir, "forms.obj",
+                               "# a comment\r\nmtllib m.mtl\r\no part\r\n" + v + "vt 0 0\r\nvn 0 0 1\r\ns off\r\nusemtl red\r\n"
+                               "f -3/1/1 -2/1/1 -1/1/1\r\nv 0 -1 0\r\nf\t2//1\t1//1\t-1//1\r\nl 1 2\r\n");
+  ASSERT_EQ(num_vertices(plain), 4u);
+  EXPECT_EQ(num_vertices(forms), 4u);
+  EXPECT_EQ(face_lists(forms), face_lists(plain));
+  EXPECT_EQ(max_distance(positions(forms), positions(plain)), 0.);
+
+  EXPECT_THAT(read_error(dir, "zero.obj", v + "f 0 1 2\n"),
+              AllOf(HasSubstr("line 4"), HasSubstr("face 0"), HasSubstr("index 0"), HasSubstr("start at 1")));
+  EXPECT_THAT(read_error(dir, "past.obj", v + "f 1 2 4\n"),
+              AllOf(HasSubstr("line 4"), HasSubstr("face 0"), HasSubstr("vertex 4 (1-based)"), HasSubstr("3 vertices")));
+  EXPECT_THAT(read_error(dir, "before.obj", v + "f 1 2 -4\n"),
+              AllOf(HasSubstr("line 4"), HasSubstr("face 0"), HasSubstr("-4"), HasSubstr("counts back past the first vertex")));
+  // A relative index counts from the vertices read so far, not from all of them.
+  EXPECT_THAT(read_error(dir, "relative_early.obj", "v 0 0 0\nv 1 0 0\nf 1 2 -3\nv 0 1 0\n"),
+              AllOf(HasSubstr("line 3"), HasSubstr("-3"), HasSubstr("2 vertices read so far")));
+  EXPECT_THAT(read_error(dir, "overflow.obj", v + "f 1 2 99999999999999999999\n"),
+              AllOf(HasSubstr("face 0"), HasSubstr("99999999999999999999")));
+  // What CGAL's OBJ reader would drop silently.
+  EXPECT_THAT(read_error(dir, "junk.obj", v + "f 1 2 3 junk\n"), AllOf(HasSubstr("line 4"), HasSubstr("'junk' is not a vertex index")));
+  EXPECT_THAT(read_error(dir, "fraction.obj", v + "f 1 2 3.7\n"), AllOf(HasSubstr("face 0"), HasSubstr("'3.7'")));
+  EXPECT_THAT(read_error(dir, "bad_normal.obj", v + "f 1/1/x 2 3\n"), AllOf(HasSubstr("face 0"), HasSubstr("'1/1/x'")));
+  EXPECT_THAT(read_error(dir, "quad.obj", v + "v 1 1 0\nf 1 2 4 3\n"),
+              AllOf(HasSubstr("face 0"), HasSubstr("4 vertices"), HasSubstr("triangulate")));
+  EXPECT_THAT(read_error(dir, "empty_face.obj", v + "f 1 2 3\nf\n"), AllOf(HasSubstr("face 1"), HasSubstr("0 vertices")));
+  for(const std::string bad : {"nan", "inf", "-inf"})
+    EXPECT_THAT(read_error(dir, "non_finite.obj", "v 0 0 0\nv 1 " + bad + " 0\nv 0 1 0\nf 1 2 3\n"),
+                AllOf(HasSubstr("vertex 1"), HasSubstr("non-finite")));
+  EXPECT_THAT(read_error(dir, "two_coordinates.obj", "v 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"),
+              AllOf(HasSubstr("line 1"), HasSubstr("vertex 0 has 2 numbers")));
+  EXPECT_THAT(read_error(dir, "word.obj", "v 0 0 zero\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"),
+              AllOf(HasSubstr("line 1"), HasSubstr("'zero' is not a number")));
+  EXPECT_THAT(read_error(dir, "statement.obj", v + "hello world\nf 1 2 3\n"),
+              AllOf(HasSubstr("line 4"), HasSubstr("'hello' is not an OBJ statement")));
+  EXPECT_THAT(read_error(dir, "vertices_only.obj", v), HasSubstr("no faces"));
+}
+
+TEST(Bad_file, StlFiles)
+{
+  Temporary_directory dir;
+  // Binary and ASCII STL of the strip: corners with equal coordinates become one vertex, so
+  // the mesh has the strip's vertices (in the order of first appearance) and faces.
+  const Triangle_soup s = strip();
+  const Mesh tm = strip_mesh();
+  for(bool binary : {true, false}) {
+    SCOPED_TRACE(binary ? "binary" : "ASCII");
+    std::string bytes = written_by_cgal(dir, "strip.stl", tm, binary);
+    if(binary) bytes.replace(0, 5, "solid"); // many binary files start so: the size decides
+    const Mesh read = read_good(dir, "strip.stl", bytes);
+    ASSERT_EQ(num_vertices(read), s.points.size());
+    ASSERT_EQ(num_faces(read), s.triangles.size());
+    // Face f has the corners of triangle f (the writer may start a face at another corner).
+    const Positions P = positions(read);
+    std::size_t f = 0;
+    double worst = 0.;
+    for(const auto& corners : face_lists(read)) {
+      for(std::size_t c : corners) {
+        double nearest = std::numeric_limits<double>::infinity();
+        for(std::size_t k : s.triangles[f])
+          nearest = (std::min)(nearest, (P.col(Eigen::Index(c)) - Eigen::Vector3d(s.points[k][0], s.points[k][1], s.points[k][2])).norm());
+        worst = (std::max)(worst, nearest);
+      }
+      ++f;
+    }
+    EXPECT_LE(worst, binary ? 1e-6 : 1e-12); // binary STL stores floats
+  }
+
+  const std::string triangle = ascii_stl_facet({"0 0 0", "1 0 0", "0 1 0"});
+  EXPECT_EQ(num_faces(read_good(dir, "two_solids.stl", "solid a b\n" + triangle + "endsolid a b\nsolid c\n" +
+                                                         ascii_stl_facet({"1 0 0", "0 0 0", "0 -1 0"}) + "endsolid\n")),
+            2u);
+  EXPECT_THAT(read_error(dir, "quad.stl", "solid q\n" + ascii_stl_facet({"0 0 0", "1 0 0", "1 1 0", "0 1 0"}) + "endsolid q\n"),
+              AllOf(HasSubstr("face 0"), HasSubstr("4 vertices"), HasSubstr("triangulate")));
+  EXPECT_THAT(read_error(dir, "nan.stl", "solid n\n" + triangle + ascii_stl_facet({"1 0 0", "0 0 0", "0 nan 0"}) + "endsolid n\n"),
+              AllOf(HasSubstr("facet 1, corner 2"), HasSubstr("non-finite")));
+  EXPECT_THAT(read_error(dir, "word.stl", "solid w\n" + ascii_stl_facet({"0 0 0", "1 zero 0", "0 1 0"}) + "endsolid w\n"),
+              AllOf(HasSubstr("facet 0"), HasSubstr("'zero' is not a number")));
+  EXPECT_THAT(read_error(dir, "keyword.stl", "solid k\nfacet normal 0 0 1\nouter hoop\n"),
+              AllOf(HasSubstr("line 3"), HasSubstr("expected 'loop'"), HasSubstr("'hoop'")));
+  EXPECT_THAT(read_error(dir, "text.stl", "just some words\n"), HasSubstr("not an STL file"));
+  EXPECT_THAT(read_error(dir, "repeated_corner.stl", "solid r\n" + ascii_stl_facet({"0 0 0", "1 0 0", "0 0 0"}) + "endsolid r\n"),
+              AllOf(HasSubstr("face 0"), HasSubstr("twice")));
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_THAT(read_bytes_error(dir, "nan_binary.stl", binary_stl({{{{{0, 0, 0}}, {{1, 0, 0}}, {{0, 1, 0}}}},
+                                                                   {{{{1, 0, 0}}, {{nan, 0, 0}}, {{0, -1, 0}}}}})),
+              AllOf(HasSubstr("facet 1, corner 1"), HasSubstr("non-finite")));
+}
+
+TEST(Robust_file, IsolatedVerticesAreKeptInFileOrder)
+{
+  // Vertex 1 is in no face: it stays vertex 1, so the vertices are those of the file.
+  Temporary_directory dir;
+  const std::vector<std::array<double, 3>> expected = {{0, 0, 0}, {5, 6, 7}, {1, 0, 0}, {0, 1, 0}};
+  const std::string v = "0 0 0\n5 6 7\n1 0 0\n0 1 0\n";
+  std::string obj;
+  for(const auto& p : expected) obj += "v " + std::to_string(p[0]) + " " + std::to_string(p[1]) + " " + std::to_string(p[2]) + "\n";
+  for(const auto& file : std::vector<std::pair<std::string, std::string>>{
+        {"isolated.off", "OFF\n4 1 0\n" + v + "3 0 2 3\n"},
+        {"isolated.ply", ply_header(4, 1) + v + "3 0 2 3\n"},
+        {"isolated.obj", obj + "f 1 3 4\n"}}) {
+    SCOPED_TRACE(file.first);
+    const Mesh tm = read_good(dir, file.first, file.second);
+    ASSERT_EQ(num_vertices(tm), 4u);
+    EXPECT_EQ(num_faces(tm), 1u);
+    const Positions P = positions(tm);
+    for(std::size_t i = 0; i < expected.size(); ++i)
+      EXPECT_EQ(P.col(Eigen::Index(i)), Eigen::Vector3d(expected[i][0], expected[i][1], expected[i][2])) << "vertex " << i;
+    EXPECT_EQ(face_lists(tm), (std::vector<std::vector<std::size_t>>{{0, 2, 3}}));
+  }
+}
+
+TEST(Robust_file, IsolatedVerticesAreCarriedThroughAsTheBlendOfTheirPositions)
+{
+  // The strip's key-frames with an extra vertex in no face, inserted as vertex 5 of the files.
+  Temporary_directory dir;
+  const std::size_t at = 5;
+  auto with_isolated_vertex = [&](Triangle_soup s, const std::array<double, 3>& p) {
+    s.points.insert(s.points.begin() + std::ptrdiff_t(at), p);
+    for(auto& t : s.triangles)
+      for(std::size_t& c : t) c += (c >= at);
+    return s;
+  };
+  const Triangle_soup s0 = strip(), s1 = ISI_support::rolled_strip(6, 3, 3., 1., 1.5);
+  const std::array<double, 3> a = {{2., 3., 4.}}, b = {{-1., 0.5, 8.}};
+  write_text(dir.file("k0.off"), off_text(with_isolated_vertex(s0, a)));
+  write_text(dir.file("k1.off"), off_text(with_isolated_vertex(s1, b)));
+  Mesh k0, k1;
+  CGAL::IO::read_key_frame(dir.file("k0.off"), k0);
+  CGAL::IO::read_key_frame(dir.file("k1.off"), k1);
+  ASSERT_EQ(num_vertices(k0), s0.points.size() + 1);
+  Interpolation interpolation(k0);
+  interpolation.add_key_frame(k0);
+  interpolation.add_key_frame(k1);
+  // The same key-frames without the isolated vertex: the other vertices must not notice it.
+  const Mesh plain0 = ISI_support::to_mesh<Mesh>(s0), plain1 = ISI_support::to_mesh<Mesh>(s1);
+  Interpolation plain(plain0);
+  plain.add_key_frame(plain0);
+  plain.add_key_frame(plain1);
+  for(const std::vector<double>& w : {std::vector<double>{0.75, 0.25}, std::vector<double>{1.5, -0.5}}) {
+    SCOPED_TRACE(w[1]);
+    Mesh out(k0), plain_out(plain0);
+    interpolation.blend(w, out);
+    plain.blend(w, plain_out);
+    const Positions P = positions(out), Q = positions(plain_out);
+    ASSERT_EQ(P.cols(), Eigen::Index(s0.points.size() + 1));
+    ASSERT_TRUE(all_finite(P));
+    const Eigen::Vector3d blend = w[0] * Eigen::Vector3d(a[0], a[1], a[2]) + w[1] * Eigen::Vector3d(b[0], b[1], b[2]);
+    EXPECT_LE((P.col(Eigen::Index(at)) - blend).norm(), 1e-12);
+    double worst = 0.;
+    for(Eigen::Index i = 0; i < Q.cols(); ++i) worst = (std::max)(worst, (P.col(i + (i >= Eigen::Index(at))) - Q.col(i)).norm());
+    EXPECT_LE(worst, 1e-9 * bbox_diagonal(Q));
+  }
 }
 
 // =============================================================================================

@@ -133,3 +133,48 @@ TEST(Robustness, Extreme_extrapolation_is_finite_and_counts_clamped_faces)
   EXPECT_TRUE(all_finite(positions(out)));
   std::cout << "weights (5, -4): " << report.number_of_clamped_faces << " clamped faces" << std::endl;
 }
+
+TEST(Robustness, Single_triangle_two_triangles_open_boundaries_and_several_components_work)
+{
+  Triangle_soup triangle;
+  triangle.points = {{0., 0., 0.}, {1., 0., 0.}, {0.2, 0.9, 0.}};
+  triangle.triangles = {{0, 1, 2}};
+  Triangle_soup hinge; // two triangles on the edge 0-1, folded by one radian
+  hinge.points = {{0., 0., 0.}, {1., 0., 0.}, {0.3, std::cos(1.), std::sin(1.)}, {0.7, -1.2, 0.}};
+  hinge.triangles = {{0, 1, 2}, {1, 0, 3}};
+  const Triangle_soup strip = ISI_support::rolled_strip(5, 2, 2., 1., 0.8); // one boundary loop
+  const Triangle_soup tube = ISI_support::bent_tube(8, 6, 0.4, 2., 1., 0.5, false); // two boundary loops
+  Triangle_soup several = concatenated(concatenated(triangle, translated(hinge, 3., 0., 0.)), translated(strip, 0., 4., 0.));
+  several.points.push_back({9., 9., 9.}); // and a vertex in no face
+  struct Case
+  {
+    const char* name;
+    Triangle_soup soup;
+    std::size_t components;
+  };
+  for(const Case& c : {Case{"single triangle", triangle, 1}, Case{"two triangles", hinge, 1}, Case{"open strip", strip, 1},
+                       Case{"open tube", tube, 1}, Case{"several components", several, 3}}) {
+    SCOPED_TRACE(c.name);
+    // Key-frame 1 is key-frame 0 moved rigidly: every in-between must keep every edge length.
+    const Mesh k0 = ISI_support::to_mesh<Mesh>(c.soup);
+    const Mesh k1 = ISI_support::to_mesh<Mesh>(translated(ISI_support::rotated(c.soup, 0.6, 0., 0.8, 2.), 1., -2., 0.5));
+    Interpolation interpolation(k0);
+    EXPECT_EQ(interpolation.number_of_connected_components(), c.components);
+    interpolation.add_key_frame(k0);
+    interpolation.add_key_frame(k1);
+    const double diagonal = bbox_diagonal(positions(k0));
+    const CGAL::Isometry_invariant_coordinates x0 = CGAL::compute_isometry_invariant_coordinates(k0);
+    Mesh out(k0);
+    interpolation.reconstruct(x0, out.points());
+    EXPECT_LE(max_distance(positions(out), positions(k0)), 1e-9 * diagonal) << "round trip";
+    interpolation.interpolate(0., out);
+    EXPECT_LE(max_distance(positions(out), positions(k0)), 1e-9 * diagonal) << "key-frame 0";
+    interpolation.interpolate(1., out);
+    EXPECT_LE(max_distance(positions(out), positions(k1)), 1e-9 * diagonal) << "key-frame 1";
+    for(double t : {0.25, 0.5, -1., 2.}) {
+      interpolation.interpolate(t, out);
+      ASSERT_TRUE(all_finite(positions(out))) << "t = " << t;
+      EXPECT_LE(max_relative_length_difference(CGAL::compute_isometry_invariant_coordinates(out), x0), 1e-9) << "t = " << t;
+    }
+  }
+}

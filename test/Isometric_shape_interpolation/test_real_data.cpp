@@ -251,3 +251,43 @@ TEST_F(Real_data, RigidCylinders)
   report_figure("cylinder_max_rigid_shape_error_over_diagonal", worst_shape);
   report_figure("cylinder_rms_edge_error_lerp_percent", 100. * lerp_rms);
 }
+
+TEST_F(Real_data, MirrorImageKeyFramesGiveFiniteInBetweensWithTheDocumentedError)
+{
+  // The manual (section "Limits of a Linear Method") documents this case: the rms edge-length
+  // error at t = 0.5 is 28 % (maximum 166 %; vertex LERP 48 %), and the output stays finite.
+  std::vector<Mesh> keys;
+  if(!read({"goast/hyperbolic/monkey_saddle_1.ply", "goast/hyperbolic/monkey_saddle_2.ply"}, keys))
+    GTEST_SKIP() << "monkey saddle data missing";
+  // The premise: the key-frames are isometric (same lengths), reflected (every dihedral angle
+  // changes sign), and no rigid motion joins them.
+  const CGAL::Isometry_invariant_coordinates x0 = CGAL::compute_isometry_invariant_coordinates(keys[0]);
+  const CGAL::Isometry_invariant_coordinates x1 = CGAL::compute_isometry_invariant_coordinates(keys[1]);
+  const double length_difference = max_relative_length_difference(x1, x0);
+  double largest_angle = 0., sign_change = 0.;
+  for(std::size_t k = 0; k < x0.number_of_edges(); ++k) {
+    largest_angle = (std::max)(largest_angle, std::abs(x0.dihedral_angles[k]));
+    sign_change = (std::max)(sign_change, angle_distance(x1.dihedral_angles[k], -x0.dihedral_angles[k]));
+  }
+  const double diagonal = bbox_diagonal(positions(keys[0]));
+  report_figure("monkey_saddle_key_frames_max_relative_length_difference", length_difference);
+  report_figure("monkey_saddle_key_frames_max_dihedral_sum_over_largest_angle", sign_change / largest_angle);
+  EXPECT_LE(length_difference, 1e-4);
+  EXPECT_LE(sign_change, 1e-3 * largest_angle);
+  EXPECT_GE(rigid_distance(positions(keys[0]), positions(keys[1])), 0.05 * diagonal);
+
+  Interpolation interpolation(keys[0]);
+  for(const Mesh& k : keys) interpolation.add_key_frame(k);
+  key_frame_reproduction_error(interpolation, keys);
+  for(double t : {0.25, 0.5, 0.75, -1., 2.}) {
+    Mesh out(keys[0]);
+    interpolation.interpolate(t, out);
+    EXPECT_TRUE(all_finite(positions(out))) << "t = " << t;
+  }
+  const Comparison c = compare_with_lerp(interpolation, keys, 0, 1, 0.5);
+  report_comparison("monkey_saddle", c);
+  EXPECT_GE(c.iic_rms, 0.25);
+  EXPECT_LE(c.iic_rms, 0.31);
+  EXPECT_LE(c.iic_max, 2.);
+  EXPECT_LT(c.iic_rms, c.lerp_rms);
+}

@@ -139,6 +139,69 @@ TEST(Solver_traits, Cholmod_agrees_with_the_default)
 }
 #endif
 
+// The speed kernels must not change results: the Newton polar decomposition against the SVD,
+// the row-wise multi-right-hand-side LDLT solve against Eigen's column-wise solve.
+TEST(Kernels, Nearest_rotation_matches_the_svd)
+{
+  using namespace CGAL::Isometric_interpolation::internal;
+  std::mt19937 rng(11);
+  std::normal_distribution<double> normal;
+  std::vector<Matrix3> matrices;
+  for(int i = 0; i < 4000; ++i) {
+    const Matrix3 R = Eigen::Quaterniond(normal(rng), normal(rng), normal(rng), normal(rng)).normalized().toRotationMatrix();
+    Matrix3 N;
+    for(int k = 0; k < 9; ++k) N(k) = normal(rng);
+    const double noise[] = {0., 1e-6, 1e-2, 0.5, 3.};
+    const double scale[] = {1., 1e-6, 1e6};
+    matrices.push_back(scale[i % 3] * (R + noise[i % 5] * N)); // includes reflections (large noise)
+  }
+  Matrix3 D = Matrix3::Identity();
+  for(double d : {1e-12, 1e-9, 1e-7, 0., -1e-3}) { D(2, 2) = d; matrices.push_back(D); }
+  matrices.push_back(Matrix3::Zero());
+  double worst = 0.;
+  for(const Matrix3& M : matrices) {
+    const Matrix3 R = nearest_rotation(M);
+    ASSERT_TRUE(R.allFinite());
+    EXPECT_LE((R.transpose() * R - Matrix3::Identity()).norm(), 1e-13);
+    EXPECT_NEAR(R.determinant(), 1., 1e-13);
+    worst = (std::max)(worst, (R - nearest_rotation_by_svd(M)).norm());
+  }
+  EXPECT_LE(worst, 1e-12);
+  report_figure("nearest_rotation_newton_vs_svd", worst);
+}
+
+TEST(Kernels, Row_wise_ldlt_solve_matches_eigen)
+{
+  using namespace CGAL::Isometric_interpolation::internal;
+  // A random sparse symmetric positive definite matrix: a graph Laplacian plus the identity.
+  const int n = 3000;
+  std::mt19937 rng(5);
+  std::uniform_int_distribution<int> pick(0, n - 1);
+  std::vector<Eigen::Triplet<double>> entries;
+  for(int i = 0; i < n; ++i) entries.emplace_back(i, i, 1.);
+  for(int e = 0; e < 4 * n; ++e) {
+    const int i = pick(rng), j = pick(rng);
+    if(i == j) continue;
+    entries.emplace_back(i, i, 1.);
+    entries.emplace_back(j, j, 1.);
+    entries.emplace_back(i, j, -1.);
+    entries.emplace_back(j, i, -1.);
+  }
+  Sparse_matrix A(n, n);
+  A.setFromTriplets(entries.begin(), entries.end());
+  Sparse_solver<CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<Sparse_matrix>>> solver;
+  ASSERT_TRUE(solver.factor(A));
+  Eigen::SimplicialLDLT<Sparse_matrix> reference(A);
+  for(int columns : {1, 3, 5, 9}) {
+    const Dense_matrix B = Dense_matrix::Random(n, columns);
+    Row_matrix X = B;
+    ASSERT_TRUE(solver.solve_rows(X));
+    const Dense_matrix expected = reference.solve(B);
+    EXPECT_LE((Dense_matrix(X) - expected).norm(), 1e-12 * expected.norm()) << columns << " columns";
+    EXPECT_LE((A * Dense_matrix(X) - B).norm(), 1e-9 * B.norm()) << columns << " columns";
+  }
+}
+
 TEST(Polish, Dihedral_gradient_matches_finite_differences)
 {
   using namespace CGAL::Isometric_interpolation::internal;

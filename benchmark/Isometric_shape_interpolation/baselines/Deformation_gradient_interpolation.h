@@ -112,7 +112,7 @@ public:
   }
 
   /// The Poisson solver (the benchmark times its bare back-substitution).
-  const Edge_vector_poisson_solver& poisson_solver() const { return m_poisson; }
+  Edge_vector_poisson_solver& poisson_solver() { return m_poisson; }
 
 private:
   static Matrix3 edge_matrix(const Positions& P, const std::array<std::size_t, 3>& fv)

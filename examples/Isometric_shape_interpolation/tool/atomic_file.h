@@ -22,6 +22,7 @@
 #include <stdexcept>
 #include <string>
 
+#include <fcntl.h>
 #include <sys/stat.h>
 #include <sys/types.h>
 #include <unistd.h>
@@ -77,6 +78,15 @@ inline void check_writable_directory(const std::string& directory, const std::st
   if(!exists(directory)) throw Usage_error(what + ": the directory " + directory + " does not exist");
   if(!is_directory(directory)) throw Usage_error(what + ": " + directory + " is not a directory");
   if(::access(directory.c_str(), W_OK | X_OK) != 0) throw Usage_error(what + ": the directory " + directory + " is not writable");
+  // access() answers yes to root for every directory of a writable mount, also where no file
+  // can be made (/proc, /sys): only creating one tells. The probe is removed at once.
+  const std::string probe = (directory.back() == '/' ? directory : directory + "/") + ".isometric_interpolation-probe-" +
+                            std::to_string(::getpid());
+  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0600);
+  if(fd < 0)
+    throw Usage_error(what + ": cannot create files in the directory " + directory + " (" + std::strerror(errno) + ")");
+  ::close(fd);
+  ::unlink(probe.c_str());
 }
 
 /// The temporary being written, for the signal handler (a fixed buffer: async-signal-safe).

@@ -132,7 +132,94 @@ mismatched_connectivity)
   printf 'OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n' >tetrahedron.off
   run -o out.off "$k0" tetrahedron.off
   expect_error tetrahedron.off connectivity key_frame_0.off
-  expect_only tetrahedron.off
+  # key_frame_1.off with the same counts but the diagonal of two faces flipped (a valid mesh
+  # with other face lists), and key_frame_1.off without face 7: the message names the
+  # key-frame and the first differing face.
+  python3 - "$k1" <<'EOF'
+import sys
+lines = [l for l in open(sys.argv[1]).read().split('\n') if l.strip()]
+nv, nf = (int(x) for x in lines[1].split()[:2])
+faces = [[int(i) for i in l.split()[1:4]] for l in lines[2 + nv:2 + nv + nf]]
+edges = set(frozenset((f[c], f[(c + 1) % 3])) for f in faces for c in range(3))
+def flipped():
+    for a in range(nf):
+        for c in range(3):
+            u, v, x = faces[a][c], faces[a][(c + 1) % 3], faces[a][(c + 2) % 3]
+            for b in range(a + 1, nf):
+                g = faces[b]
+                for k in range(3):
+                    if (g[k], g[(k + 1) % 3]) == (v, u):
+                        w = g[(k + 2) % 3]
+                        if frozenset((x, w)) not in edges:
+                            return a, b, [u, w, x], [w, v, x]
+a, b, fa, fb = flipped()
+other = list(faces)
+other[a], other[b] = fa, fb
+text = lambda fs: ['3 %d %d %d' % tuple(f) for f in fs]
+open('flipped_faces.off', 'w').write('\n'.join(lines[:2 + nv] + text(other)) + '\n')
+open('first_differing_face.txt', 'w').write('face %d' % a)
+missing = ['OFF', '%d %d 0' % (nv, nf - 1)] + lines[2:2 + nv] + text(faces[:7] + faces[8:])
+open('missing_face.off', 'w').write('\n'.join(missing) + '\n')
+EOF
+  run -o out.off "$k0" flipped_faces.off
+  expect_error flipped_faces.off "key-frame 1" "$(cat first_differing_face.txt)" connectivity key_frame_0.off
+  run -o out.off "$k0" "$k1" missing_face.off
+  expect_error missing_face.off "key-frame 2" "face 7" "1311 faces"
+  expect_only tetrahedron.off flipped_faces.off first_differing_face.txt missing_face.off
+  ;;
+truncated_file)
+  # key_frame_1.off cut in the middle of its vertex list, and in the middle of a face line.
+  python3 - "$k1" <<'EOF'
+import sys
+lines = [l for l in open(sys.argv[1]).read().split('\n') if l.strip()]
+nv, nf = (int(x) for x in lines[1].split()[:2])
+open('cut_in_vertices.off', 'w').write('\n'.join(lines[:2 + nv // 2]) + '\n')
+open('cut_in_a_face.off', 'w').write('\n'.join(lines[:2 + nv + nf // 2]) + '\n' + lines[2 + nv + nf // 2].split()[0] + ' 1')
+EOF
+  run -o out.off "$k0" cut_in_vertices.off
+  expect_error cut_in_vertices.off truncated
+  run -o out.off "$k0" cut_in_a_face.off
+  expect_error cut_in_a_face.off "face 656" "lists only 1"
+  expect_only cut_in_vertices.off cut_in_a_face.off
+  ;;
+isolated_vertex)
+  # Both key-frames with a vertex in no face inserted as vertex 3 (the later indices shift): it
+  # is kept, it keeps its place in the output's numbering, and it is the blend of its positions.
+  python3 - "$k0" "$k1" <<'EOF'
+import sys
+def insert(source, target, point):
+    lines = [l for l in open(source).read().split('\n') if l.strip()]
+    nv, nf = (int(x) for x in lines[1].split()[:2])
+    faces = []
+    for line in lines[2 + nv:2 + nv + nf]:
+        w = line.split()
+        faces.append(' '.join([w[0]] + [str(int(i) + (int(i) >= 3)) for i in w[1:]]))
+    vertices = lines[2:2 + nv]
+    out = ['OFF', '%d %d 0' % (nv + 1, nf)] + vertices[:3] + [point] + vertices[3:] + faces
+    open(target, 'w').write('\n'.join(out) + '\n')
+insert(sys.argv[1], 'a.off', '2 3 4')
+insert(sys.argv[2], 'b.off', '-1 0.5 8')
+EOF
+  run -t 0.25 -o with.off a.off b.off
+  expect_status 0
+  run -t 0.25 -o without.off "$k0" "$k1"
+  expect_status 0
+  python3 - >py_err.txt 2>&1 <<'EOF' || fail "the isolated vertex is not carried through: $(cat py_err.txt)"
+def read(name):
+    lines = [l for l in open(name).read().split('\n') if l.strip()]
+    nv, nf = (int(x) for x in lines[1].split()[:2])
+    return [[float(x) for x in l.split()[:3]] for l in lines[2:2 + nv]], nf
+with_isolated, nf_with = read('with.off')
+without, nf_without = read('without.off')
+assert len(with_isolated) == len(without) + 1, (len(with_isolated), len(without))
+assert nf_with == nf_without, (nf_with, nf_without)
+expected = [0.75 * a + 0.25 * b for a, b in zip([2, 3, 4], [-1, 0.5, 8])]
+assert max(abs(x - y) for x, y in zip(with_isolated[3], expected)) < 1e-12, (with_isolated[3], expected)
+others = with_isolated[:3] + with_isolated[4:]
+d = max(abs(x - y) for p, q in zip(others, without) for x, y in zip(p, q))
+assert d < 1e-9, d
+EOF
+  rm -f py_err.txt
   ;;
 bad_option_values)
   run --curve quadratic "$k0" "$k1" -o out.off
@@ -188,6 +275,28 @@ missing_output_directory)
   expect_error a_directory directory
   expect_only a_directory
   [ -z "$(ls -A a_directory)" ] || fail "something was written into a_directory"
+  ;;
+read_only_output_directory)
+  # The tests run as root, whom file modes do not stop: the read-only places are the kernel's.
+  # /proc creates no file, not even for root; /proc/sys is mounted read-only in containers.
+  # The outputs are checked before the key-frames are read, so the missing key-frame given
+  # with them must not be what is reported.
+  for out in /proc/isi_interpolation_out.off /proc/sys/isi_interpolation_out.off; do
+    run -o "$out" "$k0" no_such_key_frame.off
+    expect_error "$out"
+    grep -q no_such_key_frame err.txt && fail "the key-frames were read before the output was checked: $last"
+    run -o "$out" "$k0" "$k1"
+    expect_error "$out"
+    [ -e "$out" ] && fail "$out was written: $last"
+  done
+  run --report /proc/isi_interpolation_report.json "$k0" no_such_key_frame.off
+  expect_error /proc/isi_interpolation_report.json
+  run --preview /proc/isi_interpolation_preview.svg -o out.off "$k0" no_such_key_frame.off
+  expect_error /proc/isi_interpolation_preview.svg
+  run -n 3 -o /proc/isi_interpolation_sequence "$k0" no_such_key_frame.off
+  expect_error /proc/isi_interpolation_sequence
+  [ -e /proc/isi_interpolation_sequence ] && fail "the sequence directory was created: $last"
+  expect_only
   ;;
 no_partial_output)
   # A failure after the output checks (bad second key-frame): no file, no temporary, and an

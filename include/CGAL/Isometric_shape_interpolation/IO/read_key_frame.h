@@ -10,9 +10,7 @@
 
 #include <CGAL/Isometric_shape_interpolation/Options.h>
 
-#include <CGAL/IO/OBJ.h>
 #include <CGAL/IO/PLY.h>
-#include <CGAL/IO/STL.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/boost/graph/helpers.h>
 
@@ -20,6 +18,9 @@
 #include <array>
 #include <cmath>
 #include <cctype>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <iterator>
 #include <limits>
@@ -59,7 +60,13 @@ inline void check_triangle_soup(const std::string& fname, std::size_t number_of_
     for(std::size_t v : p)
       if(v >= number_of_points) {
         std::ostringstream out;
-        out << "face " << f << " refers to vertex " << v << " but the file has " << number_of_points << " vertices";
+        out << "face " << f << " refers to vertex ";
+        // A negative index of the file (PLY int lists) arrives here converted to std::size_t.
+        if(v > (std::numeric_limits<std::size_t>::max)() / 2)
+          out << "-" << (std::numeric_limits<std::size_t>::max)() - v + 1 << " (a negative index)";
+        else
+          out << v;
+        out << " but the file has " << number_of_points << " vertices";
         throw file_error(fname, out.str());
       }
     if(p[0] == p[1] || p[1] == p[2] || p[2] == p[0]) {
@@ -190,7 +197,9 @@ void read_off_soup(const std::string& data, const std::string& name, std::vector
   read_points.reserve(nv);
   read_polygons.reserve(nf);
   for(std::size_t v = 0; v < nv; ++v) {
-    if(!next_line()) throw file_error(name, "the file ends before its " + std::to_string(nv) + " vertices");
+    if(!next_line())
+      throw file_error(name, "the file ends after " + std::to_string(v) + " of its " + std::to_string(nv) +
+                               " vertices (truncated)");
     std::istringstream coordinates(line);
     double c[3];
     for(double& x : c) {
@@ -202,20 +211,260 @@ void read_off_soup(const std::string& data, const std::string& name, std::vector
     read_points.emplace_back(c[0], c[1], c[2]);
   }
   for(std::size_t f = 0; f < nf; ++f) {
-    if(!next_line()) throw file_error(name, "the file ends before its " + std::to_string(nf) + " faces");
+    if(!next_line())
+      throw file_error(name, "the file ends after " + std::to_string(f) + " of its " + std::to_string(nf) +
+                               " faces (truncated)");
     std::istringstream face(line);
     std::string token;
     std::size_t n = 0;
     if(!(face >> token) || !parse_index(token, 1000, n))
       throw error_at("face " + std::to_string(f) + " does not start with its number of vertices");
     std::vector<std::size_t> polygon(n);
-    for(std::size_t& index : polygon)
-      if(!(face >> token) || !parse_index(token, nv, index)) {
+    for(std::size_t c = 0; c < n; ++c) {
+      if(!(face >> token)) {
+        std::ostringstream out;
+        out << "face " << f << " declares " << n << " vertices but lists only " << c << " (truncated file?)";
+        throw error_at(out.str());
+      }
+      if(!parse_index(token, nv, polygon[c])) {
         std::ostringstream out;
         out << "face " << f << " refers to vertex '" << token << "' but the file has " << nv << " vertices";
         throw error_at(out.str());
       }
+    }
     read_polygons.push_back(std::move(polygon));
+  }
+  points.swap(read_points);
+  polygons.swap(read_polygons);
+}
+
+/// Parses a number that is the whole of `token` (strtod syntax); false otherwise.
+inline bool parse_number(const std::string& token, double& value)
+{
+  if(token.empty()) return false;
+  char* end = nullptr;
+  value = std::strtod(token.c_str(), &end);
+  return end != token.c_str() && *end == '\0';
+}
+
+/// Reads an OBJ file strictly: "v x y z [w | r g b]", and "f" with corners "i", "i/t", "i//n" or
+/// "i/t/n", indices 1-based or negative (counting back from the last vertex read); texture
+/// coordinates, normals, groups, materials, points, lines and the free-form statements are
+/// skipped (the vertices of points and lines are kept, as isolated vertices). CGAL's OBJ reader
+/// silently drops what follows a malformed corner ("f 1 2 3 junk", "f 1 2 3.7"), loses the
+/// corners of a tab-separated face and reads the index 0 as a relative one: this reader refuses
+/// every malformed line, naming it, instead.
+template <typename Point_3>
+void read_obj_soup(const std::string& data, const std::string& name, std::vector<Point_3>& points,
+                   std::vector<std::vector<std::size_t>>& polygons)
+{
+  static const char* const skipped[] = {
+    "vt", "vn", "vp", "g", "o", "s", "mg", "usemtl", "mtllib", "usemap", "maplib", "p", "l", "curv", "curv2", "surf",
+    "cstype", "deg", "bmat", "step", "parm", "trim", "hole", "scrv", "sp", "end", "con", "bevel", "c_interp",
+    "d_interp", "lod", "shadow_obj", "trace_obj", "ctech", "stech", "call", "csh", "res", "bsp", "bzp", "cdc", "cdp"};
+  std::istringstream in(data);
+  std::string line;
+  std::size_t line_number = 0;
+  auto error_at = [&](std::size_t at, const std::string& what) {
+    std::ostringstream out;
+    out << "line " << at << ": " << what;
+    return file_error(name, out.str());
+  };
+  std::vector<Point_3> read_points;
+  std::vector<std::vector<std::size_t>> read_polygons;
+  std::vector<std::size_t> face_lines;
+  while(std::getline(in, line)) {
+    ++line_number;
+    const std::size_t hash = line.find('#');
+    if(hash != std::string::npos) line.erase(hash);
+    std::istringstream words(line);
+    std::string keyword, token;
+    if(!(words >> keyword)) continue;
+    if(keyword == "v") {
+      std::vector<double> c;
+      while(words >> token) {
+        double x;
+        if(!parse_number(token, x))
+          throw error_at(line_number, "vertex " + std::to_string(read_points.size()) + ": '" + token + "' is not a number");
+        c.push_back(x);
+      }
+      if(c.size() < 3 || c.size() > 7)
+        throw error_at(line_number, "vertex " + std::to_string(read_points.size()) + " has " + std::to_string(c.size()) +
+                                      " numbers; it needs x y z, optionally followed by w or by a colour r g b");
+      read_points.emplace_back(c[0], c[1], c[2]);
+    } else if(keyword == "f") {
+      const std::string face = "face " + std::to_string(read_polygons.size());
+      std::vector<std::size_t> polygon;
+      while(words >> token) {
+        // Only the vertex index (before the first '/') is used; texture and normal indices must
+        // still be integers or empty.
+        const std::size_t slash = token.find('/');
+        const std::string index = token.substr(0, slash);
+        const bool is_negative = !index.empty() && index[0] == '-';
+        const std::string digits = is_negative ? index.substr(1) : index;
+        if(digits.empty() || digits.size() > 18 || digits.find_first_not_of("0123456789") != std::string::npos ||
+           (slash != std::string::npos && token.find_first_not_of("0123456789-/", slash) != std::string::npos))
+          throw error_at(line_number, face + ": '" + token + "' is not a vertex index (i, i/t, i//n or i/t/n)");
+        const std::size_t value = std::stoull(digits);
+        if(value == 0)
+          throw error_at(line_number, face + " uses the index 0: OBJ indices start at 1 (negative ones count back "
+                                             "from the last vertex read)");
+        if(is_negative) {
+          if(value > read_points.size()) {
+            std::ostringstream out;
+            out << face << ": the relative index " << index << " counts back past the first vertex (" << read_points.size()
+                << " vertices read so far)";
+            throw error_at(line_number, out.str());
+          }
+          polygon.push_back(read_points.size() - value);
+        } else {
+          polygon.push_back(value - 1); // checked against the number of vertices once all are read
+        }
+      }
+      read_polygons.push_back(std::move(polygon));
+      face_lines.push_back(line_number);
+    } else if(std::find_if(std::begin(skipped), std::end(skipped), [&](const char* k) { return keyword == k; }) ==
+              std::end(skipped)) {
+      throw error_at(line_number, "'" + keyword + "' is not an OBJ statement (this is not an OBJ file, or a damaged one)");
+    }
+  }
+  for(std::size_t f = 0; f < read_polygons.size(); ++f)
+    for(std::size_t v : read_polygons[f])
+      if(v >= read_points.size()) {
+        std::ostringstream out;
+        out << "face " << f << " refers to vertex " << v + 1 << " (1-based) but the file has " << read_points.size()
+            << " vertices";
+        throw error_at(face_lines[f], out.str());
+      }
+  points.swap(read_points);
+  polygons.swap(read_polygons);
+}
+
+/// Reads an STL file, ASCII or binary, strictly. The file is binary when its size is that of the
+/// triangles its header declares (84 + 50 n bytes), whatever its first word (binary headers
+/// often start with "solid" too); otherwise it must be ASCII STL. Corners with identical
+/// coordinates become one vertex, numbered in the order of first appearance, as in CGAL's reader;
+/// unlike it, this reader names the facet of a malformed, truncated or non-finite entry, and
+/// never reads a binary file past its real size.
+template <typename Point_3>
+void read_stl_soup(const std::string& data, const std::string& name, std::vector<Point_3>& points,
+                   std::vector<std::vector<std::size_t>>& polygons)
+{
+  std::vector<Point_3> read_points;
+  std::vector<std::vector<std::size_t>> read_polygons;
+  std::map<std::array<double, 3>, std::size_t> index_of;
+  auto corner = [&](std::size_t facet, std::size_t c, double x, double y, double z, const std::string& where) {
+    if(!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z)) {
+      std::ostringstream out;
+      out << where << "facet " << facet << ", corner " << c << " has a non-finite coordinate";
+      throw file_error(name, out.str());
+    }
+    const auto inserted = index_of.emplace(std::array<double, 3>{x, y, z}, read_points.size());
+    if(inserted.second) read_points.emplace_back(x, y, z);
+    return inserted.first->second;
+  };
+  auto byte = [&](std::size_t i) { return std::uint32_t(static_cast<unsigned char>(data[i])); };
+  auto uint32_at = [&](std::size_t i) { return byte(i) | byte(i + 1) << 8 | byte(i + 2) << 16 | byte(i + 3) << 24; };
+  auto float_at = [&](std::size_t i) {
+    const std::uint32_t bits = uint32_at(i);
+    float x;
+    std::memcpy(&x, &bits, sizeof x);
+    return double(x);
+  };
+  const std::size_t first = data.find_first_not_of(" \t\r\n");
+  const bool says_solid = first != std::string::npos && data.compare(first, 5, "solid") == 0;
+  if(data.size() >= 84) {
+    const std::uint32_t n = uint32_at(80);
+    // Text there would declare at least 0x09090909 triangles (7.5 GB): no ASCII file is taken for binary.
+    const std::uint64_t binary_size = 84 + 50 * std::uint64_t(n);
+    if(binary_size == data.size()) {
+      for(std::size_t f = 0; f < n; ++f) {
+        std::vector<std::size_t> triangle(3);
+        const std::size_t at = 84 + 50 * f + 12; // after the normal
+        for(std::size_t c = 0; c < 3; ++c)
+          triangle[c] = corner(f, c, float_at(at + 12 * c), float_at(at + 12 * c + 4), float_at(at + 12 * c + 8), "");
+        read_polygons.push_back(std::move(triangle));
+      }
+      points.swap(read_points);
+      polygons.swap(read_polygons);
+      return;
+    }
+    if(!says_solid) {
+      std::ostringstream out;
+      out << "not an STL file: it does not start with 'solid' (ASCII STL), and as binary STL its header declares " << n
+          << " triangles, " << binary_size << " bytes, but the file has " << data.size()
+          << " bytes (truncated or not STL)";
+      throw file_error(name, out.str());
+    }
+  } else if(!says_solid) {
+    throw file_error(name, "not an STL file: it neither starts with 'solid' (ASCII STL) nor has the 84-byte header of "
+                           "binary STL");
+  }
+
+  // ASCII: solid NAME (facet normal x y z outer loop (vertex x y z)+ endloop endfacet)* endsolid NAME
+  std::istringstream in(data);
+  std::istringstream words;
+  std::string line, token;
+  std::size_t line_number = 0, facet = 0;
+  auto next = [&]() -> bool {
+    while(!(words >> token)) {
+      if(!std::getline(in, line)) return false;
+      ++line_number;
+      words.clear();
+      words.str(line);
+    }
+    return true;
+  };
+  auto skip_rest_of_line = [&]() {
+    words.clear();
+    words.str(std::string());
+  };
+  auto at = [&]() { return "line " + std::to_string(line_number) + ": "; };
+  auto expect = [&](const char* keyword) {
+    if(!next())
+      throw file_error(name, at() + "the file ends inside facet " + std::to_string(facet) + " (truncated)");
+    if(token != keyword)
+      throw file_error(name, at() + "facet " + std::to_string(facet) + ": expected '" + keyword + "', found '" + token + "'");
+  };
+  auto number = [&]() {
+    if(!next())
+      throw file_error(name, at() + "the file ends inside facet " + std::to_string(facet) + " (truncated)");
+    double x;
+    if(!parse_number(token, x))
+      throw file_error(name, at() + "facet " + std::to_string(facet) + ": '" + token + "' is not a number");
+    return x;
+  };
+  while(next()) {
+    if(token != "solid") throw file_error(name, at() + "expected 'solid', found '" + token + "'");
+    skip_rest_of_line(); // the name of the solid
+    for(;;) {
+      if(!next()) throw file_error(name, at() + "the file ends before 'endsolid' (truncated)");
+      if(token == "endsolid") {
+        skip_rest_of_line();
+        break;
+      }
+      if(token != "facet")
+        throw file_error(name, at() + "expected 'facet' or 'endsolid' after facet " + std::to_string(facet) + ", found '" +
+                                 token + "'");
+      expect("normal");
+      for(int i = 0; i < 3; ++i) number(); // the normal is not used
+      expect("outer");
+      expect("loop");
+      std::vector<std::size_t> polygon;
+      for(;;) {
+        if(!next())
+          throw file_error(name, at() + "the file ends inside facet " + std::to_string(facet) + " (truncated)");
+        if(token == "endloop") break;
+        if(token != "vertex")
+          throw file_error(name, at() + "facet " + std::to_string(facet) + ": expected 'vertex' or 'endloop', found '" +
+                                   token + "'");
+        const double x = number(), y = number(), z = number();
+        polygon.push_back(corner(facet, polygon.size(), x, y, z, at()));
+      }
+      expect("endfacet");
+      read_polygons.push_back(std::move(polygon));
+      ++facet;
+    }
   }
   points.swap(read_points);
   polygons.swap(read_polygons);
@@ -227,13 +476,6 @@ void read_off_soup(const std::string& data, const std::string& name, std::vector
 inline void check_declared_counts(const std::string& data, const std::string& format, const std::string& name)
 {
   std::istringstream header(data);
-  auto refuse = [&](const std::string& what, double declared) {
-    std::ostringstream out;
-    out.precision(15);
-    out << "the header declares " << declared << " " << what << " but the file has only " << data.size()
-        << " bytes (truncated or forged header)";
-    throw file_error(name, out.str());
-  };
   if(format == "ply") {
     // The header is also checked for the structure CGAL's reader assumes (it indexes the last
     // element on every property line, even when there is none).
@@ -252,7 +494,14 @@ inline void check_declared_counts(const std::string& data, const std::string& fo
     auto is_floating = [](const std::string& t) {
       return t == "float" || t == "double" || t == "float32" || t == "float64";
     };
-    auto close_element = [&]() { needed += element_count * (std::max)(properties, 1.); };
+    std::ostringstream declared; // "1000000000000 vertex and 1 face"
+    declared.precision(15);
+    auto close_element = [&]() {
+      if(!has_element) return;
+      needed += element_count * (std::max)(properties, 1.);
+      if(declared.tellp() > 0) declared << " and ";
+      declared << element_count << " " << element;
+    };
     while(std::getline(header, line)) {
       std::istringstream words(line);
       std::string word;
@@ -268,7 +517,13 @@ inline void check_declared_counts(const std::string& data, const std::string& fo
         element_count = 0.;
         properties = 0.;
         if(!(words >> element >> element_count)) malformed("an element line without a name and a count");
-        if(element_count < 0) refuse("a negative number of elements", element_count);
+        if(!(element_count >= 0.) || element_count != std::floor(element_count)) {
+          std::ostringstream out;
+          out.precision(15);
+          out << "the element '" << element << "' has the count " << element_count
+              << ", not a non-negative integer";
+          malformed(out.str());
+        }
         has_element = true;
       } else if(word == "property") {
         if(!has_element) malformed("a property before any element");
@@ -302,7 +557,13 @@ inline void check_declared_counts(const std::string& data, const std::string& fo
     if(coordinates != 3) malformed("the vertex element must have the properties x, y and z");
     if(!has_face_list) malformed("no face element with a 'vertex_indices' list");
     close_element();
-    if(needed > double(data.size())) refuse("element values", needed);
+    if(needed > double(data.size())) {
+      std::ostringstream out;
+      out.precision(15);
+      out << "the header declares " << declared.str() << " elements, at least " << needed
+          << " bytes, but the file has only " << data.size() << " bytes (truncated or forged header)";
+      throw file_error(name, out.str());
+    }
   }
 }
 
@@ -323,7 +584,14 @@ void build_key_frame(const std::string& name, const std::vector<Point_3>& points
   }
   check_triangle_soup(name, points.size(), polygons);
   TriangleMesh result;
+  // Every point becomes a vertex, in file order, also a point in no face (an isolated vertex,
+  // which the interpolation carries through as the blend of its key-frame positions): vertex i
+  // of the mesh is vertex i of the file, so the key-frames, the outputs and the user's other
+  // data about the vertices keep one numbering.
   CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, result);
+  if(std::size_t(num_vertices(result)) != points.size())
+    throw file_error(name, "internal error: the mesh built has " + std::to_string(num_vertices(result)) +
+                             " vertices, the file " + std::to_string(points.size()));
   tm = std::move(result);
 }
 
@@ -358,11 +626,19 @@ void read_key_frame(std::istream& in, const std::string& format, TriangleMesh& t
     internal::read_off_soup(data, name, points, polygons); // throws with the line on bad input
     is_read = true;
   }
-  else if(format == "obj") is_read = CGAL::IO::read_OBJ(soup_in, points, polygons, np);
+  else if(format == "obj") {
+    internal::read_obj_soup(data, name, points, polygons);
+    is_read = true;
+  }
   else if(format == "ply") is_read = CGAL::IO::read_PLY(soup_in, points, polygons, np);
-  else if(format == "stl") is_read = CGAL::IO::read_STL(soup_in, points, polygons, np);
+  else if(format == "stl") {
+    internal::read_stl_soup(data, name, points, polygons);
+    is_read = true;
+  }
   else throw internal::file_error(name, "unknown mesh format '" + format + "' (off, obj, ply or stl)");
-  if(!is_read) throw internal::file_error(name, "not a readable " + format + " mesh");
+  if(!is_read)
+    throw internal::file_error(name, "not a readable " + format + " mesh (a value is missing or malformed: a truncated "
+                                     "file, or data that do not match the header)");
   internal::build_key_frame(name, points, polygons, tm);
 }
 
@@ -372,7 +648,8 @@ void read_key_frame(std::istream& in, const std::string& format, TriangleMesh& t
 /// extension) into `tm`. Unlike `CGAL::IO::read_polygon_mesh()` it never repairs: a file that
 /// does not parse, has no face, a non-finite coordinate, a face that is not a triangle, an
 /// out-of-range index, an inconsistently oriented face pair, a non-manifold edge or vertex is
-/// refused. On an exception `tm` is left unchanged.
+/// refused. Vertices in no face are kept: the vertices of `tm` are those of the file, in its
+/// order. On an exception `tm` is left unchanged.
 ///
 /// \tparam TriangleMesh a model of `MutableFaceGraph`
 /// \throws Isometric_shape_interpolation_error whose message starts with `fname` and names the problem

@@ -195,23 +195,21 @@ private:
     });
   }
 
-  /// Z = G^T (L^-1 (x) I_3) G R: one solve with nine right-hand sides.
+  /// Z = G^T (L^-1 (x) I_3) G R: one solve with nine right-hand sides, stored row by row so
+  /// that the nine values of a face are contiguous (one pass over the factor for all nine).
   void apply_preconditioner(Sparse_solver<SolverTraits>& solver, const Dense_matrix& R, Dense_matrix& Z)
   {
     const std::size_t n = m_unknowns->size;
     m_gauged.resize(Eigen::Index(n), 9);
     parallel_for<ConcurrencyTag>(n, [&](std::size_t u) {
-      const Matrix3 s = m_gauge[u] * R.block<3, 3>(Eigen::Index(3 * u), 0);
-      for(int a = 0; a < 3; ++a)
-        for(int g = 0; g < 3; ++g) m_gauged(Eigen::Index(u), 3 * a + g) = s(a, g);
+      Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(m_gauged.data() + 9 * u) =
+        m_gauge[u] * R.block<3, 3>(Eigen::Index(3 * u), 0);
     });
-    if(!solver.solve(m_gauged, m_ungauged)) throw solver_error("dual Laplacian");
+    if(!solver.solve_rows(m_gauged)) throw solver_error("dual Laplacian");
     Z.resize(R.rows(), 3);
     parallel_for<ConcurrencyTag>(n, [&](std::size_t u) {
-      Matrix3 y;
-      for(int a = 0; a < 3; ++a)
-        for(int g = 0; g < 3; ++g) y(a, g) = m_ungauged(Eigen::Index(u), 3 * a + g);
-      Z.block<3, 3>(Eigen::Index(3 * u), 0) = m_gauge[u].transpose() * y;
+      Z.block<3, 3>(Eigen::Index(3 * u), 0) =
+        m_gauge[u].transpose() * Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(m_gauged.data() + 9 * u);
     });
   }
 
@@ -224,7 +222,8 @@ private:
   double m_soft_weight = 0.;
   // Per in-between work arrays.
   std::vector<Matrix3> m_face_gauge, m_gauge;
-  Dense_matrix m_b, m_x, m_r, m_z, m_p, m_ax, m_gauged, m_ungauged;
+  Dense_matrix m_b, m_x, m_r, m_z, m_p, m_ax;
+  Row_matrix m_gauged;
 };
 
 } // namespace internal

@@ -100,9 +100,9 @@ inline Matrix3 axis_rotation(const Vector3& axis, double angle)
   return Eigen::AngleAxisd(angle, axis).toRotationMatrix();
 }
 
-/// The rotation nearest to M in the Frobenius norm (polar decomposition by SVD). If M has
-/// rank zero (it cannot happen for a consistent frame system) the identity is returned.
-inline Matrix3 nearest_rotation(const Matrix3& M)
+/// The rotation nearest to M in the Frobenius norm, by SVD: right for every M, reflections and
+/// rank-deficient matrices included. If M has rank zero the identity is returned.
+inline Matrix3 nearest_rotation_by_svd(const Matrix3& M)
 {
   Eigen::JacobiSVD<Matrix3> svd(M, Eigen::ComputeFullU | Eigen::ComputeFullV);
   Matrix3 U = svd.matrixU();
@@ -112,6 +112,37 @@ inline Matrix3 nearest_rotation(const Matrix3& M)
   Matrix3 R = U * V.transpose();
   if(!R.allFinite()) R.setIdentity();
   return R;
+}
+
+/// The rotation nearest to M in the Frobenius norm. When det M > 0 it is the orthogonal polar
+/// factor of M, computed by Higham's scaled Newton iteration X <- (g X + X^-T / g) / 2, which
+/// converges quadratically and costs a 3x3 cofactor matrix per step: a few times cheaper than
+/// a Jacobi SVD, and the frame projection does one per face per in-between. Reflections,
+/// nearly singular or non-finite M, and the (unseen) case of no convergence take the SVD.
+inline Matrix3 nearest_rotation(const Matrix3& M)
+{
+  const double norm = M.norm();
+  if(!(norm > 0.) || !std::isfinite(norm)) return nearest_rotation_by_svd(M);
+  Matrix3 X = M / norm;
+  // With |X| = 1 the determinant bounds the smallest singular value from below; a rotation
+  // has det = 3^-1.5 = 0.19 here.
+  if(!(X.determinant() > 1e-8)) return nearest_rotation_by_svd(M);
+  for(int iteration = 0; iteration < 40; ++iteration) {
+    Matrix3 C; // cofactors: X^-T = C / det X
+    for(int i = 0; i < 3; ++i)
+      for(int j = 0; j < 3; ++j)
+        C(i, j) = X((i + 1) % 3, (j + 1) % 3) * X((i + 2) % 3, (j + 2) % 3) -
+                  X((i + 1) % 3, (j + 2) % 3) * X((i + 2) % 3, (j + 1) % 3);
+    const double det = X.row(0).dot(C.row(0));
+    if(!(det > 0.)) break;
+    const double gamma = std::sqrt(C.norm() / (det * X.norm())); // the Frobenius-norm scaling
+    const Matrix3 next = 0.5 * (gamma * X + C / (gamma * det));
+    const double change = (next - X).norm();
+    X = next;
+    // Quadratic convergence: the error of `next` is of the order of change^2.
+    if(change < 1e-9) return X;
+  }
+  return nearest_rotation_by_svd(M);
 }
 
 /// Logarithm of a rotation, as a rotation vector (axis * angle, angle in [0, pi]).

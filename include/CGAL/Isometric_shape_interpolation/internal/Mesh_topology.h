@@ -17,11 +17,13 @@
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <boost/graph/graph_traits.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <limits>
 #include <numeric>
 #include <sstream>
+#include <string>
 #include <vector>
 
 namespace CGAL {
@@ -271,20 +273,23 @@ template <typename TriangleMesh>
 void check_same_connectivity(const TriangleMesh& tm, const Mesh_topology& topo, const std::string& what)
 {
   typedef typename boost::graph_traits<TriangleMesh>::halfedge_descriptor halfedge_descriptor;
-  std::ostringstream prefix;
-  prefix << what << " does not have the connectivity of the reference mesh: ";
   const std::size_t nv = static_cast<std::size_t>(num_vertices(tm));
   const std::size_t nf = static_cast<std::size_t>(num_faces(tm));
-  if(nv != topo.number_of_vertices || nf != topo.number_of_faces()) {
-    std::ostringstream out;
-    out << prefix.str() << "it has " << nv << " vertices and " << nf << " faces, the reference has "
-        << topo.number_of_vertices << " and " << topo.number_of_faces();
-    throw Isometric_shape_interpolation_error(out.str());
-  }
+  std::ostringstream prefix;
+  prefix << what << " does not have the connectivity of the reference mesh: ";
+  if(nv != topo.number_of_vertices || nf != topo.number_of_faces())
+    prefix << "it has " << nv << " vertices and " << nf << " faces, the reference has " << topo.number_of_vertices
+           << " and " << topo.number_of_faces();
+  if(nv != topo.number_of_vertices) throw Isometric_shape_interpolation_error(prefix.str());
+  if(nf != topo.number_of_faces()) prefix << "; ";
+  // With the same vertices, the faces are compared up to the shorter list: the first face that
+  // differs (or the first one only one of the meshes has) is named.
+  const std::size_t common = (std::min)(nf, topo.number_of_faces());
   const auto vimap = CGAL::get_initialized_vertex_index_map(tm);
   const std::vector<std::size_t> vpos = iteration_positions(vertices(tm), vimap, nv);
   std::size_t f_index = 0;
   for(auto f : faces(tm)) {
+    if(f_index == common) break;
     std::vector<std::size_t> corners;
     for(halfedge_descriptor h : halfedges_around_face(halfedge(f, tm), tm))
       corners.push_back(vpos[get(vimap, source(h, tm))]);
@@ -301,6 +306,12 @@ void check_same_connectivity(const TriangleMesh& tm, const Mesh_topology& topo, 
       throw Isometric_shape_interpolation_error(out.str());
     }
     ++f_index;
+  }
+  if(nf != topo.number_of_faces()) {
+    std::ostringstream out;
+    out << prefix.str() << "face " << common << " is the first that differs (only "
+        << (nf > common ? what : std::string("the reference")) << " has it)";
+    throw Isometric_shape_interpolation_error(out.str());
   }
 }
 

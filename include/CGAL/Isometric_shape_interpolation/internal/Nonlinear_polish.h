@@ -19,6 +19,7 @@
 #include <CGAL/Isometric_shape_interpolation/internal/Mesh_topology.h>
 #include <CGAL/Isometric_shape_interpolation/internal/Sparse_solver.h>
 
+#include <algorithm>
 #include <array>
 #include <limits>
 #include <cmath>
@@ -33,6 +34,7 @@ struct Polish_statistics
   std::size_t iterations = 0;
   std::size_t factorizations = 0;
   double initial_energy = 0., final_energy = 0.;
+  std::vector<double> energy_after_iteration; // one entry per accepted iteration
 };
 
 /// Gradient of the signed dihedral angle theta (Coordinates.h convention) of the hinge with
@@ -84,6 +86,7 @@ public:
       if(!topo.is_border_edge(k))
         h.v[3] = topo.face_vertices[topo.edge_right[k]][(topo.edge_right_corner[k] + 2) % 3];
     }
+    build_pattern();
     m_is_set_up = true;
   }
 
@@ -107,13 +110,13 @@ public:
     }
 
     Polish_statistics stats;
-    double energy = evaluate(x, P, nullptr);
+    double energy = evaluate(x, P, false);
     stats.initial_energy = stats.final_energy = energy;
     double damping = 1e-4;
     Positions trial;
     for(unsigned int it = 0; it < maximum_iterations && energy > 0.; ++it) {
-      evaluate(x, P, &m_gradient_entries); // J^T J as triplets, and J^T r
-      assemble_normal_matrix();
+      evaluate(x, P, true); // J^T J into the fixed pattern, and J^T r
+      save_diagonal();
       bool is_accepted = false;
       for(int attempt = 0; attempt < 12 && !is_accepted; ++attempt) {
         ++stats.factorizations;
@@ -121,11 +124,12 @@ public:
         trial = P;
         for(std::size_t v = 0; v < topo.number_of_vertices; ++v)
           if(m_unknown[v] != NONE) trial.col(v) -= m_step.row(Eigen::Index(m_unknown[v])).transpose();
-        const double trial_energy = trial.allFinite() ? evaluate(x, trial, nullptr) : energy + 1.;
+        const double trial_energy = trial.allFinite() ? evaluate(x, trial, false) : energy + 1.;
         if(trial_energy < energy) {
           const double decrease = (energy - trial_energy) / energy;
           P.swap(trial);
           energy = trial_energy;
+          stats.energy_after_iteration.push_back(energy);
           damping = (std::max)(damping / 3., 1e-9);
           is_accepted = true;
           stats.iterations = it + 1;
@@ -140,13 +144,12 @@ public:
     return stats;
   }
 
-  /// The energy of P; if `assemble` is given, also J^T J (triplets) and J^T r.
-  double evaluate(const Isometry_invariant_coordinates& x, const Positions& P,
-                  std::vector<Eigen::Triplet<double>>* assemble)
+  /// The energy of P; if `assemble`, also J^T J (into the values of the fixed pattern) and J^T r.
+  double evaluate(const Isometry_invariant_coordinates& x, const Positions& P, bool assemble)
   {
     const Mesh_topology& topo = *m_topo;
-    if(assemble != nullptr) {
-      assemble->clear();
+    if(assemble) {
+      std::fill(m_matrix.valuePtr(), m_matrix.valuePtr() + m_matrix.nonZeros(), 0.);
       m_jtr.setZero(Eigen::Index(m_size), 3);
     }
     double energy = 0.;
@@ -158,11 +161,11 @@ public:
       const double r = (l - x.lengths[k]) / x.lengths[k];
       energy += r * r;
       // Degenerate elements still add (zero) blocks: the pattern, hence the analysis, never changes.
-      if(assemble != nullptr) {
+      if(assemble) {
         const Vector3 g = l > 0. ? Vector3(e / (l * x.lengths[k])) : Vector3::Zero();
         grad[0] = -g;
         grad[1] = g;
-        add_residual(r, grad, 2, h, *assemble);
+        add_residual(r, grad, 2, k);
       }
       if(topo.is_border_edge(k)) continue;
       const Vector3 &pi = P.col(h.v[0]), &pj = P.col(h.v[1]), &pa = P.col(h.v[2]), &pb = P.col(h.v[3]);
@@ -171,10 +174,10 @@ public:
       const double rt = s * wrap_angle(theta - x.dihedral_angles[k]);
       if(!std::isfinite(rt)) return std::numeric_limits<double>::infinity();
       energy += rt * rt;
-      if(assemble != nullptr) {
+      if(assemble) {
         if(!dihedral_gradient(pi, pj, pa, pb, grad)) grad.fill(Vector3::Zero());
         for(Vector3& g : grad) g *= s;
-        add_residual(rt, grad, 4, h, *assemble);
+        add_residual(rt, grad, 4, k);
       }
     }
     return energy;
@@ -186,9 +189,49 @@ private:
     std::array<std::size_t, 4> v; // i, j, a (left opposite), b (right opposite or NONE)
   };
 
-  void add_residual(double r, const std::array<Vector3, 4>& grad, int count, const Hinge& h,
-                    std::vector<Eigen::Triplet<double>>& entries)
+  /// The pattern of J^T J: a 3x3 block for every pair of unknown vertices of a hinge. Built
+  /// and analysed once; per block the position of its first row in its first column, which
+  /// is the same in the block's three columns (they have the same rows).
+  void build_pattern()
   {
+    const Eigen::Index n = Eigen::Index(3 * m_size);
+    std::vector<Eigen::Triplet<double>> entries;
+    auto for_each_block = [&](auto&& visit) {
+      for(std::size_t k = 0; k < m_hinges.size(); ++k) {
+        const int count = m_topo->is_border_edge(k) ? 2 : 4;
+        for(int p = 0; p < count; ++p)
+          for(int q = 0; q < count; ++q) {
+            const std::size_t up = m_unknown[m_hinges[k].v[p]], uq = m_unknown[m_hinges[k].v[q]];
+            if(up != NONE && uq != NONE) visit(k, 4 * p + q, up, uq);
+          }
+      }
+    };
+    for_each_block([&](std::size_t, int, std::size_t up, std::size_t uq) {
+      for(int a = 0; a < 3; ++a)
+        for(int b = 0; b < 3; ++b) entries.emplace_back(int(3 * up + a), int(3 * uq + b), 0.);
+    });
+    m_matrix.resize(n, n);
+    m_matrix.setFromTriplets(entries.begin(), entries.end());
+    m_matrix.makeCompressed();
+    m_block_slot.assign(16 * m_hinges.size(), -1);
+    for_each_block([&](std::size_t k, int pq, std::size_t up, std::size_t uq) {
+      const int column = int(3 * uq);
+      const int* begin = m_matrix.innerIndexPtr() + m_matrix.outerIndexPtr()[column];
+      const int* end = m_matrix.innerIndexPtr() + m_matrix.outerIndexPtr()[column + 1];
+      m_block_slot[16 * k + pq] = int(std::lower_bound(begin, end, int(3 * up)) - begin);
+    });
+    m_diagonal_slot.resize(std::size_t(n));
+    m_diagonal.resize(std::size_t(n));
+    for(Eigen::Index i = 0; i < n; ++i) // present: every unknown vertex has an edge
+      m_diagonal_slot[std::size_t(i)] = std::size_t(&m_matrix.coeffRef(i, i) - m_matrix.valuePtr());
+    if(n > 0) m_solver.analyze(m_matrix);
+  }
+
+  void add_residual(double r, const std::array<Vector3, 4>& grad, int count, std::size_t k)
+  {
+    const Hinge& h = m_hinges[k];
+    const int* outer = m_matrix.outerIndexPtr();
+    double* value = m_matrix.valuePtr();
     for(int p = 0; p < count; ++p) {
       const std::size_t up = m_unknown[h.v[p]];
       if(up == NONE) continue;
@@ -196,27 +239,19 @@ private:
       for(int q = 0; q < count; ++q) {
         const std::size_t uq = m_unknown[h.v[q]];
         if(uq == NONE) continue;
-        const Matrix3 block = grad[p] * grad[q].transpose();
-        for(int a = 0; a < 3; ++a)
-          for(int b = 0; b < 3; ++b) entries.emplace_back(int(3 * up + a), int(3 * uq + b), block(a, b));
+        const int slot = m_block_slot[16 * k + 4 * p + q];
+        for(int b = 0; b < 3; ++b) {
+          double* column = value + outer[3 * uq + b] + slot;
+          for(int a = 0; a < 3; ++a) column[a] += grad[p][a] * grad[q][b];
+        }
       }
     }
   }
 
-  /// J^T J from the triplets, once per iteration; the damping attempts only change its diagonal.
-  void assemble_normal_matrix()
+  /// The undamped diagonal of J^T J, once per iteration; the damping attempts only change it.
+  void save_diagonal()
   {
-    const Eigen::Index n = Eigen::Index(3 * m_size);
-    m_matrix.resize(n, n);
-    m_matrix.setFromTriplets(m_gradient_entries.begin(), m_gradient_entries.end());
-    m_matrix.makeCompressed();
-    m_diagonal_slot.resize(std::size_t(n));
-    m_diagonal.resize(std::size_t(n));
-    for(Eigen::Index i = 0; i < n; ++i) {
-      double& d = m_matrix.coeffRef(i, i); // present: every unknown vertex has an edge
-      m_diagonal_slot[std::size_t(i)] = std::size_t(&d - m_matrix.valuePtr());
-      m_diagonal[std::size_t(i)] = d;
-    }
+    for(std::size_t i = 0; i < m_diagonal.size(); ++i) m_diagonal[i] = m_matrix.valuePtr()[m_diagonal_slot[i]];
   }
 
   /// Solves (J^T J + damping diag(J^T J)) step = J^T r into m_step (one row per unknown vertex).
@@ -241,9 +276,9 @@ private:
   std::size_t m_size = 0;
   std::vector<Hinge> m_hinges;
   std::vector<double> m_bending;
-  std::vector<Eigen::Triplet<double>> m_gradient_entries;
   Dense_matrix m_jtr, m_step;
-  Sparse_matrix m_matrix;
+  Sparse_matrix m_matrix;       // J^T J, pattern fixed at set-up
+  std::vector<int> m_block_slot; // per hinge, 4 p + q: see build_pattern()
   std::vector<std::size_t> m_diagonal_slot;
   std::vector<double> m_diagonal;
   Sparse_solver<SolverTraits> m_solver;

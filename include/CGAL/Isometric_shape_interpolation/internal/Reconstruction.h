@@ -52,6 +52,7 @@ public:
       m_cg.set_up(m_frame_unknowns);
     }
     m_vertex_system.set_up(topo);
+    if(options.polish) m_polish.set_up(topo); // its pattern analysis is set-up work too
   }
 
   /// Rebuilds the shape of the coordinates x into P with the anchors fixed as given, then runs

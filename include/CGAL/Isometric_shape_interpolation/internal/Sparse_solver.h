@@ -26,6 +26,8 @@ namespace internal {
 
 typedef Eigen::SparseMatrix<double> Sparse_matrix; // column major, the type Eigen solvers take
 typedef Eigen::MatrixXd Dense_matrix;
+/// Several right-hand sides stored row by row: the values of one unknown are contiguous.
+typedef Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> Row_matrix;
 
 template <typename S, typename = void>
 struct Has_split_factorization : std::false_type {};
@@ -36,10 +38,53 @@ struct Has_split_factorization<S, std::void_t<decltype(std::declval<S&>().analyz
 
 /// Generic path: copies the matrix into the traits' own matrix type and solves column by column,
 /// using only what the concept SparseLinearAlgebraWithFactorTraits_d guarantees.
+template <typename S>
+struct Is_simplicial_ldlt : std::false_type {};
+template <typename Scalar, int Options, typename Index, int UpLo, typename Ordering>
+struct Is_simplicial_ldlt<Eigen::SimplicialLDLT<Eigen::SparseMatrix<Scalar, Options, Index>, UpLo, Ordering>>
+  : std::true_type {};
+
+/// Solves (P^T L D L^T P) X = B in place for the right-hand sides stored row by row, with the
+/// factors of an Eigen::SimplicialLDLT. Eigen solves one column after the other and so reads
+/// the factor twice per column; here each pass reads it once for all columns, which is what
+/// makes the nine right-hand sides of the frame preconditioner cheap (the solves are bound by
+/// memory traffic, not arithmetic).
+template <int Columns, typename Ldlt>
+void ldlt_solve_rows(const Ldlt& ldlt, Row_matrix& B, Row_matrix& work)
+{
+  typedef Eigen::Matrix<double, 1, Columns> Row;
+  typedef Eigen::Map<Row> Row_map;
+  const Eigen::Index n = B.rows(), m = B.cols();
+  const auto& L = ldlt.matrixL().nestedExpression(); // strictly lower, column major
+  const auto* outer = L.outerIndexPtr();
+  const auto* inner = L.innerIndexPtr();
+  const double* value = L.valuePtr();
+  const auto& D = ldlt.vectorD();
+  const auto& permutation = ldlt.permutationP().indices();
+  work.resize(n, m);
+  auto row = [m](Row_matrix& M, Eigen::Index i) { return Row_map(M.data() + i * m, m); };
+  Row y;
+  if constexpr(Columns == Eigen::Dynamic) y.resize(m);
+  for(Eigen::Index i = 0; i < n; ++i) row(work, permutation[i]) = row(B, i);
+  for(Eigen::Index j = 0; j < n; ++j) { // L z = P b, column by column of L
+    y = row(work, j);
+    for(auto p = outer[j]; p < outer[j + 1]; ++p) row(work, inner[p]).noalias() -= value[p] * y;
+  }
+  for(Eigen::Index j = n - 1; j >= 0; --j) { // L^T y = D^-1 z, row by row of L^T
+    y = row(work, j) / D[j];
+    for(auto p = outer[j]; p < outer[j + 1]; ++p) y.noalias() -= value[p] * row(work, inner[p]);
+    row(work, j) = y;
+  }
+  for(Eigen::Index i = 0; i < n; ++i) row(B, i) = row(work, permutation[i]);
+}
+
 template <typename SolverTraits>
 class Sparse_solver
 {
 public:
+  /// Set-up work for matrices with the pattern of A (the concept offers none).
+  void analyze(const Sparse_matrix&) {}
+
   bool factor(const Sparse_matrix& A)
   {
     // The square constructor: CGAL 5.5's (rows, columns) constructor of Eigen_sparse_matrix
@@ -66,8 +111,18 @@ public:
     return true;
   }
 
+  /// Solves in place for the right-hand sides stored row by row.
+  bool solve_rows(Row_matrix& B)
+  {
+    m_columns = B;
+    if(!solve(m_columns, m_solution)) return false;
+    B = m_solution;
+    return true;
+  }
+
 private:
   SolverTraits m_traits;
+  Dense_matrix m_columns, m_solution;
   std::shared_ptr<typename SolverTraits::Matrix> m_matrix; // the traits may keep a pointer to it
 };
 
@@ -76,17 +131,23 @@ template <typename EigenSolver>
 class Sparse_solver<CGAL::Eigen_solver_traits<EigenSolver>>
 {
 public:
+  /// The symbolic analysis of A's pattern, which every later factor() of it reuses.
+  void analyze(const Sparse_matrix& A)
+  {
+    if constexpr(Has_split_factorization<EigenSolver>::value) {
+      m_traits.solver().analyzePattern(A);
+      m_is_analyzed = true;
+      m_rows = A.rows();
+      m_non_zeros = A.nonZeros();
+    }
+  }
+
   bool factor(const Sparse_matrix& A)
   {
     EigenSolver& solver = m_traits.solver();
     if constexpr(Has_split_factorization<EigenSolver>::value) {
       // The pattern of A never changes for a given object, so analyse it once.
-      if(!m_is_analyzed || A.rows() != m_rows || A.nonZeros() != m_non_zeros) {
-        solver.analyzePattern(A);
-        m_is_analyzed = true;
-        m_rows = A.rows();
-        m_non_zeros = A.nonZeros();
-      }
+      if(!m_is_analyzed || A.rows() != m_rows || A.nonZeros() != m_non_zeros) analyze(A);
       solver.factorize(A);
     } else {
       solver.compute(A);
@@ -100,8 +161,30 @@ public:
     return m_traits.solver().info() == Eigen::Success && X.allFinite();
   }
 
+  /// Solves in place for the right-hand sides stored row by row.
+  bool solve_rows(Row_matrix& B)
+  {
+    const EigenSolver& solver = m_traits.solver();
+    if(solver.info() != Eigen::Success) return false;
+    if constexpr(Is_simplicial_ldlt<EigenSolver>::value) {
+      // Fixed widths for the package's own systems (vertex solve, frame preconditioner).
+      if(B.cols() == 3) ldlt_solve_rows<3>(solver, B, m_work);
+      else if(B.cols() == 9) ldlt_solve_rows<9>(solver, B, m_work);
+      else ldlt_solve_rows<Eigen::Dynamic>(solver, B, m_work);
+    } else {
+      // Some Eigen solvers (SparseLU) only solve into column-major matrices.
+      m_columns = B;
+      m_solution = solver.solve(m_columns);
+      if(solver.info() != Eigen::Success) return false;
+      B = m_solution;
+    }
+    return B.allFinite();
+  }
+
 private:
   CGAL::Eigen_solver_traits<EigenSolver> m_traits;
+  Row_matrix m_work;
+  Dense_matrix m_columns, m_solution;
   bool m_is_analyzed = false;
   Eigen::Index m_rows = 0, m_non_zeros = 0;
 };

@@ -84,9 +84,9 @@ public:
         if(i != NONE) m_rhs.row(Eigen::Index(i)) -= (j != NONE ? g : Vector3(g - P.col(vj))).transpose();
       }
     }
-    if(!m_solver.solve(m_rhs, m_solution)) throw solver_error("vertex system");
+    if(!m_solver.solve_rows(m_rhs)) throw solver_error("vertex system");
     parallel_for<ConcurrencyTag>(topo.number_of_vertices, [&](std::size_t v) {
-      if(m_unknown[v] != NONE) P.col(v) = m_solution.row(Eigen::Index(m_unknown[v])).transpose();
+      if(m_unknown[v] != NONE) P.col(v) = m_rhs.row(Eigen::Index(m_unknown[v])).transpose();
     });
   }
 
@@ -95,7 +95,7 @@ private:
   std::vector<std::size_t> m_unknown; // per vertex: its row, NONE for anchors and isolated vertices
   Sparse_matrix m_matrix;             // kept alive: some traits keep a pointer to it
   std::vector<Vector3> m_targets;
-  Dense_matrix m_rhs, m_solution;
+  Row_matrix m_rhs; // right-hand sides, then the solution
   Sparse_solver<SolverTraits> m_solver;
 };
 
