@@ -20,7 +20,11 @@
 #include <CGAL/Isometric_shape_interpolation/internal/Mesh_io_bridge.h>
 #include <CGAL/Isometric_shape_interpolation/internal/Mesh_topology.h>
 
+#include <CGAL/Isometric_shape_interpolation/internal/Coordinates.h>
+#include <CGAL/Isometric_shape_interpolation/internal/Nonlinear_polish.h>
+
 #include <functional>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -40,6 +44,10 @@ struct Blend_info
   std::size_t clamped_faces = 0;           // faces whose blended lengths had to be clamped
   std::size_t frame_solver_iterations = 0; // ours with the conjugate-gradient frame solver
   bool used_direct_fallback = false;       // ours: the conjugate gradient did not converge
+  // The nonlinear polish (ISI-polish, GN-key0).
+  std::size_t polish_iterations = 0;
+  double polish_final_energy = 0.;
+  std::vector<double> polish_energy_after_iteration; // GN-key0 only
 };
 
 /// One method set up on one set of key-frames.
@@ -60,6 +68,7 @@ struct Method
   std::string description; // one line for the reports
   int use;                 // a combination of Method_use
   std::function<std::unique_ptr<Interpolation_method>(const Key_frames&)> set_up;
+  std::size_t speed_max_faces = std::numeric_limits<std::size_t>::max(); // larger rungs of the ladder skip it
 };
 
 /// Options of our method with the direct frame solve (per in-between numerical refactorization
@@ -98,6 +107,8 @@ public:
     info.clamped_faces = report.number_of_clamped_faces;
     info.frame_solver_iterations = report.frame_solver_iterations;
     info.used_direct_fallback = report.used_direct_frame_solver_fallback;
+    info.polish_iterations = report.polish_iterations;
+    info.polish_final_energy = report.polish_final_energy;
     return info;
   }
 
@@ -179,6 +190,55 @@ private:
   Positions m_P;
 };
 
+/// The nonlinear polish alone, started from key-frame 0 instead of our linear in-between: how
+/// the nonlinear shape-space methods (Froehlich and Botsch 2011; Sassen et al. 2020) are usually
+/// run. The same energy, weights (default mu), damping and solver as ISI-polish, towards the
+/// same blended coordinates; set-up = ours plus the polish's pattern analysis.
+class Polish_from_key_frame_method : public Interpolation_method
+{
+public:
+  Polish_from_key_frame_method(const Key_frames& keys, unsigned int maximum_iterations, double tolerance)
+    : maximum_iterations(maximum_iterations), tolerance(tolerance), m_interpolation(keys.front()), m_arrays(keys)
+  {
+    for(const Mesh& key : keys) m_interpolation.add_key_frame(key);
+    m_clamping_length = CGAL::Isometric_interpolation::internal::clamping_length(m_interpolation.key_frame_coordinates(0).lengths);
+    m_polish.set_up(m_arrays.topology);
+  }
+
+  Blend_info blend(const std::vector<double>& weights, Mesh& out) override
+  {
+    namespace internal = CGAL::Isometric_interpolation::internal;
+    const CGAL::Isometry_invariant_coordinates x = m_interpolation.blended_coordinates(weights);
+    Blend_info info;
+    info.clamped_faces = internal::lay_out_triangles(m_arrays.topology, x.lengths, m_clamping_length, m_triangles);
+    m_P = m_arrays.positions.front();
+    const internal::Polish_statistics stats =
+      m_polish.polish(x, m_triangles, CGAL::Isometric_shape_interpolation_options().bending_weight, maximum_iterations,
+                      tolerance, m_P);
+    m_arrays.write(m_P, out);
+    info.polish_iterations = stats.iterations;
+    info.polish_final_energy = stats.final_energy;
+    info.polish_energy_after_iteration = stats.energy_after_iteration;
+    return info;
+  }
+
+  /// The stopping rule of the next blend() calls.
+  unsigned int maximum_iterations;
+  double tolerance;
+
+private:
+  CGAL::Isometric_shape_interpolation<Mesh> m_interpolation; // for the blended coordinates
+  Key_frame_arrays m_arrays;
+  double m_clamping_length = 0.;
+  CGAL::Isometric_interpolation::internal::Nonlinear_polish<CGAL::Isometric_shape_interpolation<Mesh>::Solver_traits> m_polish;
+  std::vector<CGAL::Isometric_interpolation::internal::Local_triangle> m_triangles;
+  Positions m_P;
+};
+
+/// The stopping rule of the GN-key0 rows: run towards convergence, as a nonlinear method would.
+constexpr unsigned int GN_KEY0_ITERATIONS = 100;
+constexpr double GN_KEY0_TOLERANCE = 1e-4;
+
 /// The methods, in the order of the report columns.
 inline std::vector<Method> interpolation_methods()
 {
@@ -207,14 +267,25 @@ inline std::vector<Method> interpolation_methods()
                      [](const Key_frames& k) -> std::unique_ptr<Interpolation_method> {
                        return std::make_unique<Lerp_method>(k);
                      }});
-  // Issue 6: the nonlinear polish started from "ISI" (default polish options). Still to add:
-  // the same Gauss-Newton started from key-frame 0.
-  methods.push_back({"ISI-polish", "our method, default options plus the nonlinear polish (mu = 1e-3)", IN_QUALITY,
+  // Issue 6: the nonlinear polish started from "ISI" (default polish options), and the same
+  // Gauss-Newton started from key-frame 0. The speed ladder runs them up to 10k faces: a sparse
+  // factorization of the 3V x 3V Gauss-Newton matrix per iteration does not scale like ours.
+  methods.push_back({"ISI-polish", "our method, default options plus the nonlinear polish (mu = 1e-3)",
+                     IN_QUALITY | IN_SPEED,
                      [](const Key_frames& k) -> std::unique_ptr<Interpolation_method> {
                        CGAL::Isometric_shape_interpolation_options options;
                        options.polish = true;
                        return std::make_unique<Isometric_method>(k, options);
-                     }});
+                     },
+                     10000});
+  methods.push_back({"GN-key0",
+                     "the same Levenberg-Marquardt polish started from key-frame 0, until the relative energy decrease "
+                     "falls below 1e-4 or 100 iterations (how nonlinear shape-space methods are run)",
+                     IN_QUALITY | IN_SPEED,
+                     [](const Key_frames& k) -> std::unique_ptr<Interpolation_method> {
+                       return std::make_unique<Polish_from_key_frame_method>(k, GN_KEY0_ITERATIONS, GN_KEY0_TOLERANCE);
+                     },
+                     10000});
   return methods;
 }
 

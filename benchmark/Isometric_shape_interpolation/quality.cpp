@@ -391,6 +391,100 @@ void write_markdown(const std::vector<Row>& rows, const std::vector<Case>& cases
   }
 }
 
+/// Issue 6: how long the Gauss-Newton polish needs, from our linear in-between (ISI-polish) and
+/// from key-frame 0 (as the nonlinear methods run), to reach the energy ISI-polish ends with.
+struct Energy_race
+{
+  std::string case_name;
+  std::size_t faces = 0;
+  std::string status = "ok";
+  double ours_energy = NaN, ours_ms = NaN; // one in-between of ISI-polish (linear + polish), steady state
+  std::size_t ours_iterations = 0;
+  bool reached = false;          // whether GN from key-frame 0 got down to ours_energy
+  std::size_t key0_iterations = 0; // the iterations it needed (or all it ran)
+  double key0_ms = NaN;          // the time of exactly those iterations (blend of coordinates included)
+  double key0_final_energy = NaN; // after all RACE_ITERATIONS (or where it stopped)
+};
+
+constexpr unsigned int RACE_ITERATIONS = 300; // GN-key0 runs at most this many, with no stopping tolerance
+constexpr std::size_t RACE_MAX_FACES = 20000;
+
+Energy_race race(const Case& c, int repeat)
+{
+  Energy_race r;
+  r.case_name = c.name;
+  r.faces = num_faces(c.keys.front());
+  try {
+    CGAL::Isometric_shape_interpolation<Mesh> judge(c.keys.front());
+    for(const Mesh& key : c.keys) judge.add_key_frame(key);
+    const std::vector<double> w = judge.time_weights(0.5 * (double(c.keys.size()) - 1.));
+    Mesh out = c.keys.front();
+    CGAL::Isometric_shape_interpolation_options options;
+    options.polish = true;
+    Isometric_method ours(c.keys, options);
+    ours.blend(w, out); // the first in-between is timed in the main tables
+    for(int k = 0; k < repeat; ++k) {
+      const double t0 = cpu_seconds();
+      const Blend_info info = ours.blend(w, out);
+      const double ms = 1e3 * (cpu_seconds() - t0);
+      r.ours_ms = k == 0 ? ms : (std::min)(r.ours_ms, ms);
+      r.ours_energy = info.polish_final_energy;
+      r.ours_iterations = info.polish_iterations;
+    }
+    Polish_from_key_frame_method key0(c.keys, RACE_ITERATIONS, 0.);
+    double t0 = cpu_seconds();
+    const Blend_info all = key0.blend(w, out);
+    const double all_ms = 1e3 * (cpu_seconds() - t0);
+    r.key0_final_energy = all.polish_final_energy;
+    const std::vector<double>& history = all.polish_energy_after_iteration;
+    std::cout << "\n  GN-key0 energy after each iteration:";
+    for(double e : history) std::cout << ' ' << e;
+    std::cout << "\n  ISI-polish: " << r.ours_iterations << " iterations to E = " << r.ours_energy << "\n";
+    const auto hit = std::find_if(history.begin(), history.end(), [&](double e) { return e <= r.ours_energy; });
+    r.reached = hit != history.end();
+    r.key0_iterations = r.reached ? std::size_t(hit - history.begin()) + 1 : history.size();
+    if(!r.reached) {
+      r.key0_ms = all_ms;
+    } else {
+      key0.maximum_iterations = static_cast<unsigned int>(r.key0_iterations);
+      for(int k = 0; k < repeat; ++k) {
+        t0 = cpu_seconds();
+        key0.blend(w, out);
+        const double ms = 1e3 * (cpu_seconds() - t0);
+        r.key0_ms = k == 0 ? ms : (std::min)(r.key0_ms, ms);
+      }
+    }
+  } catch(const std::exception& e) {
+    r.status = std::string("failed: ") + e.what();
+  }
+  return r;
+}
+
+void write_race_markdown(const std::vector<Energy_race>& races, std::ostream& out)
+{
+  out << "\n## Issue 6: CPU time to the same energy at s = 0.5\n\n"
+         "E = the energy ISI-polish ends with (default mu = 1e-3, its stopping rule). ISI-polish: one steady "
+         "in-between (linear reconstruction + polish). GN-key0: the same Levenberg-Marquardt iterations started "
+         "from key-frame 0, timed for exactly the iterations it needs to reach E (or all "
+      << RACE_ITERATIONS
+      << " it is allowed, when it does not); both include the blend of the coordinates. Target of issue 6: "
+         "ISI-polish at most 1/4 of GN-key0.\n\n"
+         "| case | faces | E | ISI-polish iterations | ISI-polish ms | GN-key0 iterations to E | GN-key0 ms | "
+         "ISI-polish / GN-key0 | GN-key0 energy after "
+      << RACE_ITERATIONS << " iterations |\n|---|---|---|---|---|---|---|---|---|\n";
+  for(const Energy_race& r : races) {
+    out << "| " << r.case_name << " | " << r.faces << " | ";
+    if(r.status != "ok") {
+      out << r.status << " | | | | | | |\n";
+      continue;
+    }
+    out << fmt(r.ours_energy, "%.4g") << " | " << r.ours_iterations << " | " << fmt(r.ours_ms) << " | "
+        << (r.reached ? std::to_string(r.key0_iterations) : "not reached in " + std::to_string(r.key0_iterations))
+        << " | " << fmt(r.key0_ms) << " | " << (r.reached ? fmt(r.ours_ms / r.key0_ms) : "< " + fmt(r.ours_ms / r.key0_ms))
+        << " | " << fmt(r.key0_final_energy, "%.4g") << " |\n";
+  }
+}
+
 /// The known answers of the generated cases (and of the rigid data case, when present).
 bool check(const std::vector<Row>& rows)
 {
@@ -499,8 +593,20 @@ int main(int argc, char* argv[])
     }
   }
 
+  std::vector<Energy_race> races;
+  for(const Case& c : cases)
+    if(num_faces(c.keys.front()) <= RACE_MAX_FACES) {
+      std::cout << "energy race " << c.name << " ..." << std::flush;
+      races.push_back(race(c, repeat));
+      std::cout << " " << races.back().status << "\n";
+    }
+
   write_csv(rows, out_dir + "/quality.csv");
   write_markdown(rows, cases, methods, command, out_dir + "/quality.md");
+  {
+    std::ofstream md(out_dir + "/quality.md", std::ios::app);
+    write_race_markdown(races, md);
+  }
   std::cout << "wrote " << out_dir << "/quality.csv and " << out_dir << "/quality.md\n";
   if(do_check && !check(rows)) return 1;
   return 0;

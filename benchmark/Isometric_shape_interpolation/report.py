@@ -236,6 +236,23 @@ def speed(directory):
                    % (f, fmt(probe[0]["peak_MB"], 4) if probe else "n/a"))
     if agreement:
         out.append("| ISI vs ISI-direct positions / diagonal (worst size) | %s | <= 1e-6 |" % fmt(max(agreement.values())))
+    # Issue 6: the polish from our linear in-between against the same Gauss-Newton from key-frame 0.
+    polish_sizes = [f for f in sizes if "inbetween/ISI-polish" in cpu[f] and "inbetween/GN-key0" in cpu[f]]
+    if polish_sizes:
+        out.append("\n## Issue 6: nonlinear polish, from our in-between (ISI-polish) and from key-frame 0 (GN-key0)\n")
+        out.append("In-between times of this run (ms, CPU (wall)); energies and iterations from the probes at t = 0.5. "
+                   "GN-key0 stops at a relative energy decrease below 1e-4 or after 100 iterations.\n")
+        out.append("| faces | ISI in-between | ISI-polish in-between | GN-key0 in-between | ISI-polish / GN-key0 "
+                   "| ISI-polish energy (iterations) | GN-key0 energy (iterations) |")
+        out.append("|---|---|---|---|---|---|---|")
+        for f in polish_sizes:
+            def energy(method):
+                p = [p for p in memory if int(p["faces"]) == f and p["method"] == method]
+                return ("%s (%d)" % (fmt(p[0].get("polish_final_energy")), int(p[0].get("polish_iterations", 0)))
+                        if p else "n/a")
+            out.append("| %d | %s | %s | %s | %s | %s | %s |" % (
+                f, ms(f, "inbetween/ISI"), ms(f, "inbetween/ISI-polish"), ms(f, "inbetween/GN-key0"),
+                both_ratios(f, "inbetween/ISI-polish", "inbetween/GN-key0"), energy("ISI-polish"), energy("GN-key0")))
     text = "\n".join(out) + "\n"
     open(os.path.join(directory, "speed.md"), "w").write(text)
     print(text)

@@ -178,6 +178,7 @@ void register_benchmarks(const std::vector<Size>& sizes, const std::vector<Metho
       })->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
     }
     for(const Method& m : methods) {
+      if(size.faces() > m.speed_max_faces) continue;
       benchmark::RegisterBenchmark(("inbetween/" + m.name + suffix).c_str(), [size, m](benchmark::State& state) {
         Interpolation_method& object = cache.set_up(size, m);
         const std::vector<double> w[3] = {weights_at(0.25), weights_at(0.5), weights_at(0.75)};
@@ -263,10 +264,11 @@ int run_probe(const std::string& spec, const std::string& positions_file, const 
     }
   }
   std::printf("probe faces=%zu vertices=%zu rss_mesh_kb=%ld hwm_setup_kb=%ld hwm_kb=%ld setup_s=%.6g inbetween_s=%.6g "
-              "setup_cpu_s=%.6g inbetween_cpu_s=%.6g frame_iterations=%zu fallback=%d finite=%d\n",
+              "setup_cpu_s=%.6g inbetween_cpu_s=%.6g frame_iterations=%zu fallback=%d finite=%d polish_iterations=%zu "
+              "polish_energy=%.9g\n",
               std::size_t(num_faces(keys.front())), std::size_t(num_vertices(keys.front())), rss_mesh, hwm_setup, hwm,
               setup_s, inbetween_s, setup_cpu_s, inbetween_cpu_s, info.frame_solver_iterations,
-              info.used_direct_fallback ? 1 : 0, finite ? 1 : 0);
+              info.used_direct_fallback ? 1 : 0, finite ? 1 : 0, info.polish_iterations, info.polish_final_energy);
   return 0;
 }
 
@@ -368,6 +370,7 @@ bool run_probes(const std::vector<Size>& sizes, const std::vector<Method>& metho
   for(const Size& size : sizes) {
     std::map<std::string, std::string> files;
     for(const Method& m : methods) {
+      if(size.faces() > m.speed_max_faces) continue;
       const std::string file = std::string(dir) + "/" + size.label + "_" + m.name + ".bin";
       std::cout << "probe " << size.label << " " << m.name << " ..." << std::flush;
       const Probe_result r = spawn_probe(self, size, m.name, file);
@@ -386,6 +389,7 @@ bool run_probes(const std::vector<Size>& sizes, const std::vector<Method>& metho
            << ", \"first_inbetween_s\": " << v("inbetween_s") << ", \"setup_cpu_s\": " << v("setup_cpu_s")
            << ", \"first_inbetween_cpu_s\": " << v("inbetween_cpu_s")
            << ", \"frame_solver_iterations\": " << v("frame_iterations") << ", \"direct_fallback\": " << v("fallback")
+           << ", \"polish_iterations\": " << v("polish_iterations") << ", \"polish_final_energy\": " << v("polish_energy")
            << "}";
       first = false;
     }

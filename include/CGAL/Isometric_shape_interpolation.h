@@ -261,7 +261,8 @@ public:
     check_coordinates(x);
     std::vector<double> weights(m_key_coordinates.size(), 0.);
     if(!weights.empty()) weights[0] = 1.;
-    const double min_length = m_key_coordinates.empty() ? minimum_length(x.lengths) : m_min_length;
+    const double min_length =
+      m_key_coordinates.empty() ? Isometric_interpolation::internal::clamping_length(x.lengths) : m_min_length;
     const Report report = reconstruct_positions(x, weights, min_length);
     Isometric_interpolation::internal::write_positions(m_positions, m_vertex_order, output_vpm);
     return report;
@@ -284,13 +285,6 @@ private:
 
   static std::string key_frame_name(std::size_t i) { return "key-frame " + std::to_string(i); }
 
-  /// Lengths below this are clamped in local triangles: a millionth of the mean edge length.
-  static double minimum_length(const std::vector<double>& lengths)
-  {
-    double sum = 0.;
-    for(double l : lengths) sum += l;
-    return lengths.empty() ? 0. : 1e-6 * sum / double(lengths.size());
-  }
 
   void add_key_frame_positions(Isometric_interpolation::internal::Positions&& P)
   {
@@ -301,7 +295,7 @@ private:
     Isometric_interpolation::internal::Key_frame_pose pose;
     pose.positions = std::move(P);
     Isometric_interpolation::internal::compute_pose(*m_topology, pose);
-    if(m_key_coordinates.empty()) m_min_length = minimum_length(x.lengths);
+    if(m_key_coordinates.empty()) m_min_length = Isometric_interpolation::internal::clamping_length(x.lengths);
     m_key_coordinates.push_back(std::move(x));
     m_key_poses.push_back(std::move(pose));
   }
