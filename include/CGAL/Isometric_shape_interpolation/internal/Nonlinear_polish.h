@@ -112,7 +112,10 @@ public:
     Polish_statistics stats;
     double energy = evaluate(x, P, false);
     stats.initial_energy = stats.final_energy = energy;
-    double damping = 1e-4;
+    // Small at first: the polish starts near a minimum, where damping only slows the soft (low
+    // curvature) bending modes down; far from it rejected steps raise it quickly. Measured on
+    // the finger: 1e-4 needs 7 iterations to the minimum, 1e-6 three.
+    double damping = 1e-6;
     Positions trial;
     for(unsigned int it = 0; it < maximum_iterations && energy > 0.; ++it) {
       evaluate(x, P, true); // J^T J into the fixed pattern, and J^T r
