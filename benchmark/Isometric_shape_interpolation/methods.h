@@ -46,7 +46,7 @@ struct Blend_info
   bool used_direct_fallback = false;       // ours: the conjugate gradient did not converge
   // The nonlinear polish (ISI-polish, GN-key0).
   std::size_t polish_iterations = 0;
-  double polish_final_energy = 0.;
+  double polish_initial_energy = 0., polish_final_energy = 0.;
   std::vector<double> polish_energy_after_iteration; // GN-key0 only
 };
 
@@ -217,6 +217,7 @@ public:
                       tolerance, m_P);
     m_arrays.write(m_P, out);
     info.polish_iterations = stats.iterations;
+    info.polish_initial_energy = stats.initial_energy;
     info.polish_final_energy = stats.final_energy;
     info.polish_energy_after_iteration = stats.energy_after_iteration;
     return info;

@@ -441,8 +441,13 @@ Energy_race race(const Case& c, int repeat)
     for(double e : history) std::cout << ' ' << e;
     std::cout << "\n  ISI-polish: " << r.ours_iterations << " iterations to E = " << r.ours_energy << "\n";
     const auto hit = std::find_if(history.begin(), history.end(), [&](double e) { return e <= r.ours_energy; });
-    r.reached = hit != history.end();
-    r.key0_iterations = r.reached ? std::size_t(hit - history.begin()) + 1 : history.size();
+    if(all.polish_initial_energy <= r.ours_energy) { // key-frame 0 itself is as good (a rigid motion)
+      r.reached = true;
+      r.key0_iterations = 0;
+    } else {
+      r.reached = hit != history.end();
+      r.key0_iterations = r.reached ? std::size_t(hit - history.begin()) + 1 : history.size();
+    }
     if(!r.reached) {
       r.key0_ms = all_ms;
     } else {

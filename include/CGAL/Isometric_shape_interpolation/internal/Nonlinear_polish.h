@@ -116,8 +116,11 @@ public:
     // curvature) bending modes down; far from it rejected steps raise it quickly. Measured on
     // the finger: 1e-4 needs 7 iterations to the minimum, 1e-6 three.
     double damping = 1e-6;
+    // Residuals of 1e-10 per edge are rounding noise of the reconstruction: nothing to polish
+    // (the relative decrease would never fall below the tolerance there).
+    const double negligible_energy = 1e-20 * double(topo.number_of_edges());
     Positions trial;
-    for(unsigned int it = 0; it < maximum_iterations && energy > 0.; ++it) {
+    for(unsigned int it = 0; it < maximum_iterations && energy > negligible_energy; ++it) {
       evaluate(x, P, true); // J^T J into the fixed pattern, and J^T r
       save_diagonal();
       bool is_accepted = false;
