@@ -5,6 +5,14 @@
 #  2. a bounded libFuzzer run (clang) over the key-frame readers and validation, in build-fuzz/.
 # FUZZ_SECONDS (default 60) bounds the fuzz run; run it longer by hand, e.g.
 #   FUZZ_SECONDS=3600 scripts/sanitize_and_fuzz.sh --fuzz-only
+# (--fuzz-only, as the first argument, skips part 1). Builds and ctest use $(nproc) jobs; GNU nproc
+# honours OMP_NUM_THREADS, so OMP_NUM_THREADS=1 makes it one job, and nice -n 10 leaves others the CPU.
+# The fuzzer reads the seeds in test/Isometric_shape_interpolation/fuzz/corpus (the first byte of an
+# input picks the format: 0 OFF, 1 OBJ, 2 PLY, 3 STL, modulo 4) and build-fuzz/corpus, where it keeps
+# what it adds. A crash, leak, sanitizer report or timeout stops it (the script then exits with
+# 77, or 70 for a timeout) and is written to build-fuzz/findings/; replay one with
+#   build-fuzz/bin/fuzz_key_frames build-fuzz/findings/crash-<sha1>
+# and once fixed add it to the seeds, with a regression test in test_bad_input.cpp.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"

@@ -19,6 +19,11 @@
 // | out-of-range indices, 10^12 declared elements  | Bad_file.NegativeAndOutOfRangeIndices,                   |
 // |                                                | Bad_file.NonTriangleFaceAndBadIndex, Bad_file.ObjFiles,  |
 // |                                                | Bad_file.HugeDeclaredCountsAreRefusedWithoutAllocating   |
+// | PLY data or headers that crash CGAL's reader,  | Bad_file.PlyListCountsAreCheckedBeforeCgalResizesAListToThem, |
+// | exhaust memory or are misread; malformed OBJ   | Bad_file.PlyCutShortIsRefusedWhereItEnds,                |
+// | corners; binary STL with a 'solid' header, cut | Bad_file.PlyHeadersCgalsReaderWouldCrashOnOrMisread,     |
+// | (found by fuzzing, see fuzz/)                  | Bad_file.ObjCornersAndVertexLinesAreCheckedInFull,       |
+// |                                                | Bad_file.BinaryStlWhoseHeaderSaysSolidCutShort           |
 // | quads or polygons                              | Bad_mesh.NonTriangleFace, Bad_file.NonTriangleFaceAndBadIndex, |
 // |                                                | Bad_file.ObjFiles, Bad_file.StlFiles                     |
 // | other vertex count, face count or face lists   | Bad_key_frame.DifferentVertexCount,                      |
@@ -859,6 +864,198 @@ TEST(Bad_file, StlFiles)
   EXPECT_THAT(read_bytes_error(dir, "nan_binary.stl", binary_stl({{{{{0, 0, 0}}, {{1, 0, 0}}, {{0, 1, 0}}}},
                                                                    {{{{1, 0, 0}}, {{nan, 0, 0}}, {{0, -1, 0}}}}})),
               AllOf(HasSubstr("facet 1, corner 1"), HasSubstr("non-finite")));
+}
+
+// =============================================================================================
+// Files that crashed CGAL's PLY reader, made it exhaust memory or were misread (found by
+// fuzzing and by reading CGAL/IO/PLY.h; the inputs are also in fuzz/corpus)
+
+namespace {
+
+/// A PLY header for three float vertices and `faces` faces whose list has the count type
+/// `count_type`; `face_extra` ends the face element, `extra` follows it.
+std::string float_ply_header(const std::string& format, const std::string& count_type, std::size_t faces = 1,
+                             const std::string& face_extra = "", const std::string& extra = "")
+{
+  return "ply\nformat " + format + " 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+         "element face " + std::to_string(faces) + "\nproperty list " + count_type + " int vertex_indices\n" + face_extra +
+         extra + "end_header\n";
+}
+
+/// The three vertices (0 0 0), (1 0 0), (0 1 0) as binary floats, little or big endian.
+std::string binary_triangle(bool is_big_endian = false)
+{
+  std::string bytes;
+  for(float x : {0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f, 0.f}) {
+    std::string f = little_endian_float(x);
+    if(is_big_endian) std::reverse(f.begin(), f.end());
+    bytes += f;
+  }
+  return bytes;
+}
+
+/// `n` as `size` bytes, little or big endian.
+std::string integer_bytes(std::uint64_t n, std::size_t size, bool is_big_endian = false)
+{
+  std::string bytes(size, '\0');
+  for(std::size_t i = 0; i < size; ++i) bytes[is_big_endian ? size - 1 - i : i] = char((n >> (8 * i)) & 0xff);
+  return bytes;
+}
+
+} // namespace
+
+TEST(Bad_file, PlyListCountsAreCheckedBeforeCgalResizesAListToThem)
+{
+  // CGAL's reader resizes a list to its count before reading it: -1 threw std::length_error
+  // (the first fuzzer finding: a char count), 4000000000 asked for 16 GB.
+  Temporary_directory dir;
+  const std::string ints = integer_bytes(0, 4) + integer_bytes(1, 4) + integer_bytes(2, 4);
+  struct Case
+  {
+    std::string name, bytes;
+    std::vector<std::string> parts; // of the message
+  };
+  const std::vector<Case> cases = {
+    {"char_minus_one.ply", float_ply_header("binary_little_endian", "char") + binary_triangle() + "\xff" + ints,
+     {"face 0 of 1", "'vertex_indices'", "the count -1"}},
+    {"int_minus_one.ply", float_ply_header("ascii", "int") + TRIANGLE + "-1 0 1 2\n", {"face 0 of 1", "'-1'", "int"}},
+    {"int_overflow.ply", float_ply_header("ascii", "int") + TRIANGLE + "99999999999 0 1 2\n", {"face 0", "'99999999999'"}},
+    {"uchar_259.ply", float_ply_header("ascii", "uchar") + TRIANGLE + "259 0 1 2\n", {"face 0", "'259'", "uchar"}},
+    {"uint_huge.ply", float_ply_header("ascii", "uint") + TRIANGLE + "4000000000 0 1 2\n",
+     {"face 0", "4000000000 entries", "ends after 3 of them", "forged count"}},
+    {"uint_huge_binary.ply",
+     float_ply_header("binary_little_endian", "uint") + binary_triangle() + integer_bytes(0xfffffff0u, 4) + ints,
+     {"face 0", "4294967280 entries", "only 12 bytes remain", "forged count"}},
+    {"ushort_big_endian.ply",
+     float_ply_header("binary_big_endian", "ushort") + binary_triangle(true) + integer_bytes(0xff00, 2, true) + ints,
+     {"face 0", "65280 entries", "only 12 bytes remain"}}};
+  for(const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    const auto start = std::chrono::steady_clock::now();
+    const std::string m = read_bytes_error(dir, c.name, c.bytes);
+    for(const std::string& part : c.parts) EXPECT_THAT(m, HasSubstr(part));
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 1.);
+  }
+
+  // The same lists with sound counts are read, whatever the count type and byte order.
+  const std::vector<std::vector<std::size_t>> triangle = {{0, 1, 2}};
+  for(const auto& good : std::vector<std::pair<std::string, std::string>>{
+        {"int_count.ply", float_ply_header("ascii", "int") + TRIANGLE + "3 0 1 2\n"},
+        {"uint_count_binary.ply",
+         float_ply_header("binary_little_endian", "uint") + binary_triangle() + integer_bytes(3, 4) + ints},
+        {"ushort_big_endian.ply", float_ply_header("binary_big_endian", "ushort") + binary_triangle(true) +
+                                    integer_bytes(3, 2, true) + integer_bytes(0, 4, true) + integer_bytes(1, 4, true) +
+                                    integer_bytes(2, 4, true)}}) {
+    SCOPED_TRACE(good.first);
+    const Mesh tm = read_good(dir, good.first, good.second);
+    ASSERT_EQ(num_vertices(tm), 3u);
+    EXPECT_EQ(face_lists(tm), triangle);
+    EXPECT_EQ(positions(tm).col(1), Eigen::Vector3d(1, 0, 0));
+  }
+}
+
+TEST(Bad_file, PlyCutShortIsRefusedWhereItEnds)
+{
+  // After a value it failed to read in one face element CGAL's reader goes on with the next
+  // one, reading its list count from uninitialised memory (the second fuzzer finding); every
+  // value is now checked to be there, and whole, first.
+  Temporary_directory dir;
+  const std::string two_face_elements = "property float quality\n";
+  const std::string second = "element face 1\nproperty list char int vertex_indices\n";
+  EXPECT_THAT(read_bytes_error(dir, "binary.ply",
+                               float_ply_header("binary_little_endian", "uchar", 1, two_face_elements, second) +
+                                 binary_triangle() + std::string(1, '\0')),
+              AllOf(HasSubstr("face 0 of 1, property 'quality'"), HasSubstr("truncated")));
+  std::string second_int = second;
+  second_int.replace(second_int.find("char"), 4, "int");
+  EXPECT_THAT(read_error(dir, "ascii.ply", float_ply_header("ascii", "uchar", 1, two_face_elements, second_int) + TRIANGLE + "0\n"),
+              AllOf(HasSubstr("face 0 of 1, property 'quality'"), HasSubstr("truncated")));
+  // The reader stops a value where its syntax ends: "1.5-1" would be 1.5, then the count -1.
+  EXPECT_THAT(read_error(dir, "joined.ply", float_ply_header("ascii", "int") + "0 0 0\n1 0 0\n0 1 1.5-1 0 1 2\n"),
+              AllOf(HasSubstr("vertex 2 of 3, property 'z'"), HasSubstr("'1.5-1' is not a value of type float")));
+  EXPECT_THAT(read_error(dir, "overflow.ply", float_ply_header("ascii", "uchar") + "0 0 0\n1 0 0\n0 1 1e39\n3 0 1 2\n"),
+              AllOf(HasSubstr("vertex 2 of 3, property 'z'"), HasSubstr("'1e39'")));
+  EXPECT_THAT(read_error(dir, "cut_face.ply", float_ply_header("ascii", "uchar", 2) + TRIANGLE + "3 0 1 2\n"),
+              AllOf(HasSubstr("face 1 of 2, property 'vertex_indices'"), HasSubstr("truncated")));
+}
+
+TEST(Bad_file, PlyHeadersCgalsReaderWouldCrashOnOrMisread)
+{
+  Temporary_directory dir;
+  const std::string data = TRIANGLE + "3 0 1 2\n";
+  auto with = [&](std::string header, const std::string& from, const std::string& to) {
+    header.replace(header.find(from), from.size(), to);
+    return header;
+  };
+  const std::string h = float_ply_header("ascii", "uchar");
+  // Null pointer dereferences in CGAL's reader (UndefinedBehaviorSanitizer reports; a crash
+  // without it): a property it reads as another type than the file's.
+  EXPECT_THAT(read_error(dir, "halfedge.ply", float_ply_header("ascii", "uchar", 1, "", "element halfedge 1\nproperty float source\n") +
+                                                data + "1.5\n"),
+              AllOf(HasSubstr("'source'"), HasSubstr("halfedge"), HasSubstr("uint, not float")));
+  EXPECT_THAT(read_error(dir, "vertices.ply", with(h, "element face", "element vertices 1\nproperty int x\nelement face") +
+                                                TRIANGLE + "7\n3 0 1 2\n"),
+              AllOf(HasSubstr("coordinate x"), HasSubstr("not int")));
+  EXPECT_THAT(read_error(dir, "colours.ply",
+                         with(h, "element face", "property uchar red\nproperty float green\nproperty uchar g\n"
+                                                 "property uchar blue\nelement face") +
+                           "0 0 0 1 0.5 2 3\n1 0 0 1 0.5 2 3\n0 1 0 1 0.5 2 3\n3 0 1 2\n"),
+              AllOf(HasSubstr("colour 'green'"), HasSubstr("uchar")));
+  // Read, but not as the file says: a property of a type CGAL does not know is skipped (the
+  // values after it shift), a float list count is dropped, z defaults to 0, 259 is read as 3,
+  // "3e0" as 3, a second format line ignored.
+  EXPECT_THAT(read_error(dir, "unknown_type.ply", with(h, "element face", "property float16 q\nelement face") +
+                                                    "0 0 0 9\n1 0 0 9\n0 1 0 9\n3 0 1 2\n"),
+              AllOf(HasSubstr("'q'"), HasSubstr("unknown type 'float16'")));
+  EXPECT_THAT(read_error(dir, "float_count.ply", float_ply_header("ascii", "uchar", 1, "", "element edge 1\nproperty list float int vertex\n") +
+                                                   data + "2 0 1\n"),
+              AllOf(HasSubstr("'vertex'"), HasSubstr("count type 'float'")));
+  EXPECT_THAT(read_error(dir, "twice_x.ply", with(h, "property float z", "property float x") + data),
+              AllOf(HasSubstr("x, y and z once each"), HasSubstr("2 called x")));
+  EXPECT_THAT(read_error(dir, "exponent_count.ply", with(h, "vertex 3", "vertex 3e0") + data),
+              AllOf(HasSubstr("'vertex'"), HasSubstr("3e0"), HasSubstr("not a non-negative integer")));
+  EXPECT_THAT(read_error(dir, "second_format.ply", with(h, "end_header", "format binary_little_endian 1.0\nend_header") + data),
+              HasSubstr("a second format line"));
+  // What they have in common with a good file is still read: colours, comments, other elements.
+  const Mesh tm = read_good(dir, "good.ply",
+                            with(with(h, "element face", "property uchar red\nproperty uchar green\nproperty uchar blue\nelement face"),
+                                 "element vertex", "comment made by hand\nelement vertex") +
+                              "0 0 0 1 2 3\n1 0 0 1 2 3\n0 1 0 1 2 3\n3 0 1 2\n");
+  EXPECT_EQ(num_faces(tm), 1u);
+  EXPECT_EQ(positions(tm).col(2), Eigen::Vector3d(0, 1, 0));
+}
+
+TEST(Bad_file, ObjCornersAndVertexLinesAreCheckedInFull)
+{
+  Temporary_directory dir;
+  const std::string v = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+  // Formerly accepted: texture and normal fields that are not indices, a fourth field, an
+  // empty normal, a vertex with five numbers.
+  for(const std::string corner : {"1/-/-", "1/2/3/4", "1//", "1/", "1/x", "1/-"})
+    EXPECT_THAT(read_error(dir, "corner.obj", v + "f " + corner + " 2 3\n"),
+                AllOf(HasSubstr("line 4"), HasSubstr("face 0"), HasSubstr("'" + corner + "' is not a vertex index")));
+  EXPECT_THAT(read_error(dir, "five.obj", "v 0 0 0 1 1\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"),
+              AllOf(HasSubstr("line 1"), HasSubstr("vertex 0 has 5 numbers")));
+  // The well-formed ones are still read: i/t, i//n, i/t/n, negative texture and normal indices, w, r g b.
+  const Mesh tm = read_good(dir, "forms.obj", "v 0 0 0\nv 1 0 0 1\nv 0 1 0 0.5 0.5 0.5\nvt 0 0\nvn 0 0 1\n"
+                                              "f 1/1 2/-1 3/1\nv 0 -1 0\nf 2//1 1//-1 4/1/1\n");
+  const Mesh plain = read_good(dir, "plain.obj", v + "v 0 -1 0\nf 1 2 3\nf 2 1 4\n");
+  ASSERT_EQ(num_vertices(plain), 4u);
+  EXPECT_EQ(num_vertices(tm), 4u);
+  EXPECT_EQ(face_lists(tm), face_lists(plain));
+  EXPECT_EQ(max_distance(positions(tm), positions(plain)), 0.);
+}
+
+TEST(Bad_file, BinaryStlWhoseHeaderSaysSolidCutShort)
+{
+  // Not binary (the size does not match the count), so read as ASCII; the message must still
+  // tell that it may be a truncated binary file.
+  Temporary_directory dir;
+  const std::string bytes = binary_stl({{{{{0, 0, 0}}, {{1, 0, 0}}, {{0, 1, 0}}}}, {{{{1, 0, 0}}, {{1, 1, 0}}, {{0, 1, 0}}}}},
+                                       "solid exported by a CAD program");
+  EXPECT_THAT(read_bytes_error(dir, "cut.stl", bytes.substr(0, bytes.size() - 20)),
+              AllOf(HasSubstr("may be binary STL"), HasSubstr("2 triangles, 184 bytes"), HasSubstr("164 bytes")));
+  EXPECT_EQ(num_faces(read_good(dir, "whole.stl", bytes)), 2u);
 }
 
 TEST(Robust_file, IsolatedVerticesAreKeptInFileOrder)

@@ -270,6 +270,10 @@ void read_obj_soup(const std::string& data, const std::string& name, std::vector
     out << "line " << at << ": " << what;
     return file_error(name, out.str());
   };
+  auto is_index = [](const std::string& word) { // 1-based or negative, at most 18 digits
+    const std::size_t sign = !word.empty() && word[0] == '-' ? 1 : 0;
+    return word.size() > sign && word.size() - sign <= 18 && word.find_first_not_of("0123456789", sign) == std::string::npos;
+  };
   std::vector<Point_3> read_points;
   std::vector<std::vector<std::size_t>> read_polygons;
   std::vector<std::size_t> face_lines;
@@ -288,23 +292,29 @@ void read_obj_soup(const std::string& data, const std::string& name, std::vector
           throw error_at(line_number, "vertex " + std::to_string(read_points.size()) + ": '" + token + "' is not a number");
         c.push_back(x);
       }
-      if(c.size() < 3 || c.size() > 7)
+      if(c.size() < 3 || c.size() == 5 || c.size() > 7)
         throw error_at(line_number, "vertex " + std::to_string(read_points.size()) + " has " + std::to_string(c.size()) +
-                                      " numbers; it needs x y z, optionally followed by w or by a colour r g b");
+                                      " numbers; it needs x y z, optionally followed by w, by a colour r g b or by both");
       read_points.emplace_back(c[0], c[1], c[2]);
     } else if(keyword == "f") {
       const std::string face = "face " + std::to_string(read_polygons.size());
       std::vector<std::size_t> polygon;
       while(words >> token) {
-        // Only the vertex index (before the first '/') is used; texture and normal indices must
-        // still be integers or empty.
-        const std::size_t slash = token.find('/');
-        const std::string index = token.substr(0, slash);
-        const bool is_negative = !index.empty() && index[0] == '-';
-        const std::string digits = is_negative ? index.substr(1) : index;
-        if(digits.empty() || digits.size() > 18 || digits.find_first_not_of("0123456789") != std::string::npos ||
-           (slash != std::string::npos && token.find_first_not_of("0123456789-/", slash) != std::string::npos))
+        // Only the vertex index (before the first '/') is used; the texture and normal indices
+        // must still be indices, the texture one empty only in i//n.
+        std::vector<std::string> parts(1);
+        for(char ch : token) {
+          if(ch == '/') parts.emplace_back();
+          else parts.back() += ch;
+        }
+        const bool is_corner = parts.size() <= 3 && is_index(parts[0]) &&
+                               (parts.size() == 1 || is_index(parts[1]) || (parts.size() == 3 && parts[1].empty())) &&
+                               (parts.size() < 3 || is_index(parts[2]));
+        if(!is_corner)
           throw error_at(line_number, face + ": '" + token + "' is not a vertex index (i, i/t, i//n or i/t/n)");
+        const std::string& index = parts[0];
+        const bool is_negative = index[0] == '-';
+        const std::string digits = is_negative ? index.substr(1) : index;
         const std::size_t value = std::stoull(digits);
         if(value == 0)
           throw error_at(line_number, face + " uses the index 0: OBJ indices start at 1 (negative ones count back "
@@ -373,6 +383,7 @@ void read_stl_soup(const std::string& data, const std::string& name, std::vector
   };
   const std::size_t first = data.find_first_not_of(" \t\r\n");
   const bool says_solid = first != std::string::npos && data.compare(first, 5, "solid") == 0;
+  std::string binary_note; // why a file that starts with "solid" is not binary STL either
   if(data.size() >= 84) {
     const std::uint32_t n = uint32_at(80);
     // Text there would declare at least 0x09090909 triangles (7.5 GB): no ASCII file is taken for binary.
@@ -395,6 +406,13 @@ void read_stl_soup(const std::string& data, const std::string& name, std::vector
           << " triangles, " << binary_size << " bytes, but the file has " << data.size()
           << " bytes (truncated or not STL)";
       throw file_error(name, out.str());
+    }
+    // Binary STL headers often start with "solid" too; text has no NUL byte, binary STL rarely none.
+    if(data.find('\0') != std::string::npos) {
+      std::ostringstream out;
+      out << "; the file has NUL bytes, so it may be binary STL, but then its header declares " << n << " triangles, "
+          << binary_size << " bytes, and the file has " << data.size() << " bytes (truncated or not STL)";
+      binary_note = out.str();
     }
   } else if(!says_solid) {
     throw file_error(name, "not an STL file: it neither starts with 'solid' (ASCII STL) nor has the 84-byte header of "
@@ -434,136 +452,331 @@ void read_stl_soup(const std::string& data, const std::string& name, std::vector
       throw file_error(name, at() + "facet " + std::to_string(facet) + ": '" + token + "' is not a number");
     return x;
   };
-  while(next()) {
-    if(token != "solid") throw file_error(name, at() + "expected 'solid', found '" + token + "'");
-    skip_rest_of_line(); // the name of the solid
-    for(;;) {
-      if(!next()) throw file_error(name, at() + "the file ends before 'endsolid' (truncated)");
-      if(token == "endsolid") {
-        skip_rest_of_line();
-        break;
-      }
-      if(token != "facet")
-        throw file_error(name, at() + "expected 'facet' or 'endsolid' after facet " + std::to_string(facet) + ", found '" +
-                                 token + "'");
-      expect("normal");
-      for(int i = 0; i < 3; ++i) number(); // the normal is not used
-      expect("outer");
-      expect("loop");
-      std::vector<std::size_t> polygon;
+  try {
+    while(next()) {
+      if(token != "solid") throw file_error(name, at() + "expected 'solid', found '" + token + "'");
+      skip_rest_of_line(); // the name of the solid
       for(;;) {
-        if(!next())
-          throw file_error(name, at() + "the file ends inside facet " + std::to_string(facet) + " (truncated)");
-        if(token == "endloop") break;
-        if(token != "vertex")
-          throw file_error(name, at() + "facet " + std::to_string(facet) + ": expected 'vertex' or 'endloop', found '" +
+        if(!next()) throw file_error(name, at() + "the file ends before 'endsolid' (truncated)");
+        if(token == "endsolid") {
+          skip_rest_of_line();
+          break;
+        }
+        if(token != "facet")
+          throw file_error(name, at() + "expected 'facet' or 'endsolid' after facet " + std::to_string(facet) + ", found '" +
                                    token + "'");
-        const double x = number(), y = number(), z = number();
-        polygon.push_back(corner(facet, polygon.size(), x, y, z, at()));
+        expect("normal");
+        for(int i = 0; i < 3; ++i) number(); // the normal is not used
+        expect("outer");
+        expect("loop");
+        std::vector<std::size_t> polygon;
+        for(;;) {
+          if(!next())
+            throw file_error(name, at() + "the file ends inside facet " + std::to_string(facet) + " (truncated)");
+          if(token == "endloop") break;
+          if(token != "vertex")
+            throw file_error(name, at() + "facet " + std::to_string(facet) + ": expected 'vertex' or 'endloop', found '" +
+                                     token + "'");
+          const double x = number(), y = number(), z = number();
+          polygon.push_back(corner(facet, polygon.size(), x, y, z, at()));
+        }
+        expect("endfacet");
+        read_polygons.push_back(std::move(polygon));
+        ++facet;
       }
-      expect("endfacet");
-      read_polygons.push_back(std::move(polygon));
-      ++facet;
     }
+  } catch(const Isometric_shape_interpolation_error& e) {
+    if(binary_note.empty()) throw;
+    throw Isometric_shape_interpolation_error(e.what() + binary_note);
   }
   points.swap(read_points);
   polygons.swap(read_polygons);
 }
 
-/// Refuses a PLY file whose header declares more elements than its bytes can hold
-/// (every vertex or face needs at least one byte per property): CGAL's readers would reserve or
-/// loop over the declared counts, so a forged header could exhaust memory or hang.
-inline void check_declared_counts(const std::string& data, const std::string& format, const std::string& name)
+/// The size in bytes of a PLY scalar type that CGAL's reader knows; 0 for any other name.
+inline std::size_t ply_type_size(const std::string& t)
 {
+  if(t == "char" || t == "uchar" || t == "int8" || t == "uint8") return 1;
+  if(t == "short" || t == "ushort" || t == "int16" || t == "uint16") return 2;
+  if(t == "int" || t == "uint" || t == "int32" || t == "uint32" || t == "float" || t == "float32") return 4;
+  if(t == "double" || t == "float64") return 8;
+  return 0;
+}
+
+inline bool ply_is_floating(const std::string& t)
+{
+  return t == "float" || t == "double" || t == "float32" || t == "float64";
+}
+
+inline bool ply_is_integer(const std::string& t) { return ply_type_size(t) != 0 && !ply_is_floating(t); }
+
+inline bool ply_is_signed(const std::string& t)
+{
+  return t == "char" || t == "int8" || t == "short" || t == "int16" || t == "int" || t == "int32";
+}
+
+/// Whether the ASCII PLY word `w` is one whole value of the type `type` as std::istream reads
+/// it (CGAL's reader uses operator>>): decimal digits, a sign, for floating point a point and
+/// an exponent; and in the range of the type, where operator>> would fail or the reader wrap.
+inline bool ply_is_value(const std::string& w, const std::string& type)
+{
+  const std::size_t n = w.size();
+  std::size_t k = n > 0 && (w[0] == '+' || w[0] == '-') ? 1 : 0;
+  auto digits = [&]() {
+    const std::size_t begin = k;
+    while(k < n && w[k] >= '0' && w[k] <= '9') ++k;
+    return k - begin;
+  };
+  if(ply_is_floating(type)) {
+    std::size_t mantissa = digits();
+    if(k < n && w[k] == '.') {
+      ++k;
+      mantissa += digits();
+    }
+    if(mantissa == 0) return false;
+    if(k < n && (w[k] == 'e' || w[k] == 'E')) {
+      ++k;
+      if(k < n && (w[k] == '+' || w[k] == '-')) ++k;
+      if(digits() == 0) return false;
+    }
+    if(k != n) return false;
+    // operator>> fails on a value that overflows its type
+    return type == "float" || type == "float32" ? std::isfinite(std::strtof(w.c_str(), nullptr))
+                                                : std::isfinite(std::strtod(w.c_str(), nullptr));
+  }
+  if(w[0] == '-' && !ply_is_signed(type)) return false;
+  const std::size_t length = digits();
+  if(length == 0 || length > 10 || k != n) return false;
+  const long long value = std::stoll(w), bits = 8 * (long long)(ply_type_size(type));
+  return ply_is_signed(type) ? value >= -(1LL << (bits - 1)) && value < (1LL << (bits - 1)) : value < (1LL << bits);
+}
+
+struct Ply_property
+{
+  std::string name, type;
+  std::string count_type; // empty for a scalar
+  bool is_list() const { return !count_type.empty(); }
+};
+
+struct Ply_element
+{
+  std::string name;
+  double count = 0.;
+  std::vector<Ply_property> properties;
+
+  /// The first property called `n`, as CGAL's reader looks it up; null if there is none.
+  const Ply_property* find(const std::string& n) const
+  {
+    for(const Ply_property& p : properties)
+      if(p.name == n) return &p;
+    return nullptr;
+  }
+};
+
+/// Checks a PLY file for what CGAL's PLY reader (5.5) assumes without checking, so that a bad
+/// file is refused with a message instead of crashing, exhausting memory or being misread:
+///  - the header: only the types the reader knows (it silently skips a property of another type,
+///    then reads its bytes as the next property), integer list counts, coordinates x, y and z once
+///    each and float or double, face lists of int or uint indices (it reads no others), halfedge
+///    source and target of type uint, all colours uchar once one is (it dereferences a null
+///    pointer on any other type of these);
+///  - the declared counts against the size of the file (it reserves or loops over them);
+///  - every list count in the data, within its type and the bytes that remain: the reader resizes
+///    a list to its count before reading it, so a count of -1 throws std::length_error and one of
+///    4000000000 asks for 16 GB;
+///  - every other value: present, and in ASCII a whole value of its type (see below why).
+inline void check_ply(const std::string& data, const std::string& name)
+{
+  auto malformed = [&](const std::string& what) { return file_error(name, "malformed PLY header: " + what); };
   std::istringstream header(data);
-  if(format == "ply") {
-    // The header is also checked for the structure CGAL's reader assumes (it indexes the last
-    // element on every property line, even when there is none).
-    auto malformed = [&](const std::string& what) { throw file_error(name, "malformed PLY header: " + what); };
-    std::string line;
-    if(!std::getline(header, line) || line.compare(0, 3, "ply") != 0) malformed("it does not start with 'ply'");
-    double needed = 0., element_count = 0., properties = 0.;
-    bool has_element = false, has_format = false, has_end = false, has_face_list = false;
-    int coordinates = 0;
-    std::string element;
-    auto is_integer = [](const std::string& t) {
-      for(const char* k : {"char", "uchar", "short", "ushort", "int", "uint", "int8", "uint8", "int16", "uint16", "int32", "uint32"})
-        if(t == k) return true;
-      return false;
-    };
-    auto is_floating = [](const std::string& t) {
-      return t == "float" || t == "double" || t == "float32" || t == "float64";
-    };
-    std::ostringstream declared; // "1000000000000 vertex and 1 face"
-    declared.precision(15);
-    auto close_element = [&]() {
-      if(!has_element) return;
-      needed += element_count * (std::max)(properties, 1.);
-      if(declared.tellp() > 0) declared << " and ";
-      declared << element_count << " " << element;
-    };
-    while(std::getline(header, line)) {
-      std::istringstream words(line);
-      std::string word;
-      words >> word;
-      if(word == "format") {
-        std::string kind;
-        words >> kind;
-        if(kind != "ascii" && kind != "binary_little_endian" && kind != "binary_big_endian")
-          malformed("unknown format '" + kind + "'");
-        has_format = true;
-      } else if(word == "element") {
-        close_element();
-        element_count = 0.;
-        properties = 0.;
-        if(!(words >> element >> element_count)) malformed("an element line without a name and a count");
-        if(!(element_count >= 0.) || element_count != std::floor(element_count)) {
-          std::ostringstream out;
-          out.precision(15);
-          out << "the element '" << element << "' has the count " << element_count
-              << ", not a non-negative integer";
-          malformed(out.str());
-        }
-        has_element = true;
-      } else if(word == "property") {
-        if(!has_element) malformed("a property before any element");
-        properties += 1.;
-        // CGAL's reader dereferences a null pointer on coordinates that are not floating point
-        // and on face lists of non-integers: refuse them here with a message instead.
-        std::string type, property_name;
-        words >> type;
-        if(type == "list") {
-          std::string count_type, index_type;
-          words >> count_type >> index_type >> property_name;
-          if(element == "face" && (property_name == "vertex_indices" || property_name == "vertex_index")) {
-            if(!is_integer(count_type) || !is_integer(index_type))
-              malformed("the face list '" + property_name + "' must have integer types, not " + count_type + " " + index_type);
-            has_face_list = true;
-          }
-        } else {
-          words >> property_name;
-          if(element == "vertex" && (property_name == "x" || property_name == "y" || property_name == "z")) {
-            if(!is_floating(type)) malformed("vertex coordinate " + property_name + " must be float or double, not " + type);
-            ++coordinates;
-          }
-        }
-      } else if(word == "end_header") {
-        has_end = true;
-        break;
+  std::string line, word;
+  if(!std::getline(header, line) || !(std::istringstream(line) >> word) || word != "ply")
+    throw malformed("it does not start with 'ply'");
+  // The reader takes the second line as the format line, whatever it says, and ignores later ones.
+  bool is_binary = false, is_big_endian = false;
+  {
+    std::string kind, version;
+    std::istringstream words(std::getline(header, line) ? line : std::string());
+    if(!(words >> word >> kind >> version) || word != "format")
+      throw malformed("the second line is not 'format ascii|binary_little_endian|binary_big_endian <version>'");
+    if(kind == "binary_little_endian") is_binary = true;
+    else if(kind == "binary_big_endian") is_binary = is_big_endian = true;
+    else if(kind != "ascii") throw malformed("unknown format '" + kind + "'");
+  }
+  std::vector<Ply_element> elements;
+  bool has_end = false;
+  while(std::getline(header, line)) {
+    std::istringstream words(line);
+    word.clear();
+    words >> word;
+    if(word == "end_header") {
+      has_end = true;
+      break;
+    }
+    if(word == "format") throw malformed("a second format line");
+    if(word == "element") {
+      elements.emplace_back();
+      Ply_element& e = elements.back();
+      std::string count;
+      if(!(words >> e.name >> count)) throw malformed("an element line without a name and a count");
+      // Only digits: the reader takes the digits a count starts with (1 for "1e3", 0 for "0.5").
+      if(count.find_first_not_of("0123456789") != std::string::npos)
+        throw malformed("the element '" + e.name + "' has the count " + count + ", not a non-negative integer");
+      e.count = std::strtod(count.c_str(), nullptr);
+    } else if(word == "property") {
+      if(elements.empty()) throw malformed("a property before any element");
+      Ply_property p;
+      words >> p.type;
+      if(p.type == "list") words >> p.count_type >> p.type;
+      if(!(words >> p.name)) throw malformed("a property line without a type and a name ('" + line + "')");
+      const std::string what = "the property '" + p.name + "' of the element '" + elements.back().name + "'";
+      if(p.is_list() && !ply_is_integer(p.count_type))
+        throw malformed(what + " is a list with the count type '" + p.count_type + "'; it must be an integer type");
+      if(ply_type_size(p.type) == 0)
+        throw malformed(what + " has the unknown type '" + p.type + "'");
+      elements.back().properties.push_back(p);
+    }
+  }
+  if(!has_end) throw malformed("no end_header line");
+
+  // The reader reads every element called vertex or vertices as points, face or faces as
+  // polygons, halfedge as halfedges (CGAL/IO/PLY.h), each with the property types it expects.
+  bool has_vertices = false, has_faces = false;
+  for(const Ply_element& e : elements) {
+    const bool is_vertex = e.name == "vertex" || e.name == "vertices";
+    const bool is_face = e.name == "face" || e.name == "faces";
+    if(is_vertex) {
+      has_vertices = true;
+      for(const std::string c : {"x", "y", "z"}) {
+        const auto n =
+          std::count_if(e.properties.begin(), e.properties.end(), [&](const Ply_property& p) { return p.name == c; });
+        if(n != 1)
+          throw malformed("the " + e.name + " element must have the properties x, y and z once each (it has " +
+                          std::to_string(n) + " called " + c + ")");
+        const Ply_property& p = *e.find(c);
+        if(p.is_list() || !ply_is_floating(p.type))
+          throw malformed("vertex coordinate " + c + " must be float or double, not " + (p.is_list() ? "a list" : p.type));
       }
     }
-    if(!has_format) malformed("no format line");
-    if(!has_end) malformed("no end_header line");
-    if(coordinates != 3) malformed("the vertex element must have the properties x, y and z");
-    if(!has_face_list) malformed("no face element with a 'vertex_indices' list");
-    close_element();
-    if(needed > double(data.size())) {
-      std::ostringstream out;
-      out.precision(15);
-      out << "the header declares " << declared.str() << " elements, at least " << needed
-          << " bytes, but the file has only " << data.size() << " bytes (truncated or forged header)";
-      throw file_error(name, out.str());
+    if(is_face) {
+      has_faces = true;
+      auto is_index_list = [&](const char* n) {
+        const Ply_property* p = e.find(n);
+        return p && p->is_list() && (p->type == "int" || p->type == "int32" || p->type == "uint" || p->type == "uint32");
+      };
+      if(!is_index_list("vertex_indices") && !is_index_list("vertex_index")) {
+        const Ply_property* p = e.find("vertex_indices") ? e.find("vertex_indices") : e.find("vertex_index");
+        if(!p) throw malformed("the " + e.name + " element has no 'vertex_indices' list");
+        throw malformed("the face list '" + p->name + "' must be a list of int or uint, not " +
+                        (p->is_list() ? "of " + p->type : "a " + p->type));
+      }
     }
+    if(is_vertex || is_face) {
+      auto is_uchar = [&](const char* n) {
+        const Ply_property* p = e.find(n);
+        return p && !p->is_list() && (p->type == "uchar" || p->type == "uint8");
+      };
+      if((is_uchar("red") || is_uchar("r")) && (is_uchar("green") || is_uchar("g")) && (is_uchar("blue") || is_uchar("b"))) {
+        const bool is_long = is_uchar("red"); // then the reader reads red, green and blue, else r, g and b
+        for(const char* c : {is_long ? "red" : "r", is_long ? "green" : "g", is_long ? "blue" : "b"})
+          if(e.find(c) && !is_uchar(c))
+            throw malformed(std::string("the colour '") + c + "' of the " + e.name + " element must be uchar like the others");
+      }
+    }
+    if(e.name == "halfedge")
+      for(const Ply_property& p : e.properties)
+        if((p.name == "source" || p.name == "target") && (p.is_list() || (p.type != "uint" && p.type != "uint32")))
+          throw malformed("the property '" + p.name + "' of the halfedge element must be uint, not " +
+                          (p.is_list() ? "a list" : p.type));
+  }
+  if(!has_vertices) throw malformed("no vertex element");
+  if(!has_faces) throw malformed("no face element with a 'vertex_indices' list");
+
+  // Every element or list entry needs at least one byte.
+  double needed = 0.;
+  std::ostringstream declared; // "1000000000000 vertex and 1 face"
+  declared.precision(15);
+  for(const Ply_element& e : elements) {
+    needed += e.count * double((std::max)(e.properties.size(), std::size_t(1)));
+    declared << (declared.tellp() > 0 ? " and " : "") << e.count << " " << e.name;
+  }
+  if(needed > double(data.size())) {
+    std::ostringstream out;
+    out.precision(15);
+    out << "the header declares " << declared.str() << " elements, at least " << needed
+        << " bytes, but the file has only " << data.size() << " bytes (truncated or forged header)";
+    throw file_error(name, out.str());
+  }
+
+  // The data, as the reader goes through it: packed values (binary) or whitespace-separated words
+  // (ASCII), every one checked. The reader must not fail on any: after a failure in one face
+  // element it goes on with the next (CGAL/IO/PLY.h ignores what read_PLY_faces returns), reading
+  // the count of a list from uninitialised memory and resizing the list to it.
+  const std::streamoff body = header.tellg();
+  std::size_t at = body < 0 ? data.size() : std::size_t(body);
+  std::string token;
+  auto next_word = [&]() {
+    while(at < data.size() && std::isspace(static_cast<unsigned char>(data[at]))) ++at;
+    if(at == data.size()) return false;
+    const std::size_t begin = at;
+    while(at < data.size() && !std::isspace(static_cast<unsigned char>(data[at]))) ++at;
+    token.assign(data, begin, at - begin);
+    return true;
+  };
+  for(const Ply_element& e : elements) {
+    if(e.properties.empty()) continue;
+    const std::size_t items = std::size_t(e.count); // at most the file size, checked above
+    for(std::size_t i = 0; i < items; ++i)
+      for(const Ply_property& p : e.properties) {
+        auto unreadable = [&](const std::string& what) {
+          std::ostringstream out;
+          out << "not a readable ply mesh: " << e.name << " " << i << " of " << items << ", property '" << p.name
+              << "': " << what;
+          return file_error(name, out.str());
+        };
+        auto cut = [&]() { return unreadable("the file ends there (truncated)"); };
+        auto read_word = [&](const std::string& type) {
+          if(!next_word()) return false;
+          if(!ply_is_value(token, type))
+            throw unreadable("'" + token + "' is not a value of type " + type);
+          return true;
+        };
+        const std::size_t value_size = ply_type_size(p.type);
+        if(!p.is_list()) {
+          if(is_binary ? data.size() - at < value_size : !read_word(p.type)) throw cut();
+          if(is_binary) at += value_size;
+          continue;
+        }
+        const std::size_t count_size = ply_type_size(p.count_type);
+        std::int64_t count = 0;
+        if(is_binary) {
+          if(data.size() - at < count_size) throw cut();
+          std::uint64_t bits = 0;
+          for(std::size_t b = 0; b < count_size; ++b)
+            bits = bits << 8 | static_cast<unsigned char>(data[at + (is_big_endian ? b : count_size - 1 - b)]);
+          at += count_size;
+          const bool is_negative = ply_is_signed(p.count_type) && (bits >> (8 * count_size - 1)) != 0;
+          count = is_negative ? -std::int64_t((std::uint64_t(1) << (8 * count_size)) - bits) : std::int64_t(bits);
+          if(count < 0) throw unreadable("the list has the count " + std::to_string(count) + " (a forged or damaged file)");
+          if(std::uint64_t(count) * value_size > data.size() - at) {
+            std::ostringstream out;
+            out << "the list declares " << count << " entries, " << std::uint64_t(count) * value_size << " bytes, but only "
+                << data.size() - at << " bytes remain (truncated file or forged count)";
+            throw unreadable(out.str());
+          }
+          at += std::size_t(count) * value_size;
+        } else {
+          if(!next_word()) throw cut();
+          if(token.find_first_not_of("0123456789") != std::string::npos || !ply_is_value(token, p.count_type))
+            throw unreadable("the list has the count '" + token + "', not an integer from 0 to the most its type " +
+                             p.count_type + " holds");
+          count = std::stoll(token);
+          for(std::int64_t k = 0; k < count; ++k)
+            if(!read_word(p.type))
+              throw unreadable("the list declares " + std::to_string(count) + " entries but the file ends after " +
+                               std::to_string(k) + " of them (truncated file or forged count)");
+        }
+      }
   }
 }
 
@@ -616,7 +829,7 @@ void read_key_frame(std::istream& in, const std::string& format, TriangleMesh& t
   namespace internal = Isometric_interpolation_internal;
   const std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if(data.empty()) throw internal::file_error(name, "the file is empty");
-  internal::check_declared_counts(data, format, name);
+  if(format == "ply") internal::check_ply(data, name); // before CGAL's reader, which trusts the file
   std::istringstream soup_in(data, std::ios::binary);
   std::vector<internal::Point_of<TriangleMesh>> points;
   std::vector<std::vector<std::size_t>> polygons;
