@@ -76,6 +76,19 @@ double cpu_seconds()
   return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
 }
 
+/// The shortest CPU time of `repeat` blends (ms); `info` receives the report of the last one.
+double best_blend_ms(Interpolation_method& method, const std::vector<double>& weights, Mesh& out, int repeat,
+                     Blend_info& info)
+{
+  double best = std::numeric_limits<double>::infinity();
+  for(int r = 0; r < repeat; ++r) {
+    const double t0 = cpu_seconds();
+    info = method.blend(weights, out);
+    best = (std::min)(best, cpu_seconds() - t0);
+  }
+  return 1e3 * best;
+}
+
 bool file_exists(const std::string& name)
 {
   struct stat st;
@@ -222,16 +235,11 @@ std::vector<Row> evaluate(const Case& c, const std::vector<Method>& methods, int
         continue;
       }
       try {
-        double best = std::numeric_limits<double>::infinity();
-        for(int r = 0; r < repeat; ++r) {
-          const double t0 = cpu_seconds();
-          const Blend_info info = m->blend(weights[k], out);
-          row.clamped = info.clamped_faces;
-          row.frame_iterations = info.frame_solver_iterations;
-          row.fallback = info.used_direct_fallback;
-          best = (std::min)(best, cpu_seconds() - t0);
-        }
-        row.time_ms = 1e3 * best;
+        Blend_info info;
+        row.time_ms = best_blend_ms(*m, weights[k], out, repeat, info);
+        row.clamped = info.clamped_faces;
+        row.frame_iterations = info.frame_solver_iterations;
+        row.fallback = info.used_direct_fallback;
         if(!all_points_finite(out)) throw std::runtime_error("non-finite output");
       } catch(const std::exception& e) {
         row.status = std::string("failed: ") + e.what();
@@ -423,18 +431,13 @@ Energy_race race(const Case& c, int repeat)
     options.polish = true;
     Isometric_method ours(c.keys, options);
     ours.blend(w, out); // the first in-between is timed in the main tables
-    for(int k = 0; k < repeat; ++k) {
-      const double t0 = cpu_seconds();
-      const Blend_info info = ours.blend(w, out);
-      const double ms = 1e3 * (cpu_seconds() - t0);
-      r.ours_ms = k == 0 ? ms : (std::min)(r.ours_ms, ms);
-      r.ours_energy = info.polish_final_energy;
-      r.ours_iterations = info.polish_iterations;
-    }
+    Blend_info info;
+    r.ours_ms = best_blend_ms(ours, w, out, repeat, info);
+    r.ours_energy = info.polish_final_energy;
+    r.ours_iterations = info.polish_iterations;
     Polish_from_key_frame_method key0(c.keys, RACE_ITERATIONS, 0.);
-    double t0 = cpu_seconds();
-    const Blend_info all = key0.blend(w, out);
-    const double all_ms = 1e3 * (cpu_seconds() - t0);
+    Blend_info all;
+    const double all_ms = best_blend_ms(key0, w, out, 1, all);
     r.key0_final_energy = all.polish_final_energy;
     const std::vector<double>& history = all.polish_energy_after_iteration;
     std::cout << "\n  GN-key0 energy after each iteration:";
@@ -452,12 +455,7 @@ Energy_race race(const Case& c, int repeat)
       r.key0_ms = all_ms;
     } else {
       key0.maximum_iterations = static_cast<unsigned int>(r.key0_iterations);
-      for(int k = 0; k < repeat; ++k) {
-        t0 = cpu_seconds();
-        key0.blend(w, out);
-        const double ms = 1e3 * (cpu_seconds() - t0);
-        r.key0_ms = k == 0 ? ms : (std::min)(r.key0_ms, ms);
-      }
+      r.key0_ms = best_blend_ms(key0, w, out, repeat, info);
     }
   } catch(const std::exception& e) {
     r.status = std::string("failed: ") + e.what();

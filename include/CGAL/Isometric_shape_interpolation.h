@@ -285,7 +285,6 @@ private:
 
   static std::string key_frame_name(std::size_t i) { return "key-frame " + std::to_string(i); }
 
-
   void add_key_frame_positions(Isometric_interpolation::internal::Positions&& P)
   {
     const std::string name = key_frame_name(number_of_key_frames());

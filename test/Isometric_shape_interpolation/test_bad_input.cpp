@@ -356,17 +356,24 @@ TEST(Bad_coordinates, WrongSizeOrNonFinite)
 
 namespace {
 
-/// Writes `text` to a file of the temporary directory and returns the message read_key_frame throws.
-std::string read_error(const Temporary_directory& dir, const std::string& name, const std::string& text)
+/// The message read_key_frame throws on the file `fname`, which must start with the file name
+/// and leave the mesh unchanged.
+std::string refusal_of(const std::string& fname)
 {
-  const std::string fname = dir.file(name);
-  write_text(fname, text);
   Mesh tm = ISI_support::to_mesh<Mesh>(strip());
   const std::size_t before = num_vertices(tm);
   const std::string m = error_message([&] { CGAL::IO::read_key_frame(fname, tm); });
   EXPECT_THAT(m, StartsWith(fname)) << "the message must start with the file name";
   EXPECT_EQ(num_vertices(tm), before) << "a refused file must leave the mesh unchanged";
   return m;
+}
+
+/// Writes `text` to a file of the temporary directory and returns the message read_key_frame throws.
+std::string read_error(const Temporary_directory& dir, const std::string& name, const std::string& text)
+{
+  const std::string fname = dir.file(name);
+  write_text(fname, text);
+  return refusal_of(fname);
 }
 
 /// What a file that is not a mesh of its format is refused with (the reader names the format's problem).
@@ -530,12 +537,7 @@ std::string read_bytes_error(const Temporary_directory& dir, const std::string& 
 {
   const std::string fname = dir.file(name);
   write_bytes(fname, bytes);
-  Mesh tm = ISI_support::to_mesh<Mesh>(strip());
-  const std::size_t before = num_vertices(tm);
-  const std::string m = error_message([&] { CGAL::IO::read_key_frame(fname, tm); });
-  EXPECT_THAT(m, StartsWith(fname)) << "the message must start with the file name";
-  EXPECT_EQ(num_vertices(tm), before) << "a refused file must leave the mesh unchanged";
-  return m;
+  return refusal_of(fname);
 }
 
 /// The vertex indices of every face, in face order.

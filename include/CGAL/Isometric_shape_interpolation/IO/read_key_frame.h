@@ -129,6 +129,15 @@ inline void check_triangle_soup(const std::string& fname, std::size_t number_of_
 
 namespace Isometric_interpolation_internal {
 
+/// Parses a number that is the whole of `token` (strtod syntax); false otherwise.
+inline bool parse_number(const std::string& token, double& value)
+{
+  if(token.empty()) return false;
+  char* end = nullptr;
+  value = std::strtod(token.c_str(), &end);
+  return end != token.c_str() && *end == '\0';
+}
+
 /// Reads an ASCII OFF file strictly: "[ST][C][N]OFF", the counts, one vertex per line (x y z
 /// first), one face per line (n i_1 ... i_n first); comments from '#'. CGAL's OFF scanner reads
 /// indices as floating-point numbers and casts them to size_t, undefined for negative or huge
@@ -204,8 +213,7 @@ void read_off_soup(const std::string& data, const std::string& name, std::vector
     double c[3];
     for(double& x : c) {
       std::string token;
-      char* end = nullptr;
-      if(!(coordinates >> token) || (x = std::strtod(token.c_str(), &end), *end != '\0'))
+      if(!(coordinates >> token) || !parse_number(token, x))
         throw error_at("vertex " + std::to_string(v) + " does not have three numeric coordinates");
     }
     read_points.emplace_back(c[0], c[1], c[2]);
@@ -236,15 +244,6 @@ void read_off_soup(const std::string& data, const std::string& name, std::vector
   }
   points.swap(read_points);
   polygons.swap(read_polygons);
-}
-
-/// Parses a number that is the whole of `token` (strtod syntax); false otherwise.
-inline bool parse_number(const std::string& token, double& value)
-{
-  if(token.empty()) return false;
-  char* end = nullptr;
-  value = std::strtod(token.c_str(), &end);
-  return end != token.c_str() && *end == '\0';
 }
 
 /// Reads an OBJ file strictly: "v x y z [w | r g b]", and "f" with corners "i", "i/t", "i//n" or

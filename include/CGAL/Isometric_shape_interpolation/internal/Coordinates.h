@@ -56,8 +56,6 @@ void compute_coordinates(const Mesh_topology& topo, const Positions& P, Isometry
   });
 }
 
-/// Lays out every face from the edge lengths `lengths`; returns the number of faces that had
-/// to be clamped (non-positive lengths or violated triangle inequality, see lay_out_triangle).
 /// Lengths below this are clamped in local triangles: a millionth of the mean edge length
 /// (of the reference key-frame, so that the clamping does not depend on the in-between).
 inline double clamping_length(const std::vector<double>& lengths)
@@ -67,6 +65,8 @@ inline double clamping_length(const std::vector<double>& lengths)
   return lengths.empty() ? 0. : 1e-6 * sum / double(lengths.size());
 }
 
+/// Lays out every face from the edge lengths `lengths`; returns the number of faces that had
+/// to be clamped (non-positive lengths or violated triangle inequality, see lay_out_triangle).
 template <typename ConcurrencyTag = CGAL::Sequential_tag>
 std::size_t lay_out_triangles(const Mesh_topology& topo, const std::vector<double>& lengths,
                               double min_length, std::vector<Local_triangle>& triangles)

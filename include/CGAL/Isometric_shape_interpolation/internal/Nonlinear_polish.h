@@ -87,10 +87,7 @@ public:
         h.v[3] = topo.face_vertices[topo.edge_right[k]][(topo.edge_right_corner[k] + 2) % 3];
     }
     build_pattern();
-    m_is_set_up = true;
   }
-
-  bool is_set_up() const { return m_is_set_up; }
 
   /// Polishes P towards the target coordinates x; `triangles` are x's local triangles (for the areas).
   Polish_statistics polish(const Isometry_invariant_coordinates& x, const std::vector<Local_triangle>& triangles,
@@ -277,7 +274,6 @@ private:
   }
 
   const Mesh_topology* m_topo = nullptr;
-  bool m_is_set_up = false;
   std::vector<std::size_t> m_unknown;
   std::size_t m_size = 0;
   std::vector<Hinge> m_hinges;

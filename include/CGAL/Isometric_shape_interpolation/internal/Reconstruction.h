@@ -77,21 +77,10 @@ public:
       solve_frames(problem, stats);
       m_vertex_system.solve(m_frames, m_triangles, anchor_positions, P);
     }
-    if(m_options.polish) {
-      if(!m_polish.is_set_up()) m_polish.set_up(topo);
+    if(m_options.polish)
       stats.polish = m_polish.polish(x, m_triangles, m_options.bending_weight, m_options.polish_iterations,
                                      m_options.polish_tolerance, P);
-    }
     return stats;
-  }
-
-  /// The polish alone, from any starting shape P (e.g. a key-frame, for comparisons).
-  Polish_statistics polish_from(const Isometry_invariant_coordinates& x, double min_length, Positions& P)
-  {
-    lay_out_triangles<ConcurrencyTag>(*m_topo, x.lengths, min_length, m_triangles);
-    if(!m_polish.is_set_up()) m_polish.set_up(*m_topo);
-    return m_polish.polish(x, m_triangles, m_options.bending_weight, m_options.polish_iterations,
-                           m_options.polish_tolerance, P);
   }
 
 private:
@@ -145,7 +134,7 @@ private:
   Gauge_preconditioned_frame_solver<SolverTraits, ConcurrencyTag> m_cg;
   std::unique_ptr<Direct_frame_solver<SolverTraits, ConcurrencyTag>> m_direct; // set up when chosen or needed
   Vertex_system<SolverTraits, ConcurrencyTag> m_vertex_system;
-  Nonlinear_polish<SolverTraits> m_polish; // set up on first use
+  Nonlinear_polish<SolverTraits> m_polish; // set up only with options.polish
   // Per in-between work arrays, kept to avoid reallocations.
   std::vector<Local_triangle> m_triangles;
   std::vector<Matrix3> m_Q, m_frames, m_current_frames;

@@ -36,8 +36,6 @@ struct Has_split_factorization<S, std::void_t<decltype(std::declval<S&>().analyz
                                               decltype(std::declval<S&>().factorize(std::declval<const Sparse_matrix&>()))>>
   : std::true_type {};
 
-/// Generic path: copies the matrix into the traits' own matrix type and solves column by column,
-/// using only what the concept SparseLinearAlgebraWithFactorTraits_d guarantees.
 template <typename S>
 struct Is_simplicial_ldlt : std::false_type {};
 template <typename Scalar, int Options, typename Index, int UpLo, typename Ordering>
@@ -78,6 +76,19 @@ void ldlt_solve_rows(const Ldlt& ldlt, Row_matrix& B, Row_matrix& work)
   for(Eigen::Index i = 0; i < n; ++i) row(B, i) = row(work, permutation[i]);
 }
 
+/// Row-stored right-hand sides through a solver that only solves column-major ones: copies
+/// B into `columns`, solves into `solution` and copies back.
+template <typename Solver>
+bool solve_rows_by_columns(Solver& solver, Row_matrix& B, Dense_matrix& columns, Dense_matrix& solution)
+{
+  columns = B;
+  if(!solver.solve(columns, solution)) return false;
+  B = solution;
+  return true;
+}
+
+/// Generic path: copies the matrix into the traits' own matrix type and solves column by column,
+/// using only what the concept SparseLinearAlgebraWithFactorTraits_d guarantees.
 template <typename SolverTraits>
 class Sparse_solver
 {
@@ -112,13 +123,7 @@ public:
   }
 
   /// Solves in place for the right-hand sides stored row by row.
-  bool solve_rows(Row_matrix& B)
-  {
-    m_columns = B;
-    if(!solve(m_columns, m_solution)) return false;
-    B = m_solution;
-    return true;
-  }
+  bool solve_rows(Row_matrix& B) { return solve_rows_by_columns(*this, B, m_columns, m_solution); }
 
 private:
   SolverTraits m_traits;
@@ -171,14 +176,11 @@ public:
       if(B.cols() == 3) ldlt_solve_rows<3>(solver, B, m_work);
       else if(B.cols() == 9) ldlt_solve_rows<9>(solver, B, m_work);
       else ldlt_solve_rows<Eigen::Dynamic>(solver, B, m_work);
+      return B.allFinite();
     } else {
       // Some Eigen solvers (SparseLU) only solve into column-major matrices.
-      m_columns = B;
-      m_solution = solver.solve(m_columns);
-      if(solver.info() != Eigen::Success) return false;
-      B = m_solution;
+      return solve_rows_by_columns(*this, B, m_columns, m_solution);
     }
-    return B.allFinite();
   }
 
 private:
