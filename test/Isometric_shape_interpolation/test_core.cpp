@@ -112,14 +112,6 @@ double rms_error(const Mesh& ref, const Positions& P, const CGAL::Isometry_invar
   return CGAL::measure_interpolation_errors(with_positions(ref, P), target).edge_length_rms;
 }
 
-Eigen::Matrix3d random_rotation(std::mt19937& rng)
-{
-  std::normal_distribution<double> normal;
-  std::uniform_real_distribution<double> uniform(0., 2. * PI);
-  Eigen::Vector3d axis(normal(rng), normal(rng), normal(rng));
-  return Eigen::AngleAxisd(uniform(rng), axis.normalized()).toRotationMatrix();
-}
-
 } // namespace
 
 // =============================================================================================

@@ -12,13 +12,6 @@ using namespace ISI_test;
 
 namespace {
 
-Eigen::Matrix3d random_rotation(std::mt19937& rng)
-{
-  std::normal_distribution<double> normal;
-  Eigen::Quaterniond q(normal(rng), normal(rng), normal(rng), normal(rng));
-  return q.normalized().toRotationMatrix();
-}
-
 /// A random small mesh: one of the procedural shapes at a random size, its vertices jittered.
 Triangle_soup random_soup(std::mt19937& rng, double jitter)
 {
@@ -34,11 +27,6 @@ Triangle_soup random_soup(std::mt19937& rng, double jitter)
   for(auto& p : s.points)
     for(double& c : p) c += jitter * uniform(rng);
   return s;
-}
-
-Positions moved(const Positions& P, const Eigen::Matrix3d& R, const Eigen::Vector3d& t)
-{
-  return (R * P).colwise() + t;
 }
 
 } // namespace

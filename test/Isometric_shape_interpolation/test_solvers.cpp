@@ -260,6 +260,40 @@ TEST(Polish, Lowers_the_energy_monotonically_and_the_length_error)
   }
 }
 
+TEST(Polish, Does_not_depend_on_how_the_key_frames_are_oriented)
+{
+  // Damping by Marquardt's diag(J^T J) did: an edge along an axis puts nothing on the other two
+  // entries of its vertices, and plate121 rolledA -> rolledB stopped at E = 2.24 instead of 0.018.
+  const Mesh a = ISI_support::to_mesh<Mesh>(rolled_square(12, 0.8 * PI, false));
+  const Mesh b = ISI_support::to_mesh<Mesh>(rolled_square(12, 0.8 * PI, true));
+  auto polish = [&](const Eigen::Matrix3d& R, Mesh& out) {
+    Options options;
+    options.polish = true;
+    options.polish_iterations = 6;
+    options.polish_tolerance = 0.;
+    const Eigen::Vector3d t(0.3, -2., 5.);
+    const Mesh ra = with_positions(a, moved(positions(a), R, t)), rb = with_positions(b, moved(positions(b), R, t));
+    Interpolation interpolation(ra, options);
+    interpolation.add_key_frame(ra);
+    interpolation.add_key_frame(rb);
+    out = ra;
+    return interpolation.interpolate(0.5, out);
+  };
+  Mesh reference_out;
+  const auto reference = polish(Eigen::Matrix3d::Identity(), reference_out);
+  ASSERT_LT(reference.polish_final_energy, 0.5 * reference.polish_initial_energy);
+  const double diagonal = bbox_diagonal(positions(reference_out));
+  std::mt19937 rng(11);
+  for(int trial = 0; trial < 6; ++trial) {
+    Mesh out;
+    const auto report = polish(random_rotation(rng), out);
+    EXPECT_EQ(report.polish_iterations, reference.polish_iterations) << "rotation " << trial;
+    EXPECT_NEAR(report.polish_final_energy, reference.polish_final_energy, 1e-9 * reference.polish_initial_energy)
+      << "rotation " << trial;
+    EXPECT_LE(rigid_distance(positions(out), positions(reference_out)), 1e-8 * diagonal) << "rotation " << trial;
+  }
+}
+
 TEST(Polish, Keeps_key_frames_and_extrapolations_finite)
 {
   const Mesh a = ISI_support::to_mesh<Mesh>(ISI_support::bent_tube(12, 30, 0.5, 6., 0.));

@@ -69,6 +69,20 @@ inline Positions positions(const Triangle_soup& s)
   return P;
 }
 
+/// A rotation drawn uniformly (a normalised Gaussian quaternion).
+inline Eigen::Matrix3d random_rotation(std::mt19937& rng)
+{
+  std::normal_distribution<double> normal;
+  Eigen::Quaterniond q(normal(rng), normal(rng), normal(rng), normal(rng));
+  return q.normalized().toRotationMatrix();
+}
+
+/// P moved rigidly: x -> R x + t.
+inline Positions moved(const Positions& P, const Eigen::Matrix3d& R, const Eigen::Vector3d& t)
+{
+  return (R * P).colwise() + t;
+}
+
 /// A copy of `tm` whose vertex i (in `vertices(tm)` order) is moved to column i of P.
 template <typename TriangleMesh>
 TriangleMesh with_positions(const TriangleMesh& tm, const Positions& P)

@@ -251,18 +251,27 @@ private:
     }
   }
 
-  /// The undamped diagonal of J^T J, once per iteration; the damping attempts only change it.
+  /// The undamped diagonal of J^T J, once per iteration, and the damping scale of each vertex
+  /// (the mean of its three diagonal entries); the damping attempts only change the diagonal.
   void save_diagonal()
   {
     for(std::size_t i = 0; i < m_diagonal.size(); ++i) m_diagonal[i] = m_matrix.valuePtr()[m_diagonal_slot[i]];
+    m_damping_scale.resize(m_size);
+    for(std::size_t u = 0; u < m_size; ++u)
+      m_damping_scale[u] = (std::max)((m_diagonal[3 * u] + m_diagonal[3 * u + 1] + m_diagonal[3 * u + 2]) / 3., 1e-12);
   }
 
-  /// Solves (J^T J + damping diag(J^T J)) step = J^T r into m_step (one row per unknown vertex).
+  /// Solves (J^T J + damping S) step = J^T r into m_step (one row per unknown vertex), S the
+  /// damping scales as a diagonal. Marquardt's diag(J^T J) would depend on how the shape is
+  /// oriented (an edge along x puts nothing on the y and z entries of its vertices), so the
+  /// same in-between, rotated, would be polished differently: on plate121 rolledA -> rolledB
+  /// the rotational gauge went undamped and the polish stopped at E = 2.24 instead of 0.018.
+  /// The mean of a vertex's three entries is the trace of its block / 3: rotation invariant.
   bool solve_step(double damping)
   {
     const Eigen::Index n = Eigen::Index(3 * m_size);
     for(std::size_t i = 0; i < m_diagonal.size(); ++i)
-      m_matrix.valuePtr()[m_diagonal_slot[i]] = m_diagonal[i] + damping * (std::max)(m_diagonal[i], 1e-12);
+      m_matrix.valuePtr()[m_diagonal_slot[i]] = m_diagonal[i] + damping * m_damping_scale[i / 3];
     Dense_matrix rhs(n, 1), solution;
     for(std::size_t u = 0; u < m_size; ++u)
       for(int a = 0; a < 3; ++a) rhs(Eigen::Index(3 * u + a), 0) = m_jtr(Eigen::Index(u), a);
@@ -283,6 +292,7 @@ private:
   std::vector<int> m_block_slot; // per hinge, 4 p + q: see build_pattern()
   std::vector<std::size_t> m_diagonal_slot;
   std::vector<double> m_diagonal;
+  std::vector<double> m_damping_scale; // per unknown vertex: see save_diagonal()
   Sparse_solver<SolverTraits> m_solver;
 };
 
