@@ -416,6 +416,7 @@ struct Energy_race
 
 constexpr unsigned int RACE_ITERATIONS = 300; // GN-key0 runs at most this many, with no stopping tolerance
 constexpr std::size_t RACE_MAX_FACES = 20000;
+constexpr int RACE_ROUNDS = 5; // alternating timings of ISI-polish and GN-key0
 
 Energy_race race(const Case& c, int repeat)
 {
@@ -430,9 +431,7 @@ Energy_race race(const Case& c, int repeat)
     CGAL::Isometric_shape_interpolation_options options;
     options.polish = true;
     Isometric_method ours(c.keys, options);
-    ours.blend(w, out); // the first in-between is timed in the main tables
-    Blend_info info;
-    r.ours_ms = best_blend_ms(ours, w, out, repeat, info);
+    Blend_info info = ours.blend(w, out); // the first in-between is timed in the main tables
     r.ours_energy = info.polish_final_energy;
     r.ours_iterations = info.polish_iterations;
     Polish_from_key_frame_method key0(c.keys, RACE_ITERATIONS, 0.);
@@ -453,9 +452,17 @@ Energy_race race(const Case& c, int repeat)
     }
     if(!r.reached) {
       r.key0_ms = all_ms;
+      r.ours_ms = best_blend_ms(ours, w, out, repeat, info);
     } else {
+      // The two are timed in alternation, best of RACE_ROUNDS each: the ratio is the target, and
+      // on a shared machine the speed drifts between runs (the cactus ratio was 0.62 in one run
+      // and 0.95 in another when each side was timed once).
       key0.maximum_iterations = static_cast<unsigned int>(r.key0_iterations);
-      r.key0_ms = best_blend_ms(key0, w, out, repeat, info);
+      r.ours_ms = r.key0_ms = std::numeric_limits<double>::infinity();
+      for(int round = 0; round < (std::max)(repeat, RACE_ROUNDS); ++round) {
+        r.ours_ms = (std::min)(r.ours_ms, best_blend_ms(ours, w, out, 1, info));
+        r.key0_ms = (std::min)(r.key0_ms, best_blend_ms(key0, w, out, 1, info));
+      }
     }
   } catch(const std::exception& e) {
     r.status = std::string("failed: ") + e.what();
@@ -470,7 +477,9 @@ void write_race_markdown(const std::vector<Energy_race>& races, std::ostream& ou
          "in-between (linear reconstruction + polish). GN-key0: the same Levenberg-Marquardt iterations started "
          "from key-frame 0, timed for exactly the iterations it needs to reach E (or all "
       << RACE_ITERATIONS
-      << " it is allowed, when it does not); both include the blend of the coordinates. Target of issue 6: "
+      << " it is allowed, when it does not); both include the blend of the coordinates and are timed in "
+         "alternation, the best of "
+      << RACE_ROUNDS << " rounds each. Target of issue 6: "
          "ISI-polish at most 1/4 of GN-key0.\n\n"
          "| case | faces | E | ISI-polish iterations | ISI-polish ms | GN-key0 iterations to E | GN-key0 ms | "
          "ISI-polish / GN-key0 | GN-key0 energy after "
