@@ -47,6 +47,8 @@
 // |                                                | (test_real_data.cpp)                                     |
 // | output in a missing or read-only directory     | tool_missing_output_directory, tool_read_only_output_directory, |
 // |                                                | tool_no_partial_output, Example_program.ReturnsTwoAndWritesNothingOnBadInput |
+// | PLY float or double coordinates read into a    | Robust_file.PlyCoordinatesOfEitherTypeReadIntoFloatAndDoubleMeshes |
+// | float or double mesh (CGAL's reader crashed)   |                                                          |
 
 #include "test_support.h"
 
@@ -1058,6 +1060,60 @@ TEST(Bad_file, BinaryStlWhoseHeaderSaysSolidCutShort)
   EXPECT_THAT(read_bytes_error(dir, "cut.stl", bytes.substr(0, bytes.size() - 20)),
               AllOf(HasSubstr("may be binary STL"), HasSubstr("2 triangles, 184 bytes"), HasSubstr("164 bytes")));
   EXPECT_EQ(num_faces(read_good(dir, "whole.stl", bytes)), 2u);
+}
+
+TEST(Robust_file, PlyCoordinatesOfEitherTypeReadIntoFloatAndDoubleMeshes)
+{
+  // CGAL's PLY reader looked coordinates up by the mesh's number type: a float mesh met a file
+  // of doubles with a null property (assertion; a crash under NDEBUG).
+  typedef CGAL::Surface_mesh<CGAL::Simple_cartesian<float>::Point_3> Float_mesh;
+  const double points[4][3] = {{0., 0., 0.}, {1., 0., 0.}, {0., 1., 0.}, {0.25, 0.5, 1.}};
+  const int faces[4][3] = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+  auto little_endian = [](std::string& out, const void* value, std::size_t size) {
+    std::uint64_t bits = 0;
+    std::memcpy(&bits, value, size);
+    for(std::size_t b = 0; b < size; ++b) out.push_back(char((bits >> (8 * b)) & 0xff));
+  };
+  Temporary_directory dir;
+  for(const std::string type : {"float", "double"})
+    for(const bool binary : {false, true}) {
+      std::string text = std::string("ply\nformat ") + (binary ? "binary_little_endian" : "ascii") +
+                         " 1.0\nelement vertex 4\nproperty " + type + " x\nproperty " + type + " y\nproperty " + type +
+                         " z\nelement face 4\nproperty list uchar int vertex_indices\nend_header\n";
+      for(const auto& p : points)
+        for(double c : p) {
+          if(!binary) text += std::to_string(c) + (&c == &p[2] ? "\n" : " ");
+          else if(type == "float") { const float f = float(c); little_endian(text, &f, 4); }
+          else little_endian(text, &c, 8);
+        }
+      for(const auto& f : faces) {
+        if(!binary) { text += "3 " + std::to_string(f[0]) + " " + std::to_string(f[1]) + " " + std::to_string(f[2]) + "\n"; continue; }
+        text.push_back(char(3));
+        for(int i : f) little_endian(text, &i, 4);
+      }
+      const std::string fname = dir.file(type + (binary ? "_binary.ply" : "_ascii.ply"));
+      write_text(fname, text);
+      Float_mesh float_mesh;
+      Mesh double_mesh;
+      ASSERT_NO_THROW(CGAL::IO::read_key_frame(fname, float_mesh)) << fname;
+      ASSERT_NO_THROW(CGAL::IO::read_key_frame(fname, double_mesh)) << fname;
+      ASSERT_EQ(num_faces(float_mesh), 4u) << fname;
+      ASSERT_EQ(num_faces(double_mesh), 4u) << fname;
+      std::size_t v = 0;
+      for(auto vd : vertices(float_mesh)) {
+        for(int c = 0; c < 3; ++c) EXPECT_EQ(float_mesh.point(vd)[c], float(points[v][c])) << fname << " vertex " << v;
+        ++v;
+      }
+    }
+  // A double beyond float's range is infinite in a float mesh: refused, not read as inf.
+  const std::string fname = dir.file("huge.ply");
+  write_text(fname, "ply\nformat ascii 1.0\nelement vertex 3\nproperty double x\nproperty double y\nproperty double z\n"
+                    "element face 1\nproperty list uchar int vertex_indices\nend_header\n"
+                    "0 0 0\n1e300 0 0\n0 1 0\n3 0 1 2\n");
+  Float_mesh float_mesh;
+  EXPECT_THAT(error_message([&] { CGAL::IO::read_key_frame(fname, float_mesh); }),
+              AllOf(StartsWith(fname), HasSubstr("vertex 1 has a non-finite coordinate")));
+  EXPECT_EQ(num_vertices(float_mesh), 0u);
 }
 
 TEST(Robust_file, IsolatedVerticesAreKeptInFileOrder)

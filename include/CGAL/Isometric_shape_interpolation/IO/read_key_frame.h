@@ -11,6 +11,7 @@
 #include <CGAL/Isometric_shape_interpolation/Options.h>
 
 #include <CGAL/IO/PLY.h>
+#include <CGAL/Simple_cartesian.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/boost/graph/helpers.h>
 
@@ -842,7 +843,15 @@ void read_key_frame(std::istream& in, const std::string& format, TriangleMesh& t
     internal::read_obj_soup(data, name, points, polygons);
     is_read = true;
   }
-  else if(format == "ply") is_read = CGAL::IO::read_PLY(soup_in, points, polygons, np);
+  else if(format == "ply") {
+    // CGAL's PLY reader looks the coordinates up by the point type's number type: a mesh with
+    // float coordinates (Simple_cartesian<float>) met a file of doubles with a null property
+    // (an assertion, or a crash under NDEBUG). Doubles hold every PLY coordinate type.
+    std::vector<CGAL::Simple_cartesian<double>::Point_3> ply_points;
+    is_read = CGAL::IO::read_PLY(soup_in, ply_points, polygons, np);
+    points.reserve(ply_points.size());
+    for(const auto& p : ply_points) points.emplace_back(p.x(), p.y(), p.z());
+  }
   else if(format == "stl") {
     internal::read_stl_soup(data, name, points, polygons);
     is_read = true;
