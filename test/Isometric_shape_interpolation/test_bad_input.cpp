@@ -47,6 +47,7 @@
 // |                                                | (test_real_data.cpp)                                     |
 // | output in a missing or read-only directory     | tool_missing_output_directory, tool_read_only_output_directory, |
 // |                                                | tool_no_partial_output, Example_program.ReturnsTwoAndWritesNothingOnBadInput |
+// | more data than the header declares (OFF, PLY)  | Bad_file.MoreDataThanTheHeaderDeclaresIsRefused          |
 // | PLY float or double coordinates read into a    | Robust_file.PlyCoordinatesOfEitherTypeReadIntoFloatAndDoubleMeshes |
 // | float or double mesh (CGAL's reader crashed)   |                                                          |
 
@@ -956,6 +957,31 @@ TEST(Bad_file, PlyListCountsAreCheckedBeforeCgalResizesAListToThem)
     EXPECT_EQ(face_lists(tm), triangle);
     EXPECT_EQ(positions(tm).col(1), Eigen::Vector3d(1, 0, 0));
   }
+}
+
+TEST(Bad_file, MoreDataThanTheHeaderDeclaresIsRefused)
+{
+  // An understated face count used to drop the faces after it without a word.
+  Temporary_directory dir;
+  EXPECT_THAT(read_error(dir, "extra_face.off",
+                         "OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 2\n# a comment is fine\n3 0 3 1\n"),
+              HasSubstr("line 9: the file goes on after the 1 faces its header declares"));
+  const std::string header = "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+                             "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
+  EXPECT_THAT(read_error(dir, "extra_face.ply", header + "0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 2\n3 0 3 1\n"),
+              HasSubstr("the file goes on for 8 bytes after the 4 vertex and 1 face elements its header declares"));
+  std::string binary = "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                       "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
+  binary += std::string(36, '\0');                   // three vertices at the origin ...
+  binary += std::string("\x03\x00\x00\x00\x00\x01\x00\x00\x00\x02\x00\x00\x00", 13); // ... one face
+  binary += std::string("\x03\x00\x00", 3);          // and the start of another
+  EXPECT_THAT(read_error(dir, "extra_bytes.ply", binary), HasSubstr("the file goes on for 3 bytes after"));
+  // Trailing blank lines and comments are not data.
+  const std::string fine = dir.file("trailing_blank.off");
+  write_text(fine, "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n\n# end\n\n");
+  Mesh tm;
+  EXPECT_NO_THROW(CGAL::IO::read_key_frame(fine, tm));
+  EXPECT_EQ(num_faces(tm), 1u);
 }
 
 TEST(Bad_file, PlyCutShortIsRefusedWhereItEnds)

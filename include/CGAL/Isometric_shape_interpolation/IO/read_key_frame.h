@@ -243,6 +243,9 @@ void read_off_soup(const std::string& data, const std::string& name, std::vector
     }
     read_polygons.push_back(std::move(polygon));
   }
+  // More data than declared: an understated face count, which would drop faces without a word.
+  if(next_line())
+    throw error_at("the file goes on after the " + std::to_string(nf) + " faces its header declares (a wrong face count?)");
   points.swap(read_points);
   polygons.swap(read_polygons);
 }
@@ -777,6 +780,14 @@ inline void check_ply(const std::string& data, const std::string& name)
                                std::to_string(k) + " of them (truncated file or forged count)");
         }
       }
+  }
+  // More data than declared: an understated count, which would drop faces without a word.
+  const std::size_t rest = data.find_first_not_of(" \t\r\n\f\v", at);
+  if(rest != std::string::npos) {
+    std::ostringstream out;
+    out << "the file goes on for " << data.size() - rest << " bytes after the " << declared.str()
+        << " elements its header declares (a wrong element count?)";
+    throw file_error(name, out.str());
   }
 }
 
