@@ -205,7 +205,8 @@ inline const std::vector<Option_spec>& option_table()
 #endif
      , [](Arguments& a, const std::string& o, const std::string& v) { a.solver = in::parse_solver(o, v); }},
     {nullptr, "--report", "FILE|-", "JSON report: per shape its parameter or weights, edge-length and dihedral "
-                                    "errors against the blended coordinates, the same for vertex LERP, timings",
+                                    "errors against the blended coordinates, the same for vertex LERP, the "
+                                    "polish's iterations, factorizations and energies, timings",
      [](Arguments& a, const std::string&, const std::string& v) { a.report = v; }},
     {nullptr, "--preview", "FILE.svg", "a picture of the key-frames, the shapes produced and their vertex LERP",
      [](Arguments& a, const std::string&, const std::string& v) { a.preview = v; }},

@@ -336,6 +336,7 @@ int run(const Arguments& a, const Plan& plan, const std::vector<Mesh>& key_frame
     s.frame_solver_iterations = report.frame_solver_iterations;
     s.used_direct_frame_solver_fallback = report.used_direct_frame_solver_fallback;
     s.polish_iterations = report.polish_iterations;
+    s.polish_factorizations = report.polish_factorizations;
     s.polish_initial_energy = report.polish_initial_energy;
     s.polish_final_energy = report.polish_final_energy;
     s.blend_seconds = seconds_since(clock);

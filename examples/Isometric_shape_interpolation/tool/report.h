@@ -37,6 +37,7 @@ struct Shape_record
   std::size_t frame_solver_iterations = 0; // conjugate-gradient iterations (0: direct solve)
   bool used_direct_frame_solver_fallback = false;
   std::size_t polish_iterations = 0;
+  std::size_t polish_factorizations = 0; // one per damping attempt: the polish's cost
   double polish_initial_energy = 0., polish_final_energy = 0.;
   Measured_errors method, lerp;
   double blend_seconds = 0., measure_seconds = 0., write_seconds = 0.;
@@ -117,7 +118,8 @@ inline std::string to_json(const Run_record& run)
         << ", \"clamped_faces\": " << s.number_of_clamped_faces
         << ", \"frame_solver_iterations\": " << s.frame_solver_iterations
         << ", \"direct_frame_solver_fallback\": " << (s.used_direct_frame_solver_fallback ? "true" : "false")
-        << ", \"polish\": {\"iterations\": " << s.polish_iterations << ", \"initial_energy\": "
+        << ", \"polish\": {\"iterations\": " << s.polish_iterations
+        << ", \"factorizations\": " << s.polish_factorizations << ", \"initial_energy\": "
         << in::number(s.polish_initial_energy) << ", \"final_energy\": " << in::number(s.polish_final_energy) << "}"
         << ",\n     \"method\": " << in::errors(s.method)
         << ",\n     \"lerp\": " << in::errors(s.lerp)
