@@ -108,6 +108,7 @@ public:
     info.frame_solver_iterations = report.frame_solver_iterations;
     info.used_direct_fallback = report.used_direct_frame_solver_fallback;
     info.polish_iterations = report.polish_iterations;
+    info.polish_initial_energy = report.polish_initial_energy;
     info.polish_final_energy = report.polish_final_energy;
     return info;
   }

@@ -1107,10 +1107,10 @@ TEST(Robust_file, PlyCoordinatesOfEitherTypeReadIntoFloatAndDoubleMeshes)
                          " 1.0\nelement vertex 4\nproperty " + type + " x\nproperty " + type + " y\nproperty " + type +
                          " z\nelement face 4\nproperty list uchar int vertex_indices\nend_header\n";
       for(const auto& p : points)
-        for(double c : p) {
-          if(!binary) text += std::to_string(c) + (&c == &p[2] ? "\n" : " ");
-          else if(type == "float") { const float f = float(c); little_endian(text, &f, 4); }
-          else little_endian(text, &c, 8);
+        for(int c = 0; c < 3; ++c) {
+          if(!binary) text += std::to_string(p[c]) + (c == 2 ? "\n" : " ");
+          else if(type == "float") { const float f = float(p[c]); little_endian(text, &f, 4); }
+          else little_endian(text, &p[c], 8);
         }
       for(const auto& f : faces) {
         if(!binary) { text += "3 " + std::to_string(f[0]) + " " + std::to_string(f[1]) + " " + std::to_string(f[2]) + "\n"; continue; }

@@ -225,6 +225,7 @@ private:
     });
     m_diagonal_slot.resize(std::size_t(n));
     m_diagonal.resize(std::size_t(n));
+    m_damping_scale.resize(m_size);
     for(Eigen::Index i = 0; i < n; ++i) // present: every unknown vertex has an edge
       m_diagonal_slot[std::size_t(i)] = std::size_t(&m_matrix.coeffRef(i, i) - m_matrix.valuePtr());
     if(n > 0) m_solver.analyze(m_matrix);
@@ -256,7 +257,6 @@ private:
   void save_diagonal()
   {
     for(std::size_t i = 0; i < m_diagonal.size(); ++i) m_diagonal[i] = m_matrix.valuePtr()[m_diagonal_slot[i]];
-    m_damping_scale.resize(m_size);
     for(std::size_t u = 0; u < m_size; ++u)
       m_damping_scale[u] = (std::max)((m_diagonal[3 * u] + m_diagonal[3 * u + 1] + m_diagonal[3 * u + 2]) / 3., 1e-12);
   }
