@@ -7,7 +7,6 @@ option(ISI_BUILD_EXAMPLES "Build the examples and the command-line tool" ON)
 option(ISI_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(ISI_BUILD_DOC "Add the documentation target and its test (needs doxygen)" ON)
 option(ISI_BUILD_FUZZER "Build the libFuzzer target over the key-frame readers (needs clang)" OFF)
-option(ISI_SANITIZER_BUILD "This build is instrumented by sanitizers: skip what cannot run under them" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   # CGAL warns on an empty or Debug build type; tests are numerically heavy.
@@ -49,9 +48,11 @@ if(TARGET CGAL::TBB_support)
   target_link_libraries(Isometric_shape_interpolation_TBB INTERFACE Isometric_shape_interpolation CGAL::TBB_support)
 endif()
 
-# A common set of warnings for everything this project compiles itself.
+# A common set of warnings for everything this project compiles itself, in each compiler's spelling.
 add_library(isi_warnings INTERFACE)
-target_compile_options(isi_warnings INTERFACE -Wall -Wextra)
+target_compile_options(isi_warnings INTERFACE
+  "$<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-Wall;-Wextra>"
+  "$<$<CXX_COMPILER_ID:MSVC>:/W4>")
 
 if(ISI_BUILD_TESTS OR ISI_BUILD_EXAMPLES OR ISI_BUILD_BENCHMARKS OR ISI_BUILD_DOC)
   enable_testing()

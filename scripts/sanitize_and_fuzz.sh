@@ -27,7 +27,7 @@ if ! $fuzz_only; then
     cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1" \
       -DCMAKE_CXX_FLAGS="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer" \
       -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
-      -DISI_BUILD_BENCHMARKS=OFF -DISI_BUILD_DOC=OFF -DISI_SANITIZER_BUILD=ON
+      -DISI_BUILD_BENCHMARKS=OFF -DISI_BUILD_DOC=OFF
   fi
   # Only the GoogleTest executables (label "unit") and the example they run: the rest adds
   # build time and no coverage the sanitizers need.
