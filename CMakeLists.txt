@@ -5,7 +5,7 @@ project(Isometric_shape_interpolation VERSION 0.1.0 LANGUAGES CXX)
 option(ISI_BUILD_TESTS "Build the test suite" ON)
 option(ISI_BUILD_EXAMPLES "Build the examples and the command-line tool" ON)
 option(ISI_BUILD_BENCHMARKS "Build the benchmarks" ON)
-option(ISI_BUILD_DOC "Add the documentation target and its test (needs doxygen)" ON)
+option(ISI_BUILD_DOC "Add the documentation target and its test when doxygen is found" ON)
 option(ISI_BUILD_FUZZER "Build the libFuzzer target over the key-frame readers (needs clang)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)

@@ -3,19 +3,26 @@
 #
 # The manual: target `doc` (HTML in <build>/doc/html) and test `documentation`, both of which
 # run doxygen on the standalone Doxyfile beside this file and fail on any doxygen warning.
+# Both exist only when doxygen is found; without it, configuring warns and adds neither.
 
 set(ISI_DOC_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 set(ISI_DOC_OUTPUT_DIR ${CMAKE_BINARY_DIR}/doc)
 set(ISI_DOC_LOG ${ISI_DOC_OUTPUT_DIR}/doxygen_warnings.log)
 
-find_package(Doxygen)
-if(NOT DOXYGEN_FOUND)
-  # Not silent: with ISI_BUILD_DOC=ON the documentation test is expected to run.
-  message(WARNING "doxygen not found: the `doc` target is not available and the `documentation` test fails "
-                  "(install doxygen, or configure with -DISI_BUILD_DOC=OFF)")
-  # `echo` succeeds, WILL_FAIL turns that into the failure, with the reason in the output.
-  add_test(NAME documentation COMMAND ${CMAKE_COMMAND} -E echo "doxygen was not found at configure time")
-  set_tests_properties(documentation PROPERTIES WILL_FAIL TRUE)
+# A DOXYGEN_EXECUTABLE given on the command line that is not there means no doxygen too
+# (FindDoxygen would stop the configuration on it).
+if(IS_ABSOLUTE "${DOXYGEN_EXECUTABLE}" AND NOT EXISTS "${DOXYGEN_EXECUTABLE}")
+  set(isi_no_doxygen "doxygen not found at ${DOXYGEN_EXECUTABLE}")
+else()
+  find_package(Doxygen)
+  if(NOT DOXYGEN_FOUND)
+    set(isi_no_doxygen "doxygen not found")
+  endif()
+endif()
+if(DEFINED isi_no_doxygen)
+  # Not silent, and no failing test: a build without doxygen is complete, only without its manual.
+  message(WARNING "${isi_no_doxygen}: no `doc` target and no `documentation` test (install doxygen "
+                  "to build and test the manual, or configure with -DISI_BUILD_DOC=OFF to silence this)")
   return()
 endif()
 
