@@ -37,14 +37,17 @@ target_include_directories(Isometric_shape_interpolation INTERFACE
 target_link_libraries(Isometric_shape_interpolation INTERFACE CGAL::CGAL CGAL::Eigen3_support)
 target_compile_features(Isometric_shape_interpolation INTERFACE cxx_std_17)
 
-# CHOLMOD support is a separate target so that the core never needs SuiteSparse.
+# The optional back-ends are separate targets, so that the core never needs SuiteSparse or TBB.
+# Every target has its namespaced name here too, the one the installed package exports.
 if(CHOLMOD_FOUND)
   add_library(Isometric_shape_interpolation_CHOLMOD INTERFACE)
+  add_library(Isometric_shape_interpolation::Isometric_shape_interpolation_CHOLMOD ALIAS Isometric_shape_interpolation_CHOLMOD)
   target_link_libraries(Isometric_shape_interpolation_CHOLMOD INTERFACE Isometric_shape_interpolation CHOLMOD::CHOLMOD)
   target_compile_definitions(Isometric_shape_interpolation_CHOLMOD INTERFACE CGAL_ISI_HAS_CHOLMOD)
 endif()
 if(TARGET CGAL::TBB_support)
   add_library(Isometric_shape_interpolation_TBB INTERFACE)
+  add_library(Isometric_shape_interpolation::Isometric_shape_interpolation_TBB ALIAS Isometric_shape_interpolation_TBB)
   target_link_libraries(Isometric_shape_interpolation_TBB INTERFACE Isometric_shape_interpolation CGAL::TBB_support)
 endif()
 
@@ -73,20 +76,32 @@ if(ISI_BUILD_DOC AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/doc/Isometric_shape_inte
   add_subdirectory(doc/Isometric_shape_interpolation)
 endif()
 
-# Installation: headers and a CMake package configuration.
+# Installation: headers and a CMake package configuration. Each target has its own export
+# set: the configuration loads the optional ones only when the consumer finds their dependency.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
+set(ISI_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/Isometric_shape_interpolation)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(TARGETS Isometric_shape_interpolation EXPORT Isometric_shape_interpolationTargets)
-install(EXPORT Isometric_shape_interpolationTargets
-        NAMESPACE Isometric_shape_interpolation::
-        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Isometric_shape_interpolation)
+set(ISI_INSTALLED_COMPONENTS "") # the optional targets installed, for the configuration
+foreach(target Isometric_shape_interpolation Isometric_shape_interpolation_CHOLMOD Isometric_shape_interpolation_TBB)
+  if(TARGET ${target})
+    install(TARGETS ${target} EXPORT ${target}Targets)
+    install(EXPORT ${target}Targets NAMESPACE Isometric_shape_interpolation:: DESTINATION ${ISI_INSTALL_CMAKEDIR})
+  endif()
+endforeach()
+if(TARGET Isometric_shape_interpolation_CHOLMOD)
+  list(APPEND ISI_INSTALLED_COMPONENTS CHOLMOD)
+  # The configuration finds CHOLMOD with it (SuiteSparse has no CMake configuration on Debian).
+  install(FILES cmake/FindCHOLMOD.cmake DESTINATION ${ISI_INSTALL_CMAKEDIR})
+endif()
+if(TARGET Isometric_shape_interpolation_TBB)
+  list(APPEND ISI_INSTALLED_COMPONENTS TBB)
+endif()
 configure_package_config_file(cmake/Isometric_shape_interpolationConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/Isometric_shape_interpolationConfig.cmake
-  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Isometric_shape_interpolation)
+  INSTALL_DESTINATION ${ISI_INSTALL_CMAKEDIR})
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/Isometric_shape_interpolationConfigVersion.cmake
   COMPATIBILITY SameMajorVersion ARCH_INDEPENDENT)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/Isometric_shape_interpolationConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/Isometric_shape_interpolationConfigVersion.cmake
-              cmake/FindCHOLMOD.cmake
-        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Isometric_shape_interpolation)
+        DESTINATION ${ISI_INSTALL_CMAKEDIR})
