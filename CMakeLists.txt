@@ -105,3 +105,27 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/Isometric_shape_int
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/Isometric_shape_interpolationConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/Isometric_shape_interpolationConfigVersion.cmake
         DESTINATION ${ISI_INSTALL_CMAKEDIR})
+
+# The installed package used from an outside project, as the README tells a user to: the test
+# installs into <build>/downstream/prefix and builds test/Isometric_shape_interpolation/downstream
+# against it (two compilation units).
+if(ISI_BUILD_TESTS)
+  string(REPLACE ";" "|" isi_prefix_path "${CMAKE_PREFIX_PATH}")
+  add_test(NAME downstream_cmake
+    COMMAND ${CMAKE_COMMAND}
+      -DPACKAGE_BUILD_DIR=${CMAKE_BINARY_DIR}
+      -DPROJECT_DIR=${CMAKE_CURRENT_SOURCE_DIR}/test/Isometric_shape_interpolation/downstream
+      -DWORK_DIR=${CMAKE_BINARY_DIR}/downstream
+      -DCONFIG=$<CONFIG>
+      "-DGENERATOR=${CMAKE_GENERATOR}"
+      "-DGENERATOR_PLATFORM=${CMAKE_GENERATOR_PLATFORM}"
+      "-DGENERATOR_TOOLSET=${CMAKE_GENERATOR_TOOLSET}"
+      "-DMAKE_PROGRAM=${CMAKE_MAKE_PROGRAM}"
+      "-DCXX_COMPILER=${CMAKE_CXX_COMPILER}"
+      "-DPREFIX_PATH=${isi_prefix_path}"
+      -DEXE_SUFFIX=${CMAKE_EXECUTABLE_SUFFIX}
+      -DEXPECT_CHOLMOD=$<TARGET_EXISTS:Isometric_shape_interpolation_CHOLMOD>
+      -DEXPECT_TBB=$<TARGET_EXISTS:Isometric_shape_interpolation_TBB>
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/test/Isometric_shape_interpolation/downstream/run_downstream.cmake)
+  set_tests_properties(downstream_cmake PROPERTIES TIMEOUT 900 LABELS downstream)
+endif()
