@@ -7,27 +7,29 @@
 
 /// \file Isometric_shape_interpolation.h
 /// The public facade of the package: the class `CGAL::Isometric_shape_interpolation` and the
-/// one-call function `CGAL::interpolate_isometrically()`.
+/// one-call function `CGAL::Isometric_interpolation::interpolate_isometrically()`.
 
-#include <CGAL/Isometric_shape_interpolation/Isometry_invariant_coordinates.h>
+#include <CGAL/Isometric_shape_interpolation/Edge_coordinates.h>
 #include <CGAL/Isometric_shape_interpolation/Options.h>
+#include <CGAL/Isometric_shape_interpolation/Report.h>
 #include <CGAL/Isometric_shape_interpolation/compute_isometry_invariant_coordinates.h>
-#include <CGAL/Isometric_shape_interpolation/internal/Blending.h>
-#include <CGAL/Isometric_shape_interpolation/internal/Coordinates.h>
+#include <CGAL/Isometric_shape_interpolation/measure_distortion.h>
+#include <CGAL/Isometric_shape_interpolation/internal/Interpolator.h>
 #include <CGAL/Isometric_shape_interpolation/internal/Mesh_io_bridge.h>
 #include <CGAL/Isometric_shape_interpolation/internal/Mesh_topology.h>
-#include <CGAL/Isometric_shape_interpolation/internal/Placement.h>
-#include <CGAL/Isometric_shape_interpolation/internal/Reconstruction.h>
 #include <CGAL/Isometric_shape_interpolation/internal/Validation.h>
 
 #include <CGAL/Default.h>
 #include <CGAL/Eigen_solver_traits.h>
-#include <CGAL/Kernel_traits.h>
-#include <CGAL/tags.h>
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/assertions.h>
+#include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/boost/graph/properties.h>
+#include <CGAL/tags.h>
 #include <Eigen/SparseCholesky>
 #include <boost/graph/graph_traits.hpp>
 
+#include <algorithm>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -36,59 +38,46 @@
 namespace CGAL {
 
 /// \ingroup PkgIsometricShapeInterpolationRef
-/// What a reconstruction reports besides the shape.
-struct Isometric_shape_interpolation_report
-{
-  /// Number of faces whose blended edge lengths violated the triangle inequality or were not
-  /// positive (it happens under extrapolation); they were clamped, never turned into NaN.
-  std::size_t number_of_clamped_faces = 0;
-  /// Conjugate-gradient iterations of the frame solves (0 with `Frame_solver::DIRECT`).
-  std::size_t frame_solver_iterations = 0;
-  /// Whether the conjugate gradients did not converge and the direct frame solve was used.
-  bool used_direct_frame_solver_fallback = false;
-  /// Iterations of the nonlinear polish (0 when it is off).
-  std::size_t polish_iterations = 0;
-  /// Sparse factorizations the polish needed (one per iteration, more when a step was rejected).
-  std::size_t polish_factorizations = 0;
-  /// Polish energy of the linear in-between, before the polish (0 when it is off).
-  double polish_initial_energy = 0.;
-  /// Polish energy after the polish (0 when it is off).
-  double polish_final_energy = 0.;
-};
-
-/// \ingroup PkgIsometricShapeInterpolationRef
 ///
 /// Isometric shape interpolation (Baek, Lim and Lee 2015) of key-frames that share the
 /// connectivity of a triangle mesh: every edge gets isometry-invariant intrinsic coordinates
 /// (length, dihedral angle, in-plane angle), these are blended linearly, and the shape is
-/// rebuilt by two sparse linear least-squares solves, first the face frames, then the vertices.
+/// rebuilt by two sparse linear least-squares solves, first the face frames, then the vertices
+/// (manual section \ref isi_method).
 ///
 /// The constructor reads the connectivity, validates it, finds the connected components and
-/// their anchors and factors the vertex system once; key-frames are then added in sequence
+/// their anchors and factors the constant matrices once; key-frames are then added in sequence
 /// (key-frame 0 is the reference against which angles are unwrapped), and every in-between
-/// costs a few conjugate-gradient iterations on the frame system (with `Frame_solver::DIRECT`,
-/// one numerical factorization of it) and a few back-substitutions.
+/// costs a few conjugate-gradient iterations on the frame system (with
+/// `Isometric_interpolation::Frame_solver::DIRECT`, one numerical factorization of it) and a
+/// few back-substitutions.
 ///
-/// \tparam TriangleMesh a model of `FaceListGraph`, `HalfedgeListGraph` and `VertexListGraph`
-///         whose faces are triangles, e.g. `CGAL::Surface_mesh` or `CGAL::Polyhedron_3`
+/// The object can be moved (returned from a function, stored in a container) but not copied: it
+/// holds sparse factorizations. Build a second object on the same mesh to have two.
+///
+/// \tparam TriangleMesh a model of `FaceListGraph`, `HalfedgeListGraph`, `EdgeListGraph` and
+///         `VertexListGraph` whose faces are triangles, e.g. `CGAL::Surface_mesh` or `CGAL::Polyhedron_3`
 /// \tparam VertexPointMap a model of `ReadablePropertyMap` with
 ///         `boost::graph_traits<TriangleMesh>::%vertex_descriptor` as key and a point as value,
 ///         through which `add_key_frame(Vertex_point_map)` reads key-frames.
 ///         Default: `boost::property_map<TriangleMesh, CGAL::vertex_point_t>::%const_type`.
-/// \tparam SolverTraits a model of `IsometricInterpolationSolverTraits` (CGAL's
-///         `SparseLinearAlgebraWithFactorTraits_d`).
-///         Default: `CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<CGAL::Eigen_sparse_matrix<double>::%EigenType> >`;
-///         for it and for every `CGAL::Eigen_solver_traits` of a direct Eigen solver, the symbolic
-///         analysis of the frame system is done once and reused by every in-between.
-/// \tparam GeomTraits a model of `Kernel` giving `Point_3`. Default: the kernel of the points of `VertexPointMap`.
+/// \tparam SolverTraits a model of `SparseLinearAlgebraWithFactorTraits_d`, the sparse solver
+///         of every factorization.
+///         Default: `CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<CGAL::Eigen_sparse_matrix<double>::%EigenType> >`.
+///         Advanced: for every `CGAL::Eigen_solver_traits` of a direct Eigen solver the package
+///         works on the Eigen solver itself, does the symbolic analysis of each matrix once and
+///         reuses it for every numerical refactorization; for the default it also solves
+///         several right-hand sides in one pass over the factor (manual section \ref isi_solver).
 /// \tparam ConcurrencyTag `CGAL::Sequential_tag` (the default) or `CGAL::Parallel_tag`, which runs
 ///         the per-face and per-edge work on TBB (link `CGAL::TBB_support`); both give identical results.
+///
+/// Points are read as `double` through `CGAL::to_double()` of their `x()`, `y()` and `z()`, and
+/// written by the constructor of the point type from three `double`s; the computation is in `double`.
 ///
 /// The mesh given to the constructor must outlive the object, and its connectivity must not change.
 template <typename TriangleMesh,
           typename VertexPointMap = Default,
           typename SolverTraits = Default,
-          typename GeomTraits = Default,
           typename ConcurrencyTag = CGAL::Sequential_tag>
 class Isometric_shape_interpolation
 {
@@ -102,8 +91,6 @@ public:
   /// `VertexPointMap`, or `boost::property_map<TriangleMesh, CGAL::vertex_point_t>::%const_type`
   /// if it is `CGAL::Default`.
   typedef unspecified_type Vertex_point_map;
-  /// `GeomTraits`, or the kernel of the points of `Vertex_point_map` if it is `CGAL::Default`.
-  typedef unspecified_type Geom_traits;
   /// `SolverTraits`, or
   /// `CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<CGAL::Eigen_sparse_matrix<double>::%EigenType> >`
   /// if it is `CGAL::Default`.
@@ -111,79 +98,145 @@ public:
 #else
   typedef typename Default::Get<VertexPointMap,
             typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::const_type>::type Vertex_point_map;
-  typedef typename Default::Get<GeomTraits,
-            typename Kernel_traits<typename boost::property_traits<Vertex_point_map>::value_type>::Kernel>::type Geom_traits;
   typedef typename Default::Get<SolverTraits,
             CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<CGAL::Eigen_sparse_matrix<double>::EigenType>>>::type Solver_traits;
 #endif
-  /// The point type of `Geom_traits`.
-  typedef typename Geom_traits::Point_3 Point_3;
   /// `ConcurrencyTag`: `CGAL::Sequential_tag` or `CGAL::Parallel_tag`.
   typedef ConcurrencyTag Concurrency_tag;
-  /// The options, given to the constructor.
-  typedef Isometric_shape_interpolation_options Options;
+  /// The package's settings, given to the constructor.
+  typedef Isometric_interpolation::Options Options;
   /// What every reconstruction returns besides the shape.
-  typedef Isometric_shape_interpolation_report Report;
+  typedef Isometric_interpolation::Report Report;
+  /// The value type of the edge property maps of coordinates.
+  typedef Isometric_interpolation::Edge_coordinates Edge_coordinates;
   /// The vertex descriptor of `TriangleMesh`.
   typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
+  /// The edge descriptor of `TriangleMesh`.
+  typedef typename boost::graph_traits<TriangleMesh>::edge_descriptor edge_descriptor;
+  /// The face descriptor of `TriangleMesh`.
+  typedef typename boost::graph_traits<TriangleMesh>::face_descriptor face_descriptor;
   /// @}
 
   /// \name Creation
   /// @{
 
   /// Reads and validates the connectivity of `tm`, finds its connected components and their
-  /// anchors, and factors the vertex system. The positions of `tm` are not a key-frame: add
-  /// them with `add_key_frame(tm)` if they are one.
-  /// \throws Isometric_shape_interpolation_error if `tm` has no face, a face that is not a
-  ///         triangle, a non-manifold vertex, or `options` are invalid (e.g. anchor faces).
-  explicit Isometric_shape_interpolation(const TriangleMesh& tm, const Options& options = Options())
-    : m_tm(&tm), m_options(options), m_topology(new Topology())
+  /// anchors (in each component its first face in `faces(tm)`), and does the set-up work. The
+  /// positions of `tm` are not a key-frame: add them with `add_key_frame(tm)` if they are one.
+  ///
+  /// \tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
+  /// \param tm the reference mesh: the connectivity of every key-frame
+  /// \param options the package's settings
+  /// \param np an optional sequence of \ref bgl_namedparameters "Named Parameters" among the ones listed below
+  ///
+  /// \cgalNamedParamsBegin
+  ///   \cgalParamNBegin{vertex_index_map}
+  ///     \cgalParamDescription{a property map associating to each vertex of `tm` a unique index between `0` and `num_vertices(tm) - 1`}
+  ///     \cgalParamType{a class model of `ReadablePropertyMap` with `vertex_descriptor` as key type and `std::size_t` as value type}
+  ///     \cgalParamDefault{an automatically indexed internal map}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{face_index_map}
+  ///     \cgalParamDescription{a property map associating to each face of `tm` a unique index between `0` and `num_faces(tm) - 1`}
+  ///     \cgalParamType{a class model of `ReadablePropertyMap` with `face_descriptor` as key type and `std::size_t` as value type}
+  ///     \cgalParamDefault{an automatically indexed internal map}
+  ///   \cgalParamNEnd
+  /// \cgalNamedParamsEnd
+  ///
+  /// \throws Isometric_interpolation::Invalid_input if `tm` has no face, a face that is not a
+  ///         triangle, a non-manifold vertex, or `options` are invalid
+  template <typename NamedParameters = parameters::Default_named_parameters>
+  explicit Isometric_shape_interpolation(const TriangleMesh& tm, const Options& options = Options(),
+                                         const NamedParameters& np = parameters::default_values())
+    : m_tm(&tm)
   {
-    Isometric_interpolation::internal::check_options(options);
-    Isometric_interpolation::internal::build_topology(tm, *m_topology, m_vertex_order);
-    Isometric_interpolation::internal::find_components(*m_topology, options.anchor_faces);
-    m_reconstructor.set_up(*m_topology, options);
+    set_up(tm, std::vector<face_descriptor>(), options, np);
   }
+
+  /// The same with the anchor faces chosen: `anchor_faces` holds exactly one face of each
+  /// connected component. The anchor vertex of a component is the source of
+  /// `halfedge(f, tm)` of its anchor face `f`. The anchors fix the gauge of the two solves; with
+  /// the default placement they do not change the result for key-frames that are isometric.
+  ///
+  /// \tparam FaceRange a model of `ConstRange` with `face_descriptor` as value type
+  /// \throws Isometric_interpolation::Invalid_input also if `anchor_faces` does not hold one face
+  ///         of each component, or holds a face that is not a face of `tm`
+  template <typename FaceRange, typename NamedParameters = parameters::Default_named_parameters>
+  Isometric_shape_interpolation(const TriangleMesh& tm, const FaceRange& anchor_faces, const Options& options,
+                                const NamedParameters& np = parameters::default_values())
+    : m_tm(&tm)
+  {
+    set_up(tm, std::vector<face_descriptor>(anchor_faces.begin(), anchor_faces.end()), options, np);
+  }
+
+#ifndef DOXYGEN_RUNNING
+  Isometric_shape_interpolation(Isometric_shape_interpolation&&) = default;
+  Isometric_shape_interpolation& operator=(Isometric_shape_interpolation&&) = default;
+  Isometric_shape_interpolation(const Isometric_shape_interpolation&) = delete;
+  Isometric_shape_interpolation& operator=(const Isometric_shape_interpolation&) = delete;
+#endif
   /// @}
 
   /// \name Key-frames
   /// @{
 
   /// Adds a key-frame given as a mesh with the connectivity of the reference mesh (same
-  /// vertices and faces in the same order); its points are read through its own vertex point map.
-  /// \throws Isometric_shape_interpolation_error naming the key-frame and the first differing
-  ///         face, or the first non-finite vertex, or the first face of zero area.
-  void add_key_frame(const TriangleMesh& key_frame)
+  /// vertices and faces in the same order); its points are read through the vertex point map
+  /// of `np`.
+  ///
+  /// \cgalNamedParamsBegin
+  ///   \cgalParamNBegin{vertex_point_map}
+  ///     \cgalParamDescription{a property map associating points to the vertices of `key_frame`}
+  ///     \cgalParamType{a class model of `ReadablePropertyMap` with `vertex_descriptor` as key type and a point as value type}
+  ///     \cgalParamDefault{`boost::get(CGAL::vertex_point, key_frame)`}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{vertex_index_map}
+  ///     \cgalParamDescription{a property map associating to each vertex of `key_frame` a unique index between `0` and `num_vertices(key_frame) - 1`}
+  ///     \cgalParamType{a class model of `ReadablePropertyMap` with `vertex_descriptor` as key type and `std::size_t` as value type}
+  ///     \cgalParamDefault{an automatically indexed internal map}
+  ///   \cgalParamNEnd
+  /// \cgalNamedParamsEnd
+  ///
+  /// \throws Isometric_interpolation::Invalid_input naming the key-frame and the first
+  ///         differing face, or the first non-finite vertex, or the first face of zero area.
+  template <typename NamedParameters = parameters::Default_named_parameters>
+  void add_key_frame(const TriangleMesh& key_frame, const NamedParameters& np = parameters::default_values())
   {
-    std::vector<vertex_descriptor> key_vertices;
-    if(&key_frame != m_tm) {
-      Isometric_interpolation::internal::check_same_connectivity(key_frame, *m_topology, key_frame_name(number_of_key_frames()));
-      key_vertices.assign(vertices(key_frame).begin(), vertices(key_frame).end());
-    }
+    using parameters::choose_parameter;
+    using parameters::get_parameter;
+    const auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point),
+                                      get_const_property_map(CGAL::vertex_point, key_frame));
     Isometric_interpolation::internal::Positions P;
-    Isometric_interpolation::internal::read_positions(&key_frame != m_tm ? key_vertices : m_vertex_order,
-                             get_const_property_map(CGAL::vertex_point, key_frame), P);
-    add_key_frame_positions(std::move(P));
+    if(&key_frame == m_tm) {
+      Isometric_interpolation::internal::read_positions(m_descriptors.vertices, vpm, P);
+    } else {
+      Isometric_interpolation::internal::check_same_connectivity(
+        key_frame, np, engine().topology(), Engine::key_frame_name(number_of_key_frames()));
+      Isometric_interpolation::internal::read_positions(vertices(key_frame), vpm, P);
+    }
+    engine().add_key_frame(std::move(P));
   }
 
   /// Adds a key-frame given as points of the vertices of the reference mesh.
-  /// \throws Isometric_shape_interpolation_error naming the first non-finite vertex or the
+  /// \throws Isometric_interpolation::Invalid_input naming the first non-finite vertex or the
   ///         first face of zero area.
   void add_key_frame(Vertex_point_map vpm)
   {
     Isometric_interpolation::internal::Positions P;
-    Isometric_interpolation::internal::read_positions(m_vertex_order, vpm, P);
-    add_key_frame_positions(std::move(P));
+    Isometric_interpolation::internal::read_positions(m_descriptors.vertices, vpm, P);
+    engine().add_key_frame(std::move(P));
   }
 
   /// The number of key-frames added so far.
-  std::size_t number_of_key_frames() const { return m_key_coordinates.size(); }
+  std::size_t number_of_key_frames() const { return engine().number_of_key_frames(); }
 
-  /// The coordinates of key-frame `i`, indexed like `edges(tm)`.
-  const Isometry_invariant_coordinates& key_frame_coordinates(std::size_t i) const
+  /// Writes the coordinates of key-frame `i` through `ecm`, a model of `WritablePropertyMap`
+  /// with `edge_descriptor` as key and `Edge_coordinates` as value type, for every edge of the
+  /// reference mesh.
+  template <typename EdgeCoordinateMap>
+  void key_frame_coordinates(std::size_t i, EdgeCoordinateMap ecm) const
   {
     CGAL_precondition(i < number_of_key_frames());
-    return m_key_coordinates[i];
+    Isometric_interpolation::internal::write_coordinates(engine().key_frame_coordinates(i), m_descriptors.edges, ecm);
   }
   /// @}
 
@@ -193,16 +246,12 @@ public:
   /// The blend weights of the key-frames at time `t` along the sequence, on the time curve
   /// of the options: key-frame `i` is reproduced at `t = i`; outside `[0, K-1]` the end
   /// segment extrapolates. The weights sum to one.
-  std::vector<double> time_weights(double t) const
-  {
-    Isometric_interpolation::internal::check_time(t);
-    if(m_key_coordinates.empty()) throw Isometric_shape_interpolation_error("no key-frame has been added");
-    return Isometric_interpolation::internal::time_weights(t, m_key_coordinates.size(), m_options.time_curve);
-  }
+  /// \throws Isometric_interpolation::Invalid_input if `t` is not finite or there is no key-frame.
+  std::vector<double> time_weights(double t) const { return engine().time_weights(t); }
 
   /// The in-between at time `t` (see `time_weights()`), written through `output_vpm`, a
   /// `WritablePropertyMap` on the vertices of the reference mesh.
-  /// \throws Isometric_shape_interpolation_error if `t` is not finite or there is no key-frame.
+  /// \throws Isometric_interpolation::Invalid_input if `t` is not finite or there is no key-frame.
   template <typename OutputVertexPointMap>
   Report interpolate(double t, OutputVertexPointMap output_vpm)
   {
@@ -210,61 +259,78 @@ public:
   }
 
   /// The in-between at time `t` written into the points of `output`, a mesh with the
-  /// connectivity of the reference mesh (for example a copy of it).
-  Report interpolate(double t, TriangleMesh& output)
+  /// connectivity of the reference mesh (for example a copy of it), through the vertex point
+  /// map of `np` (named parameters `vertex_point_map` and `vertex_index_map` as in `add_key_frame()`).
+  template <typename NamedParameters>
+  Report interpolate(double t, TriangleMesh& output, const NamedParameters& np)
   {
-    return blend(time_weights(t), output);
+    return blend(time_weights(t), output, np);
   }
+
+  /// The in-between at time `t` written into the points of `output`.
+  Report interpolate(double t, TriangleMesh& output) { return blend(time_weights(t), output, parameters::default_values()); }
 
   /// The blend of the key-frames with `weights` (one per key-frame, summing to one; negative
   /// weights extrapolate), written through `output_vpm`, a `WritablePropertyMap` on the
   /// vertices of the reference mesh.
-  /// \throws Isometric_shape_interpolation_error on an empty, non-finite or wrongly sized weight
-  ///         vector or weights that do not sum to one.
+  /// \throws Isometric_interpolation::Invalid_input on an empty, non-finite or wrongly sized
+  ///         weight vector or weights that do not sum to one.
   template <typename OutputVertexPointMap>
   Report blend(const std::vector<double>& weights, OutputVertexPointMap output_vpm)
   {
-    const Report report = blend_positions(weights);
-    Isometric_interpolation::internal::write_positions(m_positions, m_vertex_order, output_vpm);
+    Report report = engine().blend(weights);
+    Isometric_interpolation::internal::write_positions(engine().positions(), m_descriptors.vertices, output_vpm);
     return report;
   }
 
   /// The blend of the key-frames with `weights` written into the points of `output`, a mesh
-  /// with the connectivity of the reference mesh.
-  Report blend(const std::vector<double>& weights, TriangleMesh& output)
+  /// with the connectivity of the reference mesh, through the vertex point map of `np`
+  /// (named parameters `vertex_point_map` and `vertex_index_map` as in `add_key_frame()`).
+  template <typename NamedParameters>
+  Report blend(const std::vector<double>& weights, TriangleMesh& output, const NamedParameters& np)
   {
-    Isometric_interpolation::internal::check_same_connectivity(output, *m_topology, "the output mesh");
-    const Report report = blend_positions(weights);
-    Isometric_interpolation::internal::write_positions(m_positions, vertices(output), get(CGAL::vertex_point, output));
+    using parameters::choose_parameter;
+    using parameters::get_parameter;
+    Isometric_interpolation::internal::check_same_connectivity(output, np, engine().topology(), "the output mesh");
+    Report report = engine().blend(weights);
+    Isometric_interpolation::internal::write_positions(
+      engine().positions(), vertices(output),
+      choose_parameter(get_parameter(np, internal_np::vertex_point), get_property_map(CGAL::vertex_point, output)));
     return report;
   }
 
-  /// The blended coordinates of the key-frames with `weights`, as `blend()` reconstructs them.
-  Isometry_invariant_coordinates blended_coordinates(const std::vector<double>& weights) const
+  /// The blend of the key-frames with `weights` written into the points of `output`.
+  Report blend(const std::vector<double>& weights, TriangleMesh& output)
   {
-    Isometric_interpolation::internal::check_weights(weights, m_key_coordinates.size());
-    Isometry_invariant_coordinates x;
-    std::vector<Isometric_interpolation::internal::Local_triangle> triangles;
-    Isometric_interpolation::internal::blend_coordinates(*m_topology, m_key_coordinates, weights, m_options.in_plane_angle,
-                                m_min_length, x, triangles);
-    return x;
+    return blend(weights, output, parameters::default_values());
   }
 
-  /// Rebuilds a shape from coordinates `x` (for example from `blended_coordinates()` or
-  /// `compute_isometry_invariant_coordinates()`), written through `output_vpm`. It is placed
-  /// as key-frame 0 would be; without key-frames its anchor face gets the identity frame and
-  /// its anchor vertex the origin.
-  /// \throws Isometric_shape_interpolation_error if `x` does not have one finite entry per edge.
-  template <typename OutputVertexPointMap>
-  Report reconstruct(const Isometry_invariant_coordinates& x, OutputVertexPointMap output_vpm)
+  /// Writes the blended coordinates of the key-frames with `weights`, as `blend()` reconstructs
+  /// them, through `ecm`, a `WritablePropertyMap` with `edge_descriptor` as key and
+  /// `Edge_coordinates` as value type.
+  /// \throws Isometric_interpolation::Invalid_input on bad weights (see `blend()`)
+  template <typename EdgeCoordinateMap>
+  void blended_coordinates(const std::vector<double>& weights, EdgeCoordinateMap ecm) const
   {
-    check_coordinates(x);
-    std::vector<double> weights(m_key_coordinates.size(), 0.);
-    if(!weights.empty()) weights[0] = 1.;
-    const double min_length =
-      m_key_coordinates.empty() ? Isometric_interpolation::internal::clamping_length(x.lengths) : m_min_length;
-    const Report report = reconstruct_positions(x, weights, min_length);
-    Isometric_interpolation::internal::write_positions(m_positions, m_vertex_order, output_vpm);
+    Isometric_interpolation::internal::Coordinate_arrays x;
+    std::vector<Isometric_interpolation::internal::Local_triangle> triangles;
+    engine().blend_coordinates(weights, x, triangles);
+    Isometric_interpolation::internal::write_coordinates(x, m_descriptors.edges, ecm);
+  }
+
+  /// Rebuilds a shape from the coordinates read through `ecm`, a `ReadablePropertyMap` with
+  /// `edge_descriptor` as key and `Edge_coordinates` as value type (for example filled by
+  /// `blended_coordinates()` or `Isometric_interpolation::compute_isometry_invariant_coordinates()`),
+  /// and writes it through `output_vpm`. It is placed as key-frame 0 would be; without
+  /// key-frames its anchor face gets the identity frame and its anchor vertex the origin.
+  /// \throws Isometric_interpolation::Invalid_input if a coordinate is not finite.
+  template <typename EdgeCoordinateMap, typename OutputVertexPointMap>
+  Report reconstruct(EdgeCoordinateMap ecm, OutputVertexPointMap output_vpm)
+  {
+    Isometric_interpolation::internal::Coordinate_arrays x;
+    Isometric_interpolation::internal::read_coordinates(m_descriptors.edges, ecm, x);
+    Report report = engine().reconstruct(x);
+    Isometric_interpolation::internal::write_positions(engine().positions(), m_descriptors.vertices, output_vpm);
     return report;
   }
   /// @}
@@ -272,103 +338,66 @@ public:
   /// \name Access
   /// @{
 
-  /// The options given to the constructor.
-  const Options& options() const { return m_options; }
+  /// The settings given to the constructor.
+  const Options& options() const { return engine().options(); }
   /// The number of connected components of the mesh (each gets its own anchor and placement).
-  std::size_t number_of_connected_components() const { return m_topology->number_of_components; }
-  /// The anchor face of each component, as positions in `faces(tm)`.
-  const std::vector<std::size_t>& anchor_faces() const { return m_topology->component_anchor_face; }
+  std::size_t number_of_connected_components() const { return engine().topology().number_of_components; }
+  /// The anchor face of each connected component, components numbered in the order of their
+  /// first face in `faces(tm)`.
+  std::vector<face_descriptor> anchor_faces() const
+  {
+    std::vector<face_descriptor> anchors;
+    for(std::size_t f : engine().topology().component_anchor_face) anchors.push_back(m_descriptors.faces[f]);
+    return anchors;
+  }
   /// @}
 
 private:
-  typedef Isometric_interpolation::internal::Mesh_topology Topology;
+  typedef Isometric_interpolation::internal::Interpolator<Solver_traits, ConcurrencyTag> Engine;
 
-  static std::string key_frame_name(std::size_t i) { return "key-frame " + std::to_string(i); }
-
-  void add_key_frame_positions(Isometric_interpolation::internal::Positions&& P)
+  template <typename NamedParameters>
+  void set_up(const TriangleMesh& tm, const std::vector<face_descriptor>& anchor_faces, const Options& options,
+              const NamedParameters& np)
   {
-    const std::string name = key_frame_name(number_of_key_frames());
-    Isometric_interpolation::internal::check_geometry(*m_topology, P, name);
-    Isometry_invariant_coordinates x;
-    Isometric_interpolation::internal::compute_coordinates<ConcurrencyTag>(*m_topology, P, x);
-    Isometric_interpolation::internal::Key_frame_pose pose;
-    pose.positions = std::move(P);
-    Isometric_interpolation::internal::compute_pose(*m_topology, pose);
-    if(m_key_coordinates.empty()) m_min_length = Isometric_interpolation::internal::clamping_length(x.lengths);
-    m_key_coordinates.push_back(std::move(x));
-    m_key_poses.push_back(std::move(pose));
+    Isometric_interpolation::internal::Mesh_topology topology;
+    Isometric_interpolation::internal::build_topology(tm, np, topology, m_descriptors);
+    std::vector<std::size_t> anchor_positions;
+    for(face_descriptor f : anchor_faces) {
+      const auto it = std::find(m_descriptors.faces.begin(), m_descriptors.faces.end(), f);
+      if(it == m_descriptors.faces.end())
+        throw Isometric_interpolation::Invalid_input("invalid anchor faces: a given face is not a face of the mesh");
+      anchor_positions.push_back(std::size_t(it - m_descriptors.faces.begin()));
+    }
+    m_engine.reset(new Engine(std::move(topology), anchor_positions, options));
   }
 
-  void check_coordinates(const Isometry_invariant_coordinates& x) const
+  Engine& engine()
   {
-    const std::size_t ne = m_topology->number_of_edges();
-    if(x.lengths.size() != ne || x.dihedral_angles.size() != ne || x.in_plane_angles.size() != ne) {
-      std::ostringstream out;
-      out << "invalid coordinates: they have " << x.lengths.size() << " entries, the mesh has " << ne << " edges";
-      throw Isometric_shape_interpolation_error(out.str());
-    }
-    for(std::size_t k = 0; k < ne; ++k)
-      if(!std::isfinite(x.lengths[k]) || !std::isfinite(x.dihedral_angles[k]) || !std::isfinite(x.in_plane_angles[k])) {
-        std::ostringstream out;
-        out << "invalid coordinates: edge " << k << " has a non-finite coordinate";
-        throw Isometric_shape_interpolation_error(out.str());
-      }
+    CGAL_precondition_msg(m_engine != nullptr, "the object was moved from");
+    return *m_engine;
   }
-
-  Report blend_positions(const std::vector<double>& weights)
+  const Engine& engine() const
   {
-    Isometric_interpolation::internal::check_weights(weights, m_key_coordinates.size());
-    Isometric_interpolation::internal::blend_coordinates(*m_topology, m_key_coordinates, weights, m_options.in_plane_angle,
-                                m_min_length, m_blended, m_triangles);
-    return reconstruct_positions(m_blended, weights, m_min_length);
-  }
-
-  /// Reconstruction and placement; `weights` (possibly empty: no key-frame) drive the placement.
-  Report reconstruct_positions(const Isometry_invariant_coordinates& x, const std::vector<double>& weights,
-                               double min_length)
-  {
-    const Topology& topo = *m_topology;
-    if(m_key_coordinates.empty()) {
-      m_anchor_frames.assign(topo.number_of_components, Isometric_interpolation::internal::Matrix3::Identity());
-      m_anchor_positions.assign(topo.number_of_components, Isometric_interpolation::internal::Vector3::Zero());
-    } else {
-      Isometric_interpolation::internal::blend_anchors(topo, m_key_poses, weights, m_anchor_frames, m_anchor_positions);
-    }
-    const auto stats = m_reconstructor.reconstruct(x, min_length, m_anchor_frames, m_anchor_positions, m_positions);
-    Report report;
-    report.number_of_clamped_faces = stats.clamped_faces;
-    report.frame_solver_iterations = stats.frame_solver_iterations;
-    report.used_direct_frame_solver_fallback = stats.used_direct_fallback;
-    report.polish_iterations = stats.polish.iterations;
-    report.polish_factorizations = stats.polish.factorizations;
-    report.polish_initial_energy = stats.polish.initial_energy;
-    report.polish_final_energy = stats.polish.final_energy;
-    if(!m_key_coordinates.empty()) {
-      if(m_options.placement == Placement_mode::KEY_FRAME_ALIGNMENT)
-        Isometric_interpolation::internal::align_to_key_frames(topo, m_key_poses, weights, m_positions);
-      Isometric_interpolation::internal::place_isolated_vertices(topo, m_key_poses, weights, m_positions);
-    } else {
-      for(std::size_t v : topo.isolated_vertices) m_positions.col(v).setZero();
-    }
-    CGAL_postcondition(m_positions.allFinite());
-    return report;
+    CGAL_precondition_msg(m_engine != nullptr, "the object was moved from");
+    return *m_engine;
   }
 
   const TriangleMesh* m_tm;
-  Options m_options;
-  std::unique_ptr<Topology> m_topology; // on the heap: the reconstructor points to it, moves keep it
-  std::vector<vertex_descriptor> m_vertex_order;
-  std::vector<Isometry_invariant_coordinates> m_key_coordinates;
-  std::vector<Isometric_interpolation::internal::Key_frame_pose> m_key_poses;
-  double m_min_length = 0.;
-  Isometric_interpolation::internal::Reconstructor<Solver_traits, ConcurrencyTag> m_reconstructor;
-  // Per in-between work arrays.
-  Isometry_invariant_coordinates m_blended;
-  std::vector<Isometric_interpolation::internal::Local_triangle> m_triangles;
-  std::vector<Isometric_interpolation::internal::Matrix3> m_anchor_frames;
-  std::vector<Isometric_interpolation::internal::Vector3> m_anchor_positions;
-  Isometric_interpolation::internal::Positions m_positions;
+  Isometric_interpolation::internal::Mesh_descriptors<TriangleMesh> m_descriptors;
+  std::unique_ptr<Engine> m_engine; // on the heap: its parts point to each other, moves keep it
 };
+
+namespace Isometric_interpolation {
+
+/// \ingroup PkgIsometricShapeInterpolationRef
+///
+/// Checks blend weights as `CGAL::Isometric_shape_interpolation::blend()` does, for a caller
+/// that wants to refuse bad weights before it reads or computes anything.
+/// \throws Invalid_input unless `weights` has one finite weight per key-frame and the weights sum to one
+inline void check_blend_weights(const std::vector<double>& weights, std::size_t number_of_key_frames)
+{
+  internal::check_weights(weights, number_of_key_frames);
+}
 
 /// \ingroup PkgIsometricShapeInterpolationRef
 ///
@@ -376,24 +405,48 @@ private:
 /// points are the isometric interpolation of `source` (at `t = 0`) and `target` (at `t = 1`);
 /// `t` outside `[0, 1]` extrapolates.
 ///
-/// \tparam TriangleMesh a model of `FaceListGraph`, `HalfedgeListGraph` and `VertexListGraph`
-///         that is copy-assignable and has an internal vertex point map
+/// \tparam TriangleMesh a model of `FaceListGraph`, `HalfedgeListGraph`, `EdgeListGraph` and
+///         `VertexListGraph` that is copy-assignable
+/// \tparam NamedParameters1, NamedParameters2, NamedParameters3 sequences of \ref bgl_namedparameters "Named Parameters"
+/// \param source, target the key-frames, with one connectivity
+/// \param t the time parameter
+/// \param output the result; untouched when an exception is thrown
+/// \param options the package's settings
+/// \param np_source, np_target optional named parameters of `source` and `target`:
+///        `vertex_point_map` and `vertex_index_map` of each, and `face_index_map` of `source`,
+///        as in `CGAL::Isometric_shape_interpolation`
+/// \param np_output optional named parameters of `output`: a `vertex_point_map`, a model of
+///        `WritablePropertyMap` valid for `output` after it became a copy of `source`, which
+///        receives the in-between too (by default only the points of `output` do)
 ///
-/// \throws Isometric_shape_interpolation_error on bad input (see `Isometric_shape_interpolation`)
-template <typename TriangleMesh>
-Isometric_shape_interpolation_report
-interpolate_isometrically(const TriangleMesh& source, const TriangleMesh& target, double t, TriangleMesh& output,
-                          const Isometric_shape_interpolation_options& options = Isometric_shape_interpolation_options())
+/// \throws Invalid_input on bad input (see `CGAL::Isometric_shape_interpolation`)
+template <typename TriangleMesh,
+          typename NamedParameters1 = parameters::Default_named_parameters,
+          typename NamedParameters2 = parameters::Default_named_parameters,
+          typename NamedParameters3 = parameters::Default_named_parameters>
+Report interpolate_isometrically(const TriangleMesh& source, const TriangleMesh& target, double t, TriangleMesh& output,
+                                 const Options& options = Options(),
+                                 const NamedParameters1& np_source = parameters::default_values(),
+                                 const NamedParameters2& np_target = parameters::default_values(),
+                                 const NamedParameters3& np_output = parameters::default_values())
 {
-  Isometric_shape_interpolation<TriangleMesh> interpolation(source, options);
-  interpolation.add_key_frame(source);
-  interpolation.add_key_frame(target);
+  CGAL::Isometric_shape_interpolation<TriangleMesh> interpolation(source, options, np_source);
+  interpolation.add_key_frame(source, np_source);
+  interpolation.add_key_frame(target, np_target);
   TriangleMesh result(source);
-  const Isometric_shape_interpolation_report report = interpolation.interpolate(t, result);
+  const Report report = interpolation.interpolate(t, result);
   output = std::move(result); // only now: on an exception `output` stays untouched
+  // A point map of `output` other than its own points gets them too (it must be valid for the copy).
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  internal::Positions P;
+  internal::read_positions(vertices(output), get_const_property_map(CGAL::vertex_point, output), P);
+  internal::write_positions(P, vertices(output), choose_parameter(get_parameter(np_output, internal_np::vertex_point),
+                                                                  get_property_map(CGAL::vertex_point, output)));
   return report;
 }
 
+} // namespace Isometric_interpolation
 } // namespace CGAL
 
 #endif // CGAL_ISOMETRIC_SHAPE_INTERPOLATION_H

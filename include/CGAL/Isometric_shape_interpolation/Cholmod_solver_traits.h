@@ -16,16 +16,18 @@
 #include <Eigen/CholmodSupport>
 
 namespace CGAL {
+namespace Isometric_interpolation {
 
 /// \ingroup PkgIsometricShapeInterpolationRef
-/// A model of `IsometricInterpolationSolverTraits` on CHOLMOD's supernodal \f$LL^T\f$ factorization
+/// A model of `SparseLinearAlgebraWithFactorTraits_d` on CHOLMOD's supernodal \f$LL^T\f$ factorization
 /// (dense BLAS-3 blocks: its speed depends on the BLAS installed, e.g. OpenBLAS). The symbolic
 /// analysis is done once per matrix pattern. Pass it as the `SolverTraits` parameter of
-/// `Isometric_shape_interpolation`; the default remains `Eigen::SimplicialLDLT` (the benchmarks
+/// `CGAL::Isometric_shape_interpolation`; the default remains `Eigen::SimplicialLDLT` (the benchmarks
 /// compare both on this package's systems).
 typedef CGAL::Eigen_solver_traits<Eigen::CholmodSupernodalLLT<CGAL::Eigen_sparse_matrix<double>::EigenType>>
   Cholmod_supernodal_solver_traits;
 
+} // namespace Isometric_interpolation
 } // namespace CGAL
 
 #endif // CGAL_ISOMETRIC_SHAPE_INTERPOLATION_CHOLMOD_SOLVER_TRAITS_H

@@ -5,16 +5,19 @@
 #ifndef CGAL_ISOMETRIC_SHAPE_INTERPOLATION_OPTIONS_H
 #define CGAL_ISOMETRIC_SHAPE_INTERPOLATION_OPTIONS_H
 
+/// \file Options.h
+/// The package's own settings, their enumerations, and the exception thrown on bad input.
+
 #include <cstddef>
 #include <stdexcept>
 #include <string>
-#include <vector>
 
 namespace CGAL {
+namespace Isometric_interpolation {
 
 /// \ingroup PkgIsometricShapeInterpolationRef
-/// How the in-plane angle \f$\varphi\f$ of a blend is obtained.
-enum class In_plane_angle_mode {
+/// How the in-plane angle \f$\varphi\f$ of a blend is obtained (manual section \ref isi_blending).
+enum class In_plane_angle {
   /// Recompute \f$\varphi\f$ from the blended edge lengths (the default). \f$\varphi\f$ is a
   /// function of the two triangles' shapes, so this keeps it consistent with the lengths.
   CONSISTENT,
@@ -24,8 +27,9 @@ enum class In_plane_angle_mode {
 };
 
 /// \ingroup PkgIsometricShapeInterpolationRef
-/// How the rigid motion of an in-between (its placement in space) is chosen.
-enum class Placement_mode {
+/// How the rigid motion of an in-between (its placement in space) is chosen (manual section
+/// \ref isi_placement).
+enum class Placement {
   /// Align the reconstructed shape to every key-frame (Kabsch, no scale) and blend the
   /// alignments with the blend weights (the default). Key-frames are reproduced exactly and the
   /// result does not depend on the choice of anchors.
@@ -36,7 +40,8 @@ enum class Placement_mode {
 };
 
 /// \ingroup PkgIsometricShapeInterpolationRef
-/// The curve through the key-frames' coordinates that `interpolate()` follows.
+/// The curve through the key-frames' coordinates that `Isometric_shape_interpolation::interpolate()`
+/// follows (manual section \ref isi_multi_time).
 enum class Time_curve {
   /// Piecewise linear: at \f$t\f$ only key-frames \f$\lfloor t \rfloor\f$ and
   /// \f$\lfloor t \rfloor + 1\f$ have a weight (the default).
@@ -47,7 +52,8 @@ enum class Time_curve {
 };
 
 /// \ingroup PkgIsometricShapeInterpolationRef
-/// How the frame system (the first of the two least-squares solves) is solved.
+/// How the frame system (the first of the two least-squares solves) is solved (manual section
+/// \ref isi_frame_solve).
 enum class Frame_solver {
   /// Conjugate gradients preconditioned by the dual-graph Laplacian in the gauge of frames
   /// propagated along a spanning tree (the default): the only factorization is done once per
@@ -59,67 +65,79 @@ enum class Frame_solver {
 };
 
 /// \ingroup PkgIsometricShapeInterpolationRef
-/// The options of `Isometric_shape_interpolation` and `interpolate_isometrically()`.
+/// Where the nonlinear polish starts (manual section \ref isi_polish).
+enum class Polish_start {
+  /// From the linear in-between (the default): the polish only corrects what the linear
+  /// reconstruction could not realise.
+  LINEAR_IN_BETWEEN,
+  /// From the positions of key-frame 0, as nonlinear shape-space methods are usually run; the
+  /// linear reconstruction is skipped. Slower and more prone to local minima; there for comparisons.
+  KEY_FRAME_0
+};
+
+/// \ingroup PkgIsometricShapeInterpolationRef
+/// The settings of the package that %CGAL's named parameters do not cover (%CGAL 5.5's list of
+/// named parameters cannot be extended outside %CGAL), given to
+/// `CGAL::Isometric_shape_interpolation` and `interpolate_isometrically()`.
 ///
-/// A plain aggregate, so that options can be set by name:
+/// A plain aggregate, so that settings are set by name:
 /// \code
-/// CGAL::Isometric_shape_interpolation_options options;
-/// options.placement = CGAL::Placement_mode::ANCHOR;
+/// CGAL::Isometric_interpolation::Options options;
+/// options.placement = CGAL::Isometric_interpolation::Placement::ANCHOR;
 /// options.refinement_iterations = 4;
 /// \endcode
-struct Isometric_shape_interpolation_options
+struct Options
 {
-  /// How \f$\varphi\f$ is blended. Default: `In_plane_angle_mode::CONSISTENT`.
-  In_plane_angle_mode in_plane_angle = In_plane_angle_mode::CONSISTENT;
-  /// How in-betweens are placed in space. Default: `Placement_mode::KEY_FRAME_ALIGNMENT`.
-  Placement_mode placement = Placement_mode::KEY_FRAME_ALIGNMENT;
+  /// How \f$\varphi\f$ is blended. Default: `In_plane_angle::CONSISTENT`.
+  In_plane_angle in_plane_angle = In_plane_angle::CONSISTENT;
+  /// How in-betweens are placed in space. Default: `Placement::KEY_FRAME_ALIGNMENT`.
+  Placement placement = Placement::KEY_FRAME_ALIGNMENT;
   /// The curve `interpolate()` follows through the key-frames. Default: `Time_curve::PIECEWISE_LINEAR`.
   Time_curve time_curve = Time_curve::PIECEWISE_LINEAR;
   /// Number of linear refinement iterations after the first reconstruction: each re-solves the
-  /// frames softly tied to the frames of the current shape, then the vertices. Default: 0.
+  /// frames softly tied to the best-fit rotations of the current faces, then the vertices
+  /// (manual section \ref isi_refinement). Default: 0.
   unsigned int refinement_iterations = 0;
   /// Weight of the soft tie of the refinement iterations; must be positive. Default: 1.
   double refinement_weight = 1.;
   /// Whether to polish the linear in-between by nonlinear least squares (Levenberg-Marquardt on
   /// the energy of Froehlich and Botsch 2011: squared relative edge-length errors plus
   /// `bending_weight` times area-weighted squared dihedral errors, against the blended
-  /// coordinates). It brings the lengths close to their targets where the blended coordinates
-  /// have no exact realisation, at the cost of a few sparse factorizations. Default: `false`.
+  /// coordinates; manual section \ref isi_polish). It brings the lengths close to their targets
+  /// where the blended coordinates have no exact realisation, at the cost of a few sparse
+  /// factorizations. Default: `false`.
   bool polish = false;
+  /// Where the polish starts. Default: `Polish_start::LINEAR_IN_BETWEEN`.
+  Polish_start polish_start = Polish_start::LINEAR_IN_BETWEEN;
   /// Maximum number of polish iterations. Default: 10.
   unsigned int polish_iterations = 10;
-  /// The polish stops when an iteration lowers the energy by less than this fraction. Default:
-  /// 0.01 (from the linear in-between, two or three iterations reach it).
+  /// The polish stops when an iteration lowers the energy by less than this fraction. Default: 0.01.
   double polish_tolerance = 1e-2;
   /// Weight of the bending term of the polish energy relative to the length term; smaller
   /// values favour lengths over bending. Default: 1e-3.
   double bending_weight = 1e-3;
   /// How the frame system is solved. Default: `Frame_solver::CONJUGATE_GRADIENT`.
   Frame_solver frame_solver = Frame_solver::CONJUGATE_GRADIENT;
-  /// Stopping rule of `Frame_solver::CONJUGATE_GRADIENT`: the residual relative to the
-  /// initial one. With the default, 1e-7, the positions measured within 1e-7 of the
-  /// bounding-box diagonal of the direct solve (finger and 270-degree tube bend, the hardest
-  /// cases tried); smaller values cost a few more iterations.
+  /// Stopping rule of `Frame_solver::CONJUGATE_GRADIENT`: the residual relative to the initial
+  /// one; must be in (0, 1). Smaller values cost a few more iterations. What the default
+  /// guarantees is measured in the manual's section \ref isi_performance. Default: 1e-7.
   double frame_solver_tolerance = 1e-7;
-  /// Anchor faces, given by their position in `faces(tm)`: exactly one per connected component.
-  /// Empty (the default) chooses, in each component, its first face in `faces(tm)`.
-  /// The anchor vertex of a component is the source of `halfedge(f, tm)` of its anchor face `f`.
-  std::vector<std::size_t> anchor_faces;
 };
 
 /// \ingroup PkgIsometricShapeInterpolationRef
 /// The exception thrown on bad input: a mesh that is not a manifold triangle mesh, key-frames
-/// that do not match, non-finite or degenerate geometry, bad weights or options.
+/// that do not match, non-finite or degenerate geometry, bad weights, coordinates or options.
 /// `what()` names the problem and where it is (which face, vertex, key-frame or weight).
-class Isometric_shape_interpolation_error : public std::invalid_argument
+class Invalid_input : public std::invalid_argument
 {
 public:
   /// Creates the exception; `what()` returns `message`.
-  explicit Isometric_shape_interpolation_error(const std::string& message)
+  explicit Invalid_input(const std::string& message)
     : std::invalid_argument(message)
   {}
 };
 
+} // namespace Isometric_interpolation
 } // namespace CGAL
 
 #endif // CGAL_ISOMETRIC_SHAPE_INTERPOLATION_OPTIONS_H

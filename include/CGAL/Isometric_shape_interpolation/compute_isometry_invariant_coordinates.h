@@ -5,7 +5,11 @@
 #ifndef CGAL_ISOMETRIC_SHAPE_INTERPOLATION_COMPUTE_ISOMETRY_INVARIANT_COORDINATES_H
 #define CGAL_ISOMETRIC_SHAPE_INTERPOLATION_COMPUTE_ISOMETRY_INVARIANT_COORDINATES_H
 
-#include <CGAL/Isometric_shape_interpolation/Isometry_invariant_coordinates.h>
+/// \file compute_isometry_invariant_coordinates.h
+/// The coordinates of a mesh, written through an edge property map.
+
+#include <CGAL/Isometric_shape_interpolation/Edge_coordinates.h>
+#include <CGAL/Isometric_shape_interpolation/Options.h>
 #include <CGAL/Isometric_shape_interpolation/internal/Coordinates.h>
 #include <CGAL/Isometric_shape_interpolation/internal/Mesh_io_bridge.h>
 #include <CGAL/Isometric_shape_interpolation/internal/Mesh_topology.h>
@@ -15,51 +19,76 @@
 #include <CGAL/boost/graph/named_params_helper.h>
 
 namespace CGAL {
+namespace Isometric_interpolation {
+namespace internal {
+
+/// The coordinates of `tm` as arrays in the order of `edges(tm)`, and its topology.
+template <typename TriangleMesh, typename NamedParameters>
+void compute_coordinate_arrays(const TriangleMesh& tm, const NamedParameters& np, Mesh_topology& topo,
+                               Mesh_descriptors<TriangleMesh>& descriptors, Coordinate_arrays& x)
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  const auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point), get_const_property_map(vertex_point, tm));
+  build_topology(tm, np, topo, descriptors);
+  Positions P;
+  read_positions(descriptors.vertices, vpm, P);
+  check_geometry(topo, P, "mesh");
+  compute_coordinates(topo, P, x);
+}
+
+} // namespace internal
 
 /// \ingroup PkgIsometricShapeInterpolationRef
 ///
-/// Computes the isometry-invariant intrinsic coordinates of `tm`.
+/// Computes the isometry-invariant intrinsic coordinates of every edge of `tm` (manual
+/// section \ref isi_coordinates) and writes them through `ecm`.
 ///
-/// \tparam TriangleMesh a model of `FaceListGraph` and `HalfedgeListGraph`
+/// \tparam TriangleMesh a model of `FaceListGraph`, `HalfedgeListGraph`, `EdgeListGraph` and `VertexListGraph`
+/// \tparam EdgeCoordinateMap a model of `WritablePropertyMap` with
+///         `boost::graph_traits<TriangleMesh>::%edge_descriptor` as key type and `Edge_coordinates` as value type
 /// \tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
 ///
 /// \param tm a triangle mesh, manifold, possibly with boundaries and several components
+/// \param ecm the edge property map that receives the coordinates
 /// \param np an optional sequence of \ref bgl_namedparameters "Named Parameters" among the ones listed below
 ///
 /// \cgalNamedParamsBegin
 ///   \cgalParamNBegin{vertex_point_map}
 ///     \cgalParamDescription{a property map associating points to the vertices of `tm`}
 ///     \cgalParamType{a class model of `ReadablePropertyMap` with `boost::graph_traits<TriangleMesh>::%vertex_descriptor`
-///                    as key type and `%Point_3` as value type}
+///                    as key type and a point as value type}
 ///     \cgalParamDefault{`boost::get(CGAL::vertex_point, tm)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{a property map associating to each vertex of `tm` a unique index between `0` and `num_vertices(tm) - 1`}
+///     \cgalParamType{a class model of `ReadablePropertyMap` with `boost::graph_traits<TriangleMesh>::%vertex_descriptor`
+///                    as key type and `std::size_t` as value type}
+///     \cgalParamDefault{an automatically indexed internal map}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{face_index_map}
+///     \cgalParamDescription{a property map associating to each face of `tm` a unique index between `0` and `num_faces(tm) - 1`}
+///     \cgalParamType{a class model of `ReadablePropertyMap` with `boost::graph_traits<TriangleMesh>::%face_descriptor`
+///                    as key type and `std::size_t` as value type}
+///     \cgalParamDefault{an automatically indexed internal map}
 ///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
 ///
-/// \returns the coordinates, indexed like `edges(tm)`
-///
-/// \throws Isometric_shape_interpolation_error if `tm` is not a manifold triangle mesh, has a
-///         non-finite coordinate or a face of zero area
-template <typename TriangleMesh, typename NamedParameters = parameters::Default_named_parameters>
-Isometry_invariant_coordinates
-compute_isometry_invariant_coordinates(const TriangleMesh& tm,
-                                       const NamedParameters& np = parameters::default_values())
+/// \throws Invalid_input if `tm` is not a manifold triangle mesh, has a non-finite coordinate
+///         or a face of zero area
+template <typename TriangleMesh, typename EdgeCoordinateMap,
+          typename NamedParameters = parameters::Default_named_parameters>
+void compute_isometry_invariant_coordinates(const TriangleMesh& tm, EdgeCoordinateMap ecm,
+                                            const NamedParameters& np = parameters::default_values())
 {
-  namespace internal = Isometric_interpolation::internal;
-  using parameters::choose_parameter;
-  using parameters::get_parameter;
-  const auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point),
-                                    get_const_property_map(vertex_point, tm));
   internal::Mesh_topology topo;
-  std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor> vertex_order;
-  internal::build_topology(tm, topo, vertex_order);
-  internal::Positions P;
-  internal::read_positions(vertex_order, vpm, P);
-  internal::check_geometry(topo, P, "mesh");
-  Isometry_invariant_coordinates x;
-  internal::compute_coordinates(topo, P, x);
-  return x;
+  internal::Mesh_descriptors<TriangleMesh> descriptors;
+  internal::Coordinate_arrays x;
+  internal::compute_coordinate_arrays(tm, np, topo, descriptors, x);
+  internal::write_coordinates(x, descriptors.edges, ecm);
 }
 
+} // namespace Isometric_interpolation
 } // namespace CGAL
 
 #endif // CGAL_ISOMETRIC_SHAPE_INTERPOLATION_COMPUTE_ISOMETRY_INVARIANT_COORDINATES_H

@@ -5,9 +5,9 @@
 #ifndef CGAL_ISOMETRIC_SHAPE_INTERPOLATION_INTERNAL_BLENDING_H
 #define CGAL_ISOMETRIC_SHAPE_INTERPOLATION_INTERNAL_BLENDING_H
 
-// Blending of key-frame coordinates (METHOD.md section 3) and the weights of a time parameter.
+// Blending of key-frame coordinates (manual section isi_blending) and the weights of a time parameter.
 
-#include <CGAL/Isometric_shape_interpolation/Isometry_invariant_coordinates.h>
+#include <CGAL/Isometric_shape_interpolation/internal/Coordinates.h>
 #include <CGAL/Isometric_shape_interpolation/Options.h>
 #include <CGAL/Isometric_shape_interpolation/internal/Coordinates.h>
 #include <CGAL/Isometric_shape_interpolation/internal/Geometry.h>
@@ -55,26 +55,25 @@ inline std::vector<double> time_weights(double t, std::size_t K, Time_curve curv
 /// lengths, laid out into `triangles` (the number of clamped faces is returned); in BLENDED mode
 /// it is blended like theta and `triangles` is filled all the same.
 inline std::size_t blend_coordinates(const Mesh_topology& topo,
-                                     const std::vector<Isometry_invariant_coordinates>& keys,
-                                     const std::vector<double>& weights, In_plane_angle_mode phi_mode,
-                                     double min_length, Isometry_invariant_coordinates& x,
+                                     const std::vector<Coordinate_arrays>& keys,
+                                     const std::vector<double>& weights, In_plane_angle phi_mode,
+                                     double min_length, Coordinate_arrays& x,
                                      std::vector<Local_triangle>& triangles)
 {
   const std::size_t ne = topo.number_of_edges();
-  const Isometry_invariant_coordinates& ref = keys[0];
+  const Coordinate_arrays& ref = keys[0];
   x.lengths.assign(ne, 0.);
   x.dihedral_angles = ref.dihedral_angles;
   x.in_plane_angles = ref.in_plane_angles;
-  x.is_border = ref.is_border;
   for(std::size_t i = 0; i < keys.size(); ++i) {
     const double w = weights[i];
     if(w == 0.) continue;
-    const Isometry_invariant_coordinates& key = keys[i];
+    const Coordinate_arrays& key = keys[i];
     for(std::size_t k = 0; k < ne; ++k) {
       x.lengths[k] += w * key.lengths[k];
-      if(ref.is_border[k]) continue;
+      if(topo.is_border_edge(k)) continue;
       x.dihedral_angles[k] += w * wrap_angle(key.dihedral_angles[k] - ref.dihedral_angles[k]);
-      if(phi_mode == In_plane_angle_mode::BLENDED)
+      if(phi_mode == In_plane_angle::BLENDED)
         x.in_plane_angles[k] += w * wrap_angle(key.in_plane_angles[k] - ref.in_plane_angles[k]);
     }
   }
@@ -83,7 +82,7 @@ inline std::size_t blend_coordinates(const Mesh_topology& topo,
     x.in_plane_angles[k] = wrap_angle_positive(x.in_plane_angles[k]);
   }
   const std::size_t clamped = lay_out_triangles(topo, x.lengths, min_length, triangles);
-  if(phi_mode == In_plane_angle_mode::CONSISTENT)
+  if(phi_mode == In_plane_angle::CONSISTENT)
     consistent_in_plane_angles(topo, triangles, x.in_plane_angles);
   return clamped;
 }

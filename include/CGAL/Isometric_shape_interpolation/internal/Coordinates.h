@@ -5,11 +5,10 @@
 #ifndef CGAL_ISOMETRIC_SHAPE_INTERPOLATION_INTERNAL_COORDINATES_H
 #define CGAL_ISOMETRIC_SHAPE_INTERPOLATION_INTERNAL_COORDINATES_H
 
-// Isometry-invariant intrinsic coordinates (METHOD.md section 2) on the index arrays, and
+// Isometry-invariant intrinsic coordinates (manual section isi_coordinates) on the index arrays, and
 // the quantities derived from edge lengths alone: local triangles, in-plane angles and the
 // relative rotations Q_k of adjacent face frames.
 
-#include <CGAL/Isometric_shape_interpolation/Isometry_invariant_coordinates.h>
 #include <CGAL/Isometric_shape_interpolation/internal/Geometry.h>
 #include <CGAL/Isometric_shape_interpolation/internal/Mesh_topology.h>
 #include <CGAL/Isometric_shape_interpolation/internal/Parallel.h>
@@ -23,12 +22,27 @@ namespace CGAL {
 namespace Isometric_interpolation {
 namespace internal {
 
+/// The coordinates of every edge, in the order of the edges of the topology (border edges have
+/// zero angles). The public interface reads and writes them through edge property maps.
+struct Coordinate_arrays
+{
+  std::vector<double> lengths, dihedral_angles, in_plane_angles;
+
+  std::size_t number_of_edges() const { return lengths.size(); }
+  void resize(std::size_t n)
+  {
+    lengths.assign(n, 0.);
+    dihedral_angles.assign(n, 0.);
+    in_plane_angles.assign(n, 0.);
+  }
+};
+
 /// Polar angle of a vector of the local (a, b) plane.
 inline double polar_angle(const Vector3& d) { return std::atan2(d.y(), d.x()); }
 
 /// The coordinates of the shape P (which must have finite coordinates and no degenerate face).
 template <typename ConcurrencyTag = CGAL::Sequential_tag>
-void compute_coordinates(const Mesh_topology& topo, const Positions& P, Isometry_invariant_coordinates& x)
+void compute_coordinates(const Mesh_topology& topo, const Positions& P, Coordinate_arrays& x)
 {
   const std::size_t nf = topo.number_of_faces(), ne = topo.number_of_edges();
   std::vector<Matrix3> frames(nf);
@@ -36,11 +50,7 @@ void compute_coordinates(const Mesh_topology& topo, const Positions& P, Isometry
     const auto& fv = topo.face_vertices[f];
     frames[f] = triangle_frame(P.col(fv[0]), P.col(fv[1]), P.col(fv[2]));
   });
-  x.lengths.resize(ne);
-  x.dihedral_angles.assign(ne, 0.);
-  x.in_plane_angles.assign(ne, 0.);
-  x.is_border.resize(ne);
-  for(std::size_t k = 0; k < ne; ++k) x.is_border[k] = topo.is_border_edge(k); // vector<bool>: not thread-safe
+  x.resize(ne);
   parallel_for<ConcurrencyTag>(ne, [&](std::size_t k) {
     const Vector3 edge_vector = P.col(topo.edge_vertices[k][1]) - P.col(topo.edge_vertices[k][0]);
     x.lengths[k] = edge_vector.norm();
@@ -92,7 +102,7 @@ inline void edge_polar_angles(const Mesh_topology& topo, const std::vector<Local
   beta_R = polar_angle(-triangles[topo.edge_right[k]].d(topo.edge_right_corner[k]));
 }
 
-/// The in-plane angles phi implied by the triangles' shapes (METHOD.md section 2: phi is a
+/// The in-plane angles phi implied by the triangles' shapes (manual section isi_coordinates: phi is a
 /// function of edge lengths alone). Border edges get 0.
 template <typename ConcurrencyTag = CGAL::Sequential_tag>
 void consistent_in_plane_angles(const Mesh_topology& topo, const std::vector<Local_triangle>& triangles,
@@ -111,7 +121,7 @@ void consistent_in_plane_angles(const Mesh_topology& topo, const std::vector<Loc
 /// e~ = (cos beta_R, sin beta_R, 0) the edge direction in R's frame. Border edges get the identity.
 template <typename ConcurrencyTag = CGAL::Sequential_tag>
 void relative_rotations(const Mesh_topology& topo, const std::vector<Local_triangle>& triangles,
-                        const Isometry_invariant_coordinates& x, std::vector<Matrix3>& Q)
+                        const Coordinate_arrays& x, std::vector<Matrix3>& Q)
 {
   Q.resize(topo.number_of_edges());
   parallel_for<ConcurrencyTag>(topo.number_of_edges(), [&](std::size_t k) {

@@ -5,7 +5,7 @@
 #ifndef CGAL_ISOMETRIC_SHAPE_INTERPOLATION_INTERNAL_FRAME_UNKNOWNS_H
 #define CGAL_ISOMETRIC_SHAPE_INTERPOLATION_INTERNAL_FRAME_UNKNOWNS_H
 
-// Reconstruction stage 1 (METHOD.md section 4), what every frame solver shares: the face
+// Reconstruction stage 1 (manual section isi_frame_solve), what every frame solver shares: the face
 // frames F_f minimize sum_k |F_L - F_R Q_k|^2 (+ w sum_f |F_f - T_f|^2 when refining) with one
 // anchor frame per component, then are projected to rotations.
 //

@@ -6,7 +6,7 @@
 #define CGAL_ISOMETRIC_SHAPE_INTERPOLATION_INTERNAL_GAUGE_PRECONDITIONED_FRAME_SOLVER_H
 
 // The frame system solved by conjugate gradients with a constant factorization
-// (METHOD.md section 8). Frames G_f propagated along a spanning tree of the dual graph satisfy
+// (manual section isi_frame_solve). Frames G_f propagated along a spanning tree of the dual graph satisfy
 // G_R^T G_L = Q_k on tree edges; were Q integrable on every edge, M would equal
 // G^T (L_dual (x) I_3) G with L_dual the scalar Laplacian of the dual graph, which does not
 // depend on the in-between. P^-1 = G^T (L_dual^-1 (x) I_3) G is therefore a preconditioner

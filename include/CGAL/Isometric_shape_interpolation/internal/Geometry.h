@@ -40,7 +40,7 @@ inline double wrap_angle_positive(double a)
   return (a >= 2. * PI) ? 0. : a;
 }
 
-/// The frame [a b n] of the triangle p0 p1 p2 (METHOD.md section 1). The triangle must not be
+/// The frame [a b n] of the triangle p0 p1 p2 (manual section isi_coordinates). The triangle must not be
 /// degenerate; callers validate key-frames before.
 inline Matrix3 triangle_frame(const Vector3& p0, const Vector3& p1, const Vector3& p2)
 {

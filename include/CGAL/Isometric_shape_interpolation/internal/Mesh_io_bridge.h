@@ -5,13 +5,17 @@
 #ifndef CGAL_ISOMETRIC_SHAPE_INTERPOLATION_INTERNAL_MESH_IO_BRIDGE_H
 #define CGAL_ISOMETRIC_SHAPE_INTERPOLATION_INTERNAL_MESH_IO_BRIDGE_H
 
-// The only place where points cross between CGAL property maps and the internal arrays.
+// The only place where points and coordinates cross between CGAL property maps and the
+// internal arrays.
 
+#include <CGAL/Isometric_shape_interpolation/Edge_coordinates.h>
+#include <CGAL/Isometric_shape_interpolation/internal/Coordinates.h>
 #include <CGAL/Isometric_shape_interpolation/internal/Geometry.h>
 
 #include <CGAL/number_utils.h>
 #include <boost/property_map/property_map.hpp>
 
+#include <iterator>
 #include <vector>
 
 namespace CGAL {
@@ -39,6 +43,36 @@ void write_positions(const Positions& P, const VertexRange& vertex_order, Vertex
   for(auto v : vertex_order) {
     put(vpm, v, Point_3(P(0, i), P(1, i), P(2, i)));
     ++i;
+  }
+}
+
+/// Writes the coordinates x (in the order of `edge_order`) through `ecm`.
+template <typename EdgeRange, typename EdgeCoordinateMap>
+void write_coordinates(const Coordinate_arrays& x, const EdgeRange& edge_order, EdgeCoordinateMap ecm)
+{
+  std::size_t k = 0;
+  for(auto e : edge_order) {
+    Edge_coordinates c;
+    c.length = x.lengths[k];
+    c.dihedral_angle = x.dihedral_angles[k];
+    c.in_plane_angle = x.in_plane_angles[k];
+    put(ecm, e, c);
+    ++k;
+  }
+}
+
+/// Reads the coordinates of the edges of `edge_order` through `ecm` into x.
+template <typename EdgeRange, typename EdgeCoordinateMap>
+void read_coordinates(const EdgeRange& edge_order, EdgeCoordinateMap ecm, Coordinate_arrays& x)
+{
+  x.resize(std::size_t(std::distance(edge_order.begin(), edge_order.end())));
+  std::size_t k = 0;
+  for(auto e : edge_order) {
+    const Edge_coordinates& c = get(ecm, e);
+    x.lengths[k] = c.length;
+    x.dihedral_angles[k] = c.dihedral_angle;
+    x.in_plane_angles[k] = c.in_plane_angle;
+    ++k;
   }
 }
 

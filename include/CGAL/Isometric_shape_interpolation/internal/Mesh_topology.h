@@ -62,9 +62,9 @@ struct Mesh_topology
   bool is_border_edge(std::size_t k) const { return edge_right[k] == NONE; }
 };
 
-inline Isometric_shape_interpolation_error topology_error(const std::string& what)
+inline Invalid_input topology_error(const std::string& what)
 {
-  return Isometric_shape_interpolation_error("invalid mesh: " + what);
+  return Invalid_input("invalid mesh: " + what);
 }
 
 /// Position of every descriptor of `range` in the iteration order of `range`, looked up
@@ -78,12 +78,23 @@ std::vector<std::size_t> iteration_positions(const Range& range, IndexMap index_
   return position;
 }
 
-/// Reads the connectivity of `tm`, validates it (triangles only, manifold vertices, at least
-/// one face) and fills the index arrays. `vertex_order` receives the vertices in iteration
-/// order: index i of every array means the i-th vertex of `vertices(tm)`.
+/// The descriptors of a mesh in iteration order: index i of every array of Mesh_topology means
+/// the i-th vertex, edge or face of `vertices(tm)`, `edges(tm)`, `faces(tm)`.
 template <typename TriangleMesh>
-void build_topology(const TriangleMesh& tm, Mesh_topology& topo,
-                    std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor>& vertex_order)
+struct Mesh_descriptors
+{
+  typedef boost::graph_traits<TriangleMesh> GT;
+  std::vector<typename GT::vertex_descriptor> vertices;
+  std::vector<typename GT::edge_descriptor> edges;
+  std::vector<typename GT::face_descriptor> faces;
+};
+
+/// Reads the connectivity of `tm`, validates it (triangles only, manifold vertices, at least
+/// one face) and fills the index arrays and the descriptors in iteration order. The vertex and
+/// face index maps come from `np` (`vertex_index_map`, `face_index_map`) or the mesh.
+template <typename TriangleMesh, typename NamedParameters>
+void build_topology(const TriangleMesh& tm, const NamedParameters& np, Mesh_topology& topo,
+                    Mesh_descriptors<TriangleMesh>& descriptors)
 {
   typedef boost::graph_traits<TriangleMesh> GT;
   typedef typename GT::halfedge_descriptor halfedge_descriptor;
@@ -93,8 +104,8 @@ void build_topology(const TriangleMesh& tm, Mesh_topology& topo,
   const std::size_t ne = static_cast<std::size_t>(num_edges(tm));
   if(nf == 0) throw topology_error("it has no faces");
 
-  const auto vimap = CGAL::get_initialized_vertex_index_map(tm);
-  const auto fimap = CGAL::get_initialized_face_index_map(tm);
+  const auto vimap = CGAL::get_initialized_vertex_index_map(tm, np);
+  const auto fimap = CGAL::get_initialized_face_index_map(tm, np);
   // Not get_initialized_edge_index_map(): on a Polyhedron_3 without ids it needs halfedge ids.
   auto eimap = get(CGAL::dynamic_edge_property_t<std::size_t>(), tm);
   {
@@ -105,7 +116,9 @@ void build_topology(const TriangleMesh& tm, Mesh_topology& topo,
   const std::vector<std::size_t> fpos = iteration_positions(faces(tm), fimap, nf);
   auto vid = [&](halfedge_descriptor h) { return vpos[get(vimap, target(h, tm))]; };
 
-  vertex_order.assign(vertices(tm).begin(), vertices(tm).end());
+  descriptors.vertices.assign(vertices(tm).begin(), vertices(tm).end());
+  descriptors.edges.assign(edges(tm).begin(), edges(tm).end());
+  descriptors.faces.assign(faces(tm).begin(), faces(tm).end());
   topo = Mesh_topology();
   topo.number_of_vertices = nv;
   topo.face_vertices.resize(nf);
@@ -214,22 +227,23 @@ inline void find_components(Mesh_topology& topo, const std::vector<std::size_t>&
   if(!anchor_faces.empty()) {
     if(anchor_faces.size() != topo.number_of_components) {
       std::ostringstream out;
-      out << "invalid options: " << anchor_faces.size() << " anchor faces given for a mesh with "
+      out << "invalid anchor faces: " << anchor_faces.size() << " anchor faces given for a mesh with "
           << topo.number_of_components << " connected components (one per component is needed)";
-      throw Isometric_shape_interpolation_error(out.str());
+      throw Invalid_input(out.str());
     }
     std::vector<bool> has_anchor(topo.number_of_components, false);
+    // Anchors are named by their position in faces(tm), the only name every mesh type shares.
     for(std::size_t f : anchor_faces) {
       if(f >= nf) {
         std::ostringstream out;
-        out << "invalid options: anchor face " << f << " does not exist (the mesh has " << nf << " faces)";
-        throw Isometric_shape_interpolation_error(out.str());
+        out << "invalid anchor faces: face " << f << " does not exist (the mesh has " << nf << " faces)";
+        throw Invalid_input(out.str());
       }
       const std::size_t c = topo.face_component[f];
       if(has_anchor[c]) {
         std::ostringstream out;
-        out << "invalid options: anchor face " << f << " is in a connected component that already has an anchor face";
-        throw Isometric_shape_interpolation_error(out.str());
+        out << "invalid anchor faces: face " << f << " is in a connected component that already has an anchor face";
+        throw Invalid_input(out.str());
       }
       has_anchor[c] = true;
       topo.component_anchor_face[c] = f;
@@ -269,8 +283,9 @@ inline std::size_t number_free_vertices(const Mesh_topology& topo, std::vector<s
 /// Checks that `tm` has the connectivity of `topo` (same vertex count, same faces in the same
 /// order, each with the same cyclic vertex sequence) and names the first difference.
 /// `what` names the mesh in the message, e.g. "key-frame 2".
-template <typename TriangleMesh>
-void check_same_connectivity(const TriangleMesh& tm, const Mesh_topology& topo, const std::string& what)
+template <typename TriangleMesh, typename NamedParameters>
+void check_same_connectivity(const TriangleMesh& tm, const NamedParameters& np, const Mesh_topology& topo,
+                             const std::string& what)
 {
   typedef typename boost::graph_traits<TriangleMesh>::halfedge_descriptor halfedge_descriptor;
   const std::size_t nv = static_cast<std::size_t>(num_vertices(tm));
@@ -280,12 +295,12 @@ void check_same_connectivity(const TriangleMesh& tm, const Mesh_topology& topo, 
   if(nv != topo.number_of_vertices || nf != topo.number_of_faces())
     prefix << "it has " << nv << " vertices and " << nf << " faces, the reference has " << topo.number_of_vertices
            << " and " << topo.number_of_faces();
-  if(nv != topo.number_of_vertices) throw Isometric_shape_interpolation_error(prefix.str());
+  if(nv != topo.number_of_vertices) throw Invalid_input(prefix.str());
   if(nf != topo.number_of_faces()) prefix << "; ";
   // With the same vertices, the faces are compared up to the shorter list: the first face that
   // differs (or the first one only one of the meshes has) is named.
   const std::size_t common = (std::min)(nf, topo.number_of_faces());
-  const auto vimap = CGAL::get_initialized_vertex_index_map(tm);
+  const auto vimap = CGAL::get_initialized_vertex_index_map(tm, np);
   const std::vector<std::size_t> vpos = iteration_positions(vertices(tm), vimap, nv);
   std::size_t f_index = 0;
   for(auto f : faces(tm)) {
@@ -303,7 +318,7 @@ void check_same_connectivity(const TriangleMesh& tm, const Mesh_topology& topo, 
     if(!is_same) {
       std::ostringstream out;
       out << prefix.str() << "face " << f_index << " differs";
-      throw Isometric_shape_interpolation_error(out.str());
+      throw Invalid_input(out.str());
     }
     ++f_index;
   }
@@ -311,7 +326,7 @@ void check_same_connectivity(const TriangleMesh& tm, const Mesh_topology& topo, 
     std::ostringstream out;
     out << prefix.str() << "face " << common << " is the first that differs (only "
         << (nf > common ? what : std::string("the reference")) << " has it)";
-    throw Isometric_shape_interpolation_error(out.str());
+    throw Invalid_input(out.str());
   }
 }
 

@@ -13,7 +13,9 @@
 // linear in-between it is already close to the answer, so a few iterations suffice.
 // The anchor vertices are fixed (translations); the damping removes the rotational gauge.
 
-#include <CGAL/Isometric_shape_interpolation/Isometry_invariant_coordinates.h>
+#include <CGAL/Isometric_shape_interpolation/Report.h>
+#include <CGAL/Isometric_shape_interpolation/internal/Coordinates.h>
+#include <CGAL/Isometric_shape_interpolation/Report.h>
 #include <CGAL/Isometric_shape_interpolation/internal/Coordinates.h>
 #include <CGAL/Isometric_shape_interpolation/internal/Geometry.h>
 #include <CGAL/Isometric_shape_interpolation/internal/Mesh_topology.h>
@@ -28,14 +30,6 @@
 namespace CGAL {
 namespace Isometric_interpolation {
 namespace internal {
-
-struct Polish_statistics
-{
-  std::size_t iterations = 0;
-  std::size_t factorizations = 0;
-  double initial_energy = 0., final_energy = 0.;
-  std::vector<double> energy_after_iteration; // one entry per accepted iteration
-};
 
 /// Gradient of the signed dihedral angle theta (Coordinates.h convention) of the hinge with
 /// edge i -> j, opposite vertex a in the left face (i, j, a) and b in the right face (j, i, b).
@@ -74,6 +68,10 @@ template <typename SolverTraits>
 class Nonlinear_polish
 {
 public:
+  Nonlinear_polish() = default;
+  Nonlinear_polish(const Nonlinear_polish&) = delete; // it points to the topology it was set up on
+  Nonlinear_polish& operator=(const Nonlinear_polish&) = delete;
+
   void set_up(const Mesh_topology& topo)
   {
     m_topo = &topo;
@@ -89,9 +87,10 @@ public:
     build_pattern();
   }
 
-  /// Polishes P towards the target coordinates x; `triangles` are x's local triangles (for the areas).
-  Polish_statistics polish(const Isometry_invariant_coordinates& x, const std::vector<Local_triangle>& triangles,
-                           double bending_weight, unsigned int maximum_iterations, double tolerance, Positions& P)
+  /// Polishes P towards the target coordinates x; `triangles` are x's local triangles (for the
+  /// areas). Writes the polish's figures into `report`.
+  void polish(const Coordinate_arrays& x, const std::vector<Local_triangle>& triangles, double bending_weight,
+              unsigned int maximum_iterations, double tolerance, Positions& P, Report& report)
   {
     const Mesh_topology& topo = *m_topo;
     // Per-edge weights of the bending term: l*^2 / A_e, A_e a third of the two target areas.
@@ -106,9 +105,10 @@ public:
       m_bending[k] = bending_weight * l2 / (area > 1e-12 * l2 ? area : l2);
     }
 
-    Polish_statistics stats;
+    report.polish_iterations = report.polish_factorizations = 0;
+    report.polish_energies.clear();
     double energy = evaluate(x, P, false);
-    stats.initial_energy = stats.final_energy = energy;
+    report.polish_initial_energy = report.polish_final_energy = energy;
     // Small at first: the polish starts near a minimum, where damping only slows the soft (low
     // curvature) bending modes down; far from it rejected steps raise it quickly. Measured on
     // the finger: 1e-4 needs 7 iterations to the minimum, 1e-6 three.
@@ -122,7 +122,7 @@ public:
       save_diagonal();
       bool is_accepted = false;
       for(int attempt = 0; attempt < 12 && !is_accepted; ++attempt) {
-        ++stats.factorizations;
+        ++report.polish_factorizations;
         if(!solve_step(damping)) { damping *= 10.; continue; }
         trial = P;
         for(std::size_t v = 0; v < topo.number_of_vertices; ++v)
@@ -132,10 +132,10 @@ public:
           const double decrease = (energy - trial_energy) / energy;
           P.swap(trial);
           energy = trial_energy;
-          stats.energy_after_iteration.push_back(energy);
+          report.polish_energies.push_back(energy);
           damping = (std::max)(damping / 3., 1e-9);
           is_accepted = true;
-          stats.iterations = it + 1;
+          report.polish_iterations = it + 1;
           if(decrease < tolerance) it = maximum_iterations; // converged
         } else {
           damping *= 4.;
@@ -143,12 +143,11 @@ public:
       }
       if(!is_accepted) break; // no descent step left: at a (local) minimum
     }
-    stats.final_energy = energy;
-    return stats;
+    report.polish_final_energy = energy;
   }
 
   /// The energy of P; if `assemble`, also J^T J (into the values of the fixed pattern) and J^T r.
-  double evaluate(const Isometry_invariant_coordinates& x, const Positions& P, bool assemble)
+  double evaluate(const Coordinate_arrays& x, const Positions& P, bool assemble)
   {
     const Mesh_topology& topo = *m_topo;
     if(assemble) {

@@ -5,7 +5,7 @@
 #ifndef CGAL_ISOMETRIC_SHAPE_INTERPOLATION_INTERNAL_PLACEMENT_H
 #define CGAL_ISOMETRIC_SHAPE_INTERPOLATION_INTERNAL_PLACEMENT_H
 
-// The rigid placement of an in-between (METHOD.md section 6), component by component.
+// The rigid placement of an in-between (manual section isi_placement), component by component.
 
 #include <CGAL/Isometric_shape_interpolation/internal/Geometry.h>
 #include <CGAL/Isometric_shape_interpolation/internal/Mesh_topology.h>

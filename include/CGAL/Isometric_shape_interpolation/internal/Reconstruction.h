@@ -5,11 +5,12 @@
 #ifndef CGAL_ISOMETRIC_SHAPE_INTERPOLATION_INTERNAL_RECONSTRUCTION_H
 #define CGAL_ISOMETRIC_SHAPE_INTERPOLATION_INTERNAL_RECONSTRUCTION_H
 
-// From coordinates to a shape: local triangles and relative rotations, the frame solve, the
-// vertex solve, and the optional linear refinement (METHOD.md sections 4, 5 and 7).
-// Placement is left to the caller.
+// From coordinates and their local triangles to a shape: the relative rotations, the frame
+// solve, the vertex solve, and the optional linear refinement (manual sections
+// isi_frame_solve, isi_vertex_solve and isi_refinement). Placement and polish are left to the caller.
 
-#include <CGAL/Isometric_shape_interpolation/Isometry_invariant_coordinates.h>
+#include <CGAL/Isometric_shape_interpolation/Report.h>
+#include <CGAL/Isometric_shape_interpolation/internal/Coordinates.h>
 #include <CGAL/Isometric_shape_interpolation/Options.h>
 #include <CGAL/Isometric_shape_interpolation/internal/Coordinates.h>
 #include <CGAL/Isometric_shape_interpolation/internal/Direct_frame_solver.h>
@@ -17,7 +18,6 @@
 #include <CGAL/Isometric_shape_interpolation/internal/Gauge_preconditioned_frame_solver.h>
 #include <CGAL/Isometric_shape_interpolation/internal/Geometry.h>
 #include <CGAL/Isometric_shape_interpolation/internal/Mesh_topology.h>
-#include <CGAL/Isometric_shape_interpolation/internal/Nonlinear_polish.h>
 #include <CGAL/Isometric_shape_interpolation/internal/Vertex_system.h>
 
 #include <memory>
@@ -27,20 +27,17 @@ namespace CGAL {
 namespace Isometric_interpolation {
 namespace internal {
 
-struct Reconstruction_statistics
-{
-  std::size_t clamped_faces = 0;
-  std::size_t frame_solver_iterations = 0; // conjugate-gradient iterations, all solves together
-  bool used_direct_fallback = false;
-  Polish_statistics polish;
-};
-
 template <typename SolverTraits, typename ConcurrencyTag>
 class Reconstructor
 {
 public:
   /// The work that depends on connectivity only: factorizations, patterns, spanning trees.
-  void set_up(const Mesh_topology& topo, const Isometric_shape_interpolation_options& options)
+  Reconstructor() = default;
+  // The solvers point into this object: it must stay where it was set up.
+  Reconstructor(const Reconstructor&) = delete;
+  Reconstructor& operator=(const Reconstructor&) = delete;
+
+  void set_up(const Mesh_topology& topo, const Options& options)
   {
     m_topo = &topo;
     m_options = options;
@@ -52,35 +49,28 @@ public:
       m_cg.set_up(m_frame_unknowns);
     }
     m_vertex_system.set_up(topo);
-    if(options.polish) m_polish.set_up(topo); // its pattern analysis is set-up work too
   }
 
-  /// Rebuilds the shape of the coordinates x into P with the anchors fixed as given, then runs
-  /// the refinement iterations of the options.
-  Reconstruction_statistics reconstruct(const Isometry_invariant_coordinates& x, double min_length,
-                                        const std::vector<Matrix3>& anchor_frames,
-                                        const std::vector<Vector3>& anchor_positions, Positions& P)
+  /// Rebuilds the shape of the coordinates x, whose faces are laid out in `triangles`, into P
+  /// with the anchors fixed as given, then runs the refinement iterations of the options.
+  /// Adds the frame solver's figures to `report`.
+  void reconstruct(const Coordinate_arrays& x, const std::vector<Local_triangle>& triangles,
+                   const std::vector<Matrix3>& anchor_frames, const std::vector<Vector3>& anchor_positions,
+                   Positions& P, Report& report)
   {
-    const Mesh_topology& topo = *m_topo;
-    Reconstruction_statistics stats;
-    stats.clamped_faces = lay_out_triangles<ConcurrencyTag>(topo, x.lengths, min_length, m_triangles);
-    relative_rotations<ConcurrencyTag>(topo, m_triangles, x, m_Q);
+    relative_rotations<ConcurrencyTag>(*m_topo, triangles, x, m_Q);
     Frame_problem problem;
     problem.Q = &m_Q;
     problem.anchor_frames = &anchor_frames;
-    solve_frames(problem, stats);
-    m_vertex_system.solve(m_frames, m_triangles, anchor_positions, P);
+    solve_frames(problem, report);
+    m_vertex_system.solve(m_frames, triangles, anchor_positions, P);
     for(unsigned int it = 0; it < m_options.refinement_iterations; ++it) {
-      current_frames(P);
+      current_frames(P, triangles);
       problem.soft_targets = &m_current_frames;
       problem.soft_weight = m_options.refinement_weight;
-      solve_frames(problem, stats);
-      m_vertex_system.solve(m_frames, m_triangles, anchor_positions, P);
+      solve_frames(problem, report);
+      m_vertex_system.solve(m_frames, triangles, anchor_positions, P);
     }
-    if(m_options.polish)
-      stats.polish = m_polish.polish(x, m_triangles, m_options.bending_weight, m_options.polish_iterations,
-                                     m_options.polish_tolerance, P);
-    return stats;
   }
 
 private:
@@ -90,17 +80,17 @@ private:
     m_direct->set_up(m_frame_unknowns);
   }
 
-  void solve_frames(const Frame_problem& problem, Reconstruction_statistics& stats)
+  void solve_frames(const Frame_problem& problem, Report& report)
   {
     if(m_options.frame_solver == Frame_solver::CONJUGATE_GRADIENT) {
       const std::size_t iterations = m_cg.solve(problem, m_frames);
       if(iterations <= m_cg.maximum_iterations) {
-        stats.frame_solver_iterations += iterations;
+        report.frame_solver_iterations += iterations;
         return;
       }
       // Not converged (a strongly non-integrable blend): the direct solve always answers.
-      stats.frame_solver_iterations += m_cg.maximum_iterations;
-      stats.used_direct_fallback = true;
+      report.frame_solver_iterations += m_cg.maximum_iterations;
+      report.used_direct_frame_solver_fallback = true;
       if(!m_direct) set_up_direct();
     }
     m_direct->solve(problem, m_frames);
@@ -111,7 +101,7 @@ private:
   /// rotation is determined). Not the frame of the face of P: that lines the frame up with the
   /// first edge, which is the best fit only when P already has the target shape. A face that
   /// collapsed keeps its last solved frame.
-  void current_frames(const Positions& P)
+  void current_frames(const Positions& P, const std::vector<Local_triangle>& triangles)
   {
     const Mesh_topology& topo = *m_topo;
     m_current_frames.resize(topo.number_of_faces());
@@ -119,7 +109,7 @@ private:
       const auto& fv = topo.face_vertices[f];
       Matrix3 H = Matrix3::Zero();
       for(int c = 0; c < 3; ++c)
-        H += (P.col(fv[(c + 1) % 3]) - P.col(fv[c])) * m_triangles[f].d(c).transpose();
+        H += (P.col(fv[(c + 1) % 3]) - P.col(fv[c])) * triangles[f].d(c).transpose();
       const Vector3 n = (P.col(fv[1]) - P.col(fv[0])).cross(P.col(fv[2]) - P.col(fv[0]));
       const double n_norm = n.norm();
       if(!(n_norm > 0.) || !H.allFinite()) { m_current_frames[f] = m_frames[f]; return; }
@@ -129,14 +119,12 @@ private:
   }
 
   const Mesh_topology* m_topo = nullptr;
-  Isometric_shape_interpolation_options m_options;
+  Options m_options;
   Frame_unknowns m_frame_unknowns;
   Gauge_preconditioned_frame_solver<SolverTraits, ConcurrencyTag> m_cg;
   std::unique_ptr<Direct_frame_solver<SolverTraits, ConcurrencyTag>> m_direct; // set up when chosen or needed
   Vertex_system<SolverTraits, ConcurrencyTag> m_vertex_system;
-  Nonlinear_polish<SolverTraits> m_polish; // set up only with options.polish
   // Per in-between work arrays, kept to avoid reallocations.
-  std::vector<Local_triangle> m_triangles;
   std::vector<Matrix3> m_Q, m_frames, m_current_frames;
 };
 

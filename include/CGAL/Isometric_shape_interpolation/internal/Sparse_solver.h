@@ -191,9 +191,9 @@ private:
   Eigen::Index m_rows = 0, m_non_zeros = 0;
 };
 
-inline Isometric_shape_interpolation_error solver_error(const std::string& what)
+inline Invalid_input solver_error(const std::string& what)
 {
-  return Isometric_shape_interpolation_error("the sparse solver failed on the " + what +
+  return Invalid_input("the sparse solver failed on the " + what +
                                              " (the system is singular or not positive definite)");
 }
 

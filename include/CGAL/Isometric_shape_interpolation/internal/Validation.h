@@ -34,7 +34,7 @@ inline void check_geometry(const Mesh_topology& topo, const Positions& P, const 
       std::ostringstream out;
       out << what << ": vertex " << v << " has a non-finite coordinate (" << P(0, v) << ", "
           << P(1, v) << ", " << P(2, v) << ")";
-      throw Isometric_shape_interpolation_error(out.str());
+      throw Invalid_input(out.str());
     }
   for(std::size_t f = 0; f < topo.number_of_faces(); ++f) {
     const auto& fv = topo.face_vertices[f];
@@ -47,7 +47,7 @@ inline void check_geometry(const Mesh_topology& topo, const Positions& P, const 
       std::ostringstream out;
       out << what << ": face " << f << " (vertices " << fv[0] << ", " << fv[1] << ", " << fv[2]
           << ") has zero area (degenerate or collinear)";
-      throw Isometric_shape_interpolation_error(out.str());
+      throw Invalid_input(out.str());
     }
   }
 }
@@ -56,13 +56,13 @@ inline void check_geometry(const Mesh_topology& topo, const Positions& P, const 
 inline void check_weights(const std::vector<double>& weights, std::size_t number_of_key_frames)
 {
   if(number_of_key_frames == 0)
-    throw Isometric_shape_interpolation_error("no key-frame has been added");
+    throw Invalid_input("no key-frame has been added");
   if(weights.empty())
-    throw Isometric_shape_interpolation_error("invalid weights: none given");
+    throw Invalid_input("invalid weights: none given");
   if(weights.size() != number_of_key_frames) {
     std::ostringstream out;
     out << "invalid weights: " << weights.size() << " weights for " << number_of_key_frames << " key-frames";
-    throw Isometric_shape_interpolation_error(out.str());
+    throw Invalid_input(out.str());
   }
   double sum = 0.;
   double magnitude = 0.;
@@ -70,7 +70,7 @@ inline void check_weights(const std::vector<double>& weights, std::size_t number
     if(!std::isfinite(weights[i])) {
       std::ostringstream out;
       out << "invalid weights: weight " << i << " is not finite (" << weights[i] << ")";
-      throw Isometric_shape_interpolation_error(out.str());
+      throw Invalid_input(out.str());
     }
     sum += weights[i];
     magnitude += std::abs(weights[i]);
@@ -81,7 +81,7 @@ inline void check_weights(const std::vector<double>& weights, std::size_t number
     std::ostringstream out;
     out.precision(17);
     out << "invalid weights: they sum to " << sum << ", not to 1";
-    throw Isometric_shape_interpolation_error(out.str());
+    throw Invalid_input(out.str());
   }
 }
 
@@ -91,32 +91,32 @@ inline void check_time(double t)
   if(!std::isfinite(t)) {
     std::ostringstream out;
     out << "invalid time parameter: " << t << " is not finite";
-    throw Isometric_shape_interpolation_error(out.str());
+    throw Invalid_input(out.str());
   }
 }
 
 /// Throws on options that have no meaning.
-inline void check_options(const Isometric_shape_interpolation_options& options)
+inline void check_options(const Options& options)
 {
   if(!(options.refinement_weight > 0.) || !std::isfinite(options.refinement_weight)) {
     std::ostringstream out;
     out << "invalid options: refinement_weight must be positive and finite, not " << options.refinement_weight;
-    throw Isometric_shape_interpolation_error(out.str());
+    throw Invalid_input(out.str());
   }
   if(!(options.bending_weight >= 0.) || !std::isfinite(options.bending_weight)) {
     std::ostringstream out;
     out << "invalid options: bending_weight must be non-negative and finite, not " << options.bending_weight;
-    throw Isometric_shape_interpolation_error(out.str());
+    throw Invalid_input(out.str());
   }
   if(!(options.polish_tolerance >= 0.) || !std::isfinite(options.polish_tolerance)) {
     std::ostringstream out;
     out << "invalid options: polish_tolerance must be non-negative and finite, not " << options.polish_tolerance;
-    throw Isometric_shape_interpolation_error(out.str());
+    throw Invalid_input(out.str());
   }
   if(!(options.frame_solver_tolerance > 0.) || !(options.frame_solver_tolerance < 1.)) {
     std::ostringstream out;
     out << "invalid options: frame_solver_tolerance must be in (0, 1), not " << options.frame_solver_tolerance;
-    throw Isometric_shape_interpolation_error(out.str());
+    throw Invalid_input(out.str());
   }
 }
 

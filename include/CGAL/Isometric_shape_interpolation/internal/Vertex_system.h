@@ -5,7 +5,7 @@
 #ifndef CGAL_ISOMETRIC_SHAPE_INTERPOLATION_INTERNAL_VERTEX_SYSTEM_H
 #define CGAL_ISOMETRIC_SHAPE_INTERPOLATION_INTERNAL_VERTEX_SYSTEM_H
 
-// Reconstruction stage 2 (METHOD.md section 5): vertex positions minimizing
+// Reconstruction stage 2 (manual section isi_vertex_solve): vertex positions minimizing
 // sum_f sum_c |p_{c+1} - p_c - F_f d_c|^2 with one anchor vertex per component. The matrix is a
 // graph Laplacian (edge weight = number of incident faces) that depends on connectivity only:
 // it is factored once in set_up() and every in-between pays three back-substitutions.

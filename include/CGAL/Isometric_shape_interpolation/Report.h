@@ -1,0 +1,43 @@
+// Copyright (c) 2026 The Isometric_shape_interpolation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s): The Isometric_shape_interpolation authors
+
+#ifndef CGAL_ISOMETRIC_SHAPE_INTERPOLATION_REPORT_H
+#define CGAL_ISOMETRIC_SHAPE_INTERPOLATION_REPORT_H
+
+/// \file Report.h
+/// What a reconstruction reports besides the shape.
+
+#include <cstddef>
+#include <vector>
+
+namespace CGAL {
+namespace Isometric_interpolation {
+
+/// \ingroup PkgIsometricShapeInterpolationRef
+/// What every reconstruction of `CGAL::Isometric_shape_interpolation` reports besides the shape.
+struct Report
+{
+  /// Number of faces whose blended edge lengths violated the triangle inequality or were not
+  /// positive (it happens under extrapolation); they were clamped, never turned into NaN.
+  std::size_t number_of_clamped_faces = 0;
+  /// Conjugate-gradient iterations of the frame solves (0 with `Frame_solver::DIRECT`).
+  std::size_t frame_solver_iterations = 0;
+  /// Whether the conjugate gradients did not converge and the direct frame solve was used.
+  bool used_direct_frame_solver_fallback = false;
+  /// Iterations of the nonlinear polish (0 when it is off).
+  std::size_t polish_iterations = 0;
+  /// Sparse factorizations the polish needed (one per iteration, more when a step was rejected).
+  std::size_t polish_factorizations = 0;
+  /// Polish energy of the shape the polish started from (0 when it is off).
+  double polish_initial_energy = 0.;
+  /// Polish energy after the polish (0 when it is off).
+  double polish_final_energy = 0.;
+  /// Polish energy after each accepted iteration (empty when the polish is off).
+  std::vector<double> polish_energies;
+};
+
+} // namespace Isometric_interpolation
+} // namespace CGAL
+
+#endif // CGAL_ISOMETRIC_SHAPE_INTERPOLATION_REPORT_H

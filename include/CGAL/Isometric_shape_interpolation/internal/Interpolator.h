@@ -1,0 +1,178 @@
+// Copyright (c) 2026 The Isometric_shape_interpolation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s): The Isometric_shape_interpolation authors
+
+#ifndef CGAL_ISOMETRIC_SHAPE_INTERPOLATION_INTERNAL_INTERPOLATOR_H
+#define CGAL_ISOMETRIC_SHAPE_INTERPOLATION_INTERNAL_INTERPOLATOR_H
+
+// The whole method on index arrays, independent of the mesh data structure: key-frame
+// coordinates and poses, blending, reconstruction, polish and placement of every in-between.
+// The public class translates descriptors and property maps to and from these arrays.
+//
+// Its parts point to each other (the solvers to the topology and to the frame unknowns), so
+// it is neither copied nor moved: the public class owns it through a pointer, which moves.
+
+#include <CGAL/Isometric_shape_interpolation/Options.h>
+#include <CGAL/Isometric_shape_interpolation/Report.h>
+#include <CGAL/Isometric_shape_interpolation/internal/Blending.h>
+#include <CGAL/Isometric_shape_interpolation/internal/Coordinates.h>
+#include <CGAL/Isometric_shape_interpolation/internal/Mesh_topology.h>
+#include <CGAL/Isometric_shape_interpolation/internal/Nonlinear_polish.h>
+#include <CGAL/Isometric_shape_interpolation/internal/Placement.h>
+#include <CGAL/Isometric_shape_interpolation/internal/Reconstruction.h>
+#include <CGAL/Isometric_shape_interpolation/internal/Validation.h>
+
+#include <CGAL/assertions.h>
+
+#include <cmath>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Isometric_interpolation {
+namespace internal {
+
+template <typename SolverTraits, typename ConcurrencyTag>
+class Interpolator
+{
+public:
+  /// Validates the options, finds the components and their anchors (`anchor_faces`: positions
+  /// in the face order, one per component, or empty for the defaults) and does the set-up work
+  /// that depends on connectivity only.
+  Interpolator(Mesh_topology&& topology, const std::vector<std::size_t>& anchor_faces, const Options& options)
+    : m_options(options), m_topology(std::move(topology))
+  {
+    check_options(options);
+    find_components(m_topology, anchor_faces);
+    m_reconstructor.set_up(m_topology, options);
+    if(options.polish) m_polish.set_up(m_topology); // its pattern analysis is set-up work too
+  }
+  Interpolator(const Interpolator&) = delete;
+  Interpolator& operator=(const Interpolator&) = delete;
+
+  const Options& options() const { return m_options; }
+  const Mesh_topology& topology() const { return m_topology; }
+  std::size_t number_of_key_frames() const { return m_key_coordinates.size(); }
+  const Coordinate_arrays& key_frame_coordinates(std::size_t i) const { return m_key_coordinates[i]; }
+  /// The positions of the last reconstruction, one column per vertex.
+  const Positions& positions() const { return m_positions; }
+
+  static std::string key_frame_name(std::size_t i) { return "key-frame " + std::to_string(i); }
+
+  /// Validates the key-frame P (finite, no face of zero area) and adds it.
+  void add_key_frame(Positions&& P)
+  {
+    check_geometry(m_topology, P, key_frame_name(number_of_key_frames()));
+    Coordinate_arrays x;
+    compute_coordinates<ConcurrencyTag>(m_topology, P, x);
+    Key_frame_pose pose;
+    pose.positions = std::move(P);
+    compute_pose(m_topology, pose);
+    if(m_key_coordinates.empty()) m_clamping_length = clamping_length(x.lengths);
+    m_key_coordinates.push_back(std::move(x));
+    m_key_poses.push_back(std::move(pose));
+  }
+
+  std::vector<double> time_weights(double t) const
+  {
+    check_time(t);
+    if(m_key_coordinates.empty()) throw Invalid_input("no key-frame has been added");
+    return internal::time_weights(t, m_key_coordinates.size(), m_options.time_curve);
+  }
+
+  /// The blended coordinates of `weights` and their local triangles; returns the number of
+  /// faces whose lengths had to be clamped.
+  std::size_t blend_coordinates(const std::vector<double>& weights, Coordinate_arrays& x,
+                                std::vector<Local_triangle>& triangles) const
+  {
+    check_weights(weights, m_key_coordinates.size());
+    return internal::blend_coordinates(m_topology, m_key_coordinates, weights, m_options.in_plane_angle,
+                                       m_clamping_length, x, triangles);
+  }
+
+  /// The in-between of `weights` into positions().
+  Report blend(const std::vector<double>& weights)
+  {
+    Report report;
+    report.number_of_clamped_faces = blend_coordinates(weights, m_blended, m_triangles);
+    reconstruct_positions(m_blended, weights, report);
+    return report;
+  }
+
+  /// The shape of the coordinates x into positions(), placed as key-frame 0 would be; without
+  /// key-frames its anchor faces get the identity frame and its anchor vertices the origin.
+  Report reconstruct(const Coordinate_arrays& x)
+  {
+    check_coordinates(x);
+    std::vector<double> weights(m_key_coordinates.size(), 0.);
+    if(!weights.empty()) weights[0] = 1.;
+    const double min_length = m_key_coordinates.empty() ? clamping_length(x.lengths) : m_clamping_length;
+    Report report;
+    report.number_of_clamped_faces = lay_out_triangles<ConcurrencyTag>(m_topology, x.lengths, min_length, m_triangles);
+    reconstruct_positions(x, weights, report);
+    return report;
+  }
+
+private:
+  void check_coordinates(const Coordinate_arrays& x) const
+  {
+    const std::size_t ne = m_topology.number_of_edges();
+    for(std::size_t k = 0; k < ne; ++k)
+      if(!std::isfinite(x.lengths[k]) ||
+         (!m_topology.is_border_edge(k) && (!std::isfinite(x.dihedral_angles[k]) || !std::isfinite(x.in_plane_angles[k])))) {
+        std::ostringstream out;
+        out << "invalid coordinates: edge " << k << " has a non-finite coordinate";
+        throw Invalid_input(out.str());
+      }
+  }
+
+  /// Reconstruction, polish and placement of x, laid out in m_triangles; `weights` (empty
+  /// without key-frames) drive the placement.
+  void reconstruct_positions(const Coordinate_arrays& x, const std::vector<double>& weights, Report& report)
+  {
+    const Mesh_topology& topo = m_topology;
+    const bool has_key_frames = !m_key_coordinates.empty();
+    if(has_key_frames) {
+      blend_anchors(topo, m_key_poses, weights, m_anchor_frames, m_anchor_positions);
+    } else {
+      m_anchor_frames.assign(topo.number_of_components, Matrix3::Identity());
+      m_anchor_positions.assign(topo.number_of_components, Vector3::Zero());
+    }
+    const bool starts_from_key_frame =
+      m_options.polish && m_options.polish_start == Polish_start::KEY_FRAME_0 && has_key_frames;
+    if(starts_from_key_frame) m_positions = m_key_poses[0].positions;
+    else m_reconstructor.reconstruct(x, m_triangles, m_anchor_frames, m_anchor_positions, m_positions, report);
+    if(m_options.polish)
+      m_polish.polish(x, m_triangles, m_options.bending_weight, m_options.polish_iterations, m_options.polish_tolerance,
+                      m_positions, report);
+    if(has_key_frames) {
+      if(m_options.placement == Placement::KEY_FRAME_ALIGNMENT) align_to_key_frames(topo, m_key_poses, weights, m_positions);
+      place_isolated_vertices(topo, m_key_poses, weights, m_positions);
+    } else {
+      for(std::size_t v : topo.isolated_vertices) m_positions.col(v).setZero();
+    }
+    CGAL_postcondition(m_positions.allFinite());
+  }
+
+  const Options m_options;
+  Mesh_topology m_topology;
+  Reconstructor<SolverTraits, ConcurrencyTag> m_reconstructor;
+  Nonlinear_polish<SolverTraits> m_polish; // set up only with options.polish
+  std::vector<Coordinate_arrays> m_key_coordinates;
+  std::vector<Key_frame_pose> m_key_poses;
+  double m_clamping_length = 0.;
+  // Per in-between work arrays.
+  Coordinate_arrays m_blended;
+  std::vector<Local_triangle> m_triangles;
+  std::vector<Matrix3> m_anchor_frames;
+  std::vector<Vector3> m_anchor_positions;
+  Positions m_positions;
+};
+
+} // namespace internal
+} // namespace Isometric_interpolation
+} // namespace CGAL
+
+#endif // CGAL_ISOMETRIC_SHAPE_INTERPOLATION_INTERNAL_INTERPOLATOR_H

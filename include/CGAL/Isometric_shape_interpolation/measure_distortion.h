@@ -1,0 +1,93 @@
+// Copyright (c) 2026 The Isometric_shape_interpolation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s): The Isometric_shape_interpolation authors
+
+#ifndef CGAL_ISOMETRIC_SHAPE_INTERPOLATION_MEASURE_DISTORTION_H
+#define CGAL_ISOMETRIC_SHAPE_INTERPOLATION_MEASURE_DISTORTION_H
+
+/// \file measure_distortion.h
+/// How far a shape is from target coordinates.
+
+#include <CGAL/Isometric_shape_interpolation/Edge_coordinates.h>
+#include <CGAL/Isometric_shape_interpolation/compute_isometry_invariant_coordinates.h>
+#include <CGAL/Isometric_shape_interpolation/internal/Geometry.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace CGAL {
+namespace Isometric_interpolation {
+
+/// \ingroup PkgIsometricShapeInterpolationRef
+/// How far a shape is from target coordinates, as `measure_distortion()` computes it: the
+/// relative edge-length errors \f$|l_k - l^*_k| / l^*_k\f$ over all edges and the dihedral
+/// errors \f$|\mathrm{wrap}(\theta_k - \theta^*_k)|\f$ (in radians) over interior edges.
+struct Distortion
+{
+  /// Mean of the relative edge-length errors.
+  double edge_length_mean = 0.;
+  /// Root mean square of the relative edge-length errors.
+  double edge_length_rms = 0.;
+  /// Maximum of the relative edge-length errors.
+  double edge_length_max = 0.;
+  /// Mean of the dihedral errors, in radians.
+  double dihedral_mean = 0.;
+  /// Maximum of the dihedral errors, in radians.
+  double dihedral_max = 0.;
+};
+
+/// \ingroup PkgIsometricShapeInterpolationRef
+///
+/// Measures the edge-length and dihedral errors of the shape `tm` against the coordinates
+/// read through `target` (typically the blended coordinates of an in-between, or a
+/// key-frame's coordinates for an isometric morph; manual section \ref isi_limits).
+///
+/// \tparam TriangleMesh a model of `FaceListGraph`, `HalfedgeListGraph`, `EdgeListGraph` and `VertexListGraph`
+/// \tparam EdgeCoordinateMap a model of `ReadablePropertyMap` with
+///         `boost::graph_traits<TriangleMesh>::%edge_descriptor` as key type and `Edge_coordinates` as value type
+/// \tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
+/// \param tm the shape to measure
+/// \param target the target coordinates of the edges of `tm` (positive lengths)
+/// \param np an optional sequence of \ref bgl_namedparameters "Named Parameters": `vertex_point_map`,
+///        `vertex_index_map` and `face_index_map`, as in `compute_isometry_invariant_coordinates()`
+///
+/// \throws Invalid_input if `tm` is not a manifold triangle mesh or is degenerate (see
+///         `compute_isometry_invariant_coordinates()`)
+template <typename TriangleMesh, typename EdgeCoordinateMap,
+          typename NamedParameters = parameters::Default_named_parameters>
+Distortion measure_distortion(const TriangleMesh& tm, EdgeCoordinateMap target,
+                              const NamedParameters& np = parameters::default_values())
+{
+  internal::Mesh_topology topo;
+  internal::Mesh_descriptors<TriangleMesh> descriptors;
+  internal::Coordinate_arrays x;
+  internal::compute_coordinate_arrays(tm, np, topo, descriptors, x);
+  Distortion distortion;
+  double sum2 = 0.;
+  std::size_t k = 0, interior = 0;
+  for(auto e : descriptors.edges) {
+    const Edge_coordinates& t = get(target, e);
+    const double error = std::abs(x.lengths[k] - t.length) / t.length;
+    distortion.edge_length_mean += error;
+    sum2 += error * error;
+    distortion.edge_length_max = (std::max)(distortion.edge_length_max, error);
+    if(!topo.is_border_edge(k)) {
+      const double d = std::abs(internal::wrap_angle(x.dihedral_angles[k] - t.dihedral_angle));
+      distortion.dihedral_mean += d;
+      distortion.dihedral_max = (std::max)(distortion.dihedral_max, d);
+      ++interior;
+    }
+    ++k;
+  }
+  if(k > 0) {
+    distortion.edge_length_mean /= double(k);
+    distortion.edge_length_rms = std::sqrt(sum2 / double(k));
+  }
+  if(interior > 0) distortion.dihedral_mean /= double(interior);
+  return distortion;
+}
+
+} // namespace Isometric_interpolation
+} // namespace CGAL
+
+#endif // CGAL_ISOMETRIC_SHAPE_INTERPOLATION_MEASURE_DISTORTION_H
