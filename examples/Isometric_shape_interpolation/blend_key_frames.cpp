@@ -12,8 +12,6 @@
 #include <CGAL/Surface_mesh.h>
 
 #include <CGAL/Isometric_shape_interpolation.h>
-#include <CGAL/Isometric_shape_interpolation/compute_isometry_invariant_coordinates.h>
-#include <CGAL/Isometric_shape_interpolation/measure_interpolation_errors.h>
 
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
@@ -27,6 +25,7 @@
 typedef CGAL::Exact_predicates_inexact_constructions_kernel Kernel;
 typedef CGAL::Surface_mesh<Kernel::Point_3> Mesh;
 typedef CGAL::Isometric_shape_interpolation<Mesh> Interpolation;
+namespace ISI = CGAL::Isometric_interpolation;
 
 // The finger in a pose: 12 x 32 quads, radius 0.25, length 3, closed at both ends.
 Mesh finger(double bend, double twist)
@@ -59,11 +58,13 @@ int main(int argc, char* argv[])
 
   bool is_ok = true;
   Mesh shape = straight; // receives every blend (same connectivity)
+  // The blended coordinates of each blend, per edge, to measure the shape against.
+  auto target = shape.add_property_map<Mesh::Edge_index, ISI::Edge_coordinates>("e:target").first;
   for(const Blend& blend : blends) {
-    const CGAL::Isometric_shape_interpolation_report report = interpolation.blend(blend.weights, shape);
+    const ISI::Report report = interpolation.blend(blend.weights, shape);
     // How well the shape realises the blended edge lengths and dihedral angles.
-    const CGAL::Isometric_interpolation_errors errors =
-      CGAL::measure_interpolation_errors(shape, interpolation.blended_coordinates(blend.weights));
+    interpolation.blended_coordinates(blend.weights, target);
+    const ISI::Distortion errors = ISI::measure_distortion(shape, target);
     std::cout << blend.name << ": edge-length error rms " << 100. * errors.edge_length_rms << " %, max "
               << 100. * errors.edge_length_max << " %; " << report.number_of_clamped_faces << " clamped faces\n";
     is_ok = is_ok && errors.edge_length_rms < 0.01;
@@ -74,8 +75,8 @@ int main(int argc, char* argv[])
   // and dihedral angles of the tube's skin vary nearly linearly with the bend, so extrapolating
   // the coordinates lands close to it (compared without the rigid placement).
   interpolation.blend({-0.5, 1.5, 0.}, shape);
-  const CGAL::Isometric_interpolation_errors to_truth = CGAL::measure_interpolation_errors(
-    shape, CGAL::compute_isometry_invariant_coordinates(finger(1.5 * quarter, 0.)));
+  ISI::compute_isometry_invariant_coordinates(finger(1.5 * quarter, 0.), target); // same edges
+  const ISI::Distortion to_truth = ISI::measure_distortion(shape, target);
   std::cout << "bent_135_degrees against the generated 135-degree pose: edge-length error rms "
             << 100. * to_truth.edge_length_rms << " %, dihedral error max " << to_truth.dihedral_max << " rad\n";
   is_ok = is_ok && to_truth.edge_length_rms < 0.01 && to_truth.dihedral_max < 0.05;

@@ -13,8 +13,6 @@
 #include <CGAL/Polyhedron_3.h>
 
 #include <CGAL/Isometric_shape_interpolation.h>
-#include <CGAL/Isometric_shape_interpolation/compute_isometry_invariant_coordinates.h>
-#include <CGAL/Isometric_shape_interpolation/measure_interpolation_errors.h>
 
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <boost/property_map/property_map.hpp>
@@ -28,6 +26,7 @@
 typedef CGAL::Exact_predicates_inexact_constructions_kernel Kernel;
 typedef CGAL::Polyhedron_3<Kernel> Polyhedron;
 typedef boost::graph_traits<Polyhedron>::vertex_descriptor vertex_descriptor;
+namespace ISI = CGAL::Isometric_interpolation;
 
 // The user's storage of one key-frame, and the property map the interpolation reads it through.
 typedef std::map<vertex_descriptor, Kernel::Point_3> Point_storage;
@@ -70,11 +69,13 @@ int main(int argc, char* argv[])
   interpolation.interpolate(0.5, Point_map(half));
 
   // Rolling is isometric, so the exact answer is known: the strip rolled by half a turn.
-  // Compare coordinates (they ignore the rigid placement).
+  // Compare coordinates (they ignore the rigid placement); a dynamic edge map holds them.
   Point_storage expected = store(mesh, ISI_support::rolled_strip(40, 8, width, height, ISI_support::PI));
-  const CGAL::Isometric_interpolation_errors errors = CGAL::measure_interpolation_errors(
-    mesh, CGAL::compute_isometry_invariant_coordinates(mesh, CGAL::parameters::vertex_point_map(Point_map(expected))),
-    CGAL::parameters::vertex_point_map(Point_map(half)));
+  auto expected_coordinates = get(CGAL::dynamic_edge_property_t<ISI::Edge_coordinates>(), mesh);
+  ISI::compute_isometry_invariant_coordinates(mesh, expected_coordinates,
+                                              CGAL::parameters::vertex_point_map(Point_map(expected)));
+  const ISI::Distortion errors = ISI::measure_distortion(mesh, expected_coordinates,
+                                                         CGAL::parameters::vertex_point_map(Point_map(half)));
   std::cout << "in-between at t = 0.5 against the half-rolled strip: edge-length error rms "
             << 100. * errors.edge_length_rms << " %, dihedral error max " << errors.dihedral_max << " rad\n";
 

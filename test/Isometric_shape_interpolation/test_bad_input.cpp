@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Author(s): The Isometric_shape_interpolation authors
 
-// Bad input (issues 2 and 5): every case raises CGAL::Isometric_shape_interpolation_error with
+// Bad input: every case raises CGAL::Isometric_interpolation::Invalid_input with
 // a message naming the problem and where it is; the example program interpolate_two_meshes
 // exits with status 2 on bad input and writes nothing.
 //
@@ -76,14 +76,14 @@ namespace {
 const double NaN = std::numeric_limits<double>::quiet_NaN();
 const double INF = std::numeric_limits<double>::infinity();
 
-/// The message of the Isometric_shape_interpolation_error that `f` throws; fails the test if
+/// The message of the Invalid_input that `f` throws; fails the test if
 /// it throws nothing or another type.
 template <typename F>
 std::string error_message(F f)
 {
   try {
     f();
-  } catch(const CGAL::Isometric_shape_interpolation_error& e) {
+  } catch(const ISI::Invalid_input& e) {
     std::cout << "[ message ] " << e.what() << std::endl; // the log shows what a user would read
     return e.what();
   } catch(const std::exception& e) {
@@ -133,7 +133,7 @@ TEST(Bad_mesh, NonTriangleFace)
   tm.add_face(v[0], v[1], v[2], v[3]); // face 1: a quad
   const std::string m = error_message([&] { Interpolation interpolation(tm); });
   EXPECT_THAT(m, AllOf(HasSubstr("face 1"), HasSubstr("4 vertices"), HasSubstr("triangle")));
-  EXPECT_THAT(error_message([&] { CGAL::compute_isometry_invariant_coordinates(tm); }), HasSubstr("face 1"));
+  EXPECT_THAT(error_message([&] { coordinates_of(tm); }), HasSubstr("face 1"));
 }
 
 TEST(Bad_mesh, NoFace)
@@ -172,7 +172,7 @@ TEST(Bad_key_frame, DifferentConnectivity)
   // The one-call function refuses it too and leaves its output untouched.
   Mesh out = strip_mesh();
   const Positions before = positions(out);
-  EXPECT_THAT(error_message([&] { CGAL::interpolate_isometrically(k0, k1, 0.5, out); }), HasSubstr("face 4"));
+  EXPECT_THAT(error_message([&] { ISI::interpolate_isometrically(k0, k1, 0.5, out); }), HasSubstr("face 4"));
   EXPECT_EQ(max_distance(positions(out), before), 0.);
 }
 
@@ -229,7 +229,7 @@ TEST(Bad_key_frame, NonFiniteCoordinates)
     EXPECT_THAT(error_message([&] { interpolation.add_key_frame(get(CGAL::vertex_point, k1)); }),
                 AllOf(HasSubstr("key-frame 1"), HasSubstr("vertex 5"), HasSubstr("non-finite")));
     EXPECT_EQ(interpolation.number_of_key_frames(), 1u);
-    EXPECT_THAT(error_message([&] { CGAL::compute_isometry_invariant_coordinates(k1); }), HasSubstr("vertex 5"));
+    EXPECT_THAT(error_message([&] { coordinates_of(k1); }), HasSubstr("vertex 5"));
   }
 }
 
@@ -280,8 +280,10 @@ TEST(Bad_weights, EmptyNonFiniteWrongCountNotSummingToOne)
               AllOf(HasSubstr("3 weights"), HasSubstr("2 key-frames")));
   EXPECT_THAT(error_message([&] { c.interpolation.blend({1.}, vpm); }), AllOf(HasSubstr("1 weights"), HasSubstr("2 key-frames")));
   EXPECT_THAT(error_message([&] { c.interpolation.blend({0.5, 0.6}, out); }), AllOf(HasSubstr("sum to 1.1"), HasSubstr("not to 1")));
-  EXPECT_THAT(error_message([&] { c.interpolation.blended_coordinates({0.5, 0.6}); }), HasSubstr("sum to"));
-  EXPECT_THAT(error_message([&] { c.interpolation.blended_coordinates({0.5}); }), HasSubstr("1 weights"));
+  EXPECT_THAT(error_message([&] { blended_coordinates(c.interpolation, c.k0, {0.5, 0.6}); }), HasSubstr("sum to"));
+  EXPECT_THAT(error_message([&] { blended_coordinates(c.interpolation, c.k0, {0.5}); }), HasSubstr("1 weights"));
+  EXPECT_THAT(error_message([&] { ISI::check_blend_weights({0.5, 0.6}, 2); }), HasSubstr("sum to"));
+  EXPECT_NO_THROW(ISI::check_blend_weights({1.5, -0.5}, 2));
   // A refused blend leaves the output untouched.
   Mesh untouched = c.k0;
   const Positions before = positions(untouched);
@@ -306,28 +308,26 @@ TEST(Bad_time, NonFiniteTime)
     EXPECT_THAT(error_message([&] { c.interpolation.interpolate(t, out); }), HasSubstr("invalid time parameter"));
     EXPECT_THAT(error_message([&] { c.interpolation.interpolate(t, get(CGAL::vertex_point, out)); }), HasSubstr("not finite"));
     EXPECT_THAT(error_message([&] { c.interpolation.time_weights(t); }), HasSubstr("invalid time parameter"));
-    EXPECT_THAT(error_message([&] { CGAL::interpolate_isometrically(c.k0, c.k1, t, out); }), HasSubstr("time"));
+    EXPECT_THAT(error_message([&] { ISI::interpolate_isometrically(c.k0, c.k1, t, out); }), HasSubstr("time"));
   }
 }
 
 TEST(Bad_options, AnchorFaces)
 {
   const Mesh tm = strip_mesh(); // one component, 36 faces
-  Options options;
-  options.anchor_faces = {999};
-  EXPECT_THAT(error_message([&] { Interpolation i(tm, options); }),
-              AllOf(HasSubstr("anchor face 999"), HasSubstr("does not exist"), HasSubstr("36 faces")));
-  options.anchor_faces = {1, 2};
-  EXPECT_THAT(error_message([&] { Interpolation i(tm, options); }),
+  auto face = [](const Mesh& m, std::size_t i) { return *std::next(faces(m).begin(), std::ptrdiff_t(i)); };
+  typedef std::vector<Mesh::Face_index> Faces;
+  const Mesh other = ISI_support::to_mesh<Mesh>(concatenated(strip(), strip()));
+  EXPECT_THAT(error_message([&] { Interpolation i(tm, Faces{face(other, 50)}, Options()); }),
+              AllOf(HasSubstr("anchor faces"), HasSubstr("not a face of the mesh")));
+  EXPECT_THAT(error_message([&] { Interpolation i(tm, Faces{face(tm, 1), face(tm, 2)}, Options()); }),
               AllOf(HasSubstr("2 anchor faces"), HasSubstr("1 connected components")));
   // Two components, both anchors in the first.
   const Triangle_soup two = concatenated(strip(), translated(strip(), 0., 5., 0.));
   const Mesh tm2 = ISI_support::to_mesh<Mesh>(two);
-  options.anchor_faces = {3, 7};
-  EXPECT_THAT(error_message([&] { Interpolation i(tm2, options); }),
-              AllOf(HasSubstr("anchor face 7"), HasSubstr("already has an anchor face")));
-  options.anchor_faces = {3, 40};
-  EXPECT_NO_THROW(Interpolation i(tm2, options));
+  EXPECT_THAT(error_message([&] { Interpolation i(tm2, Faces{face(tm2, 3), face(tm2, 7)}, Options()); }),
+              AllOf(HasSubstr("face 7"), HasSubstr("already has an anchor face")));
+  EXPECT_NO_THROW(Interpolation i(tm2, Faces{face(tm2, 3), face(tm2, 40)}, Options()));
 }
 
 TEST(Bad_options, RefinementWeight)
@@ -340,18 +340,24 @@ TEST(Bad_options, RefinementWeight)
   }
 }
 
-TEST(Bad_coordinates, WrongSizeOrNonFinite)
+TEST(Bad_coordinates, NonFiniteCoordinatesAndTargetLengths)
 {
   Two_keys c;
   Mesh out = c.k0;
-  CGAL::Isometry_invariant_coordinates x = c.interpolation.key_frame_coordinates(1);
-  x.lengths.pop_back();
-  EXPECT_THAT(error_message([&] { c.interpolation.reconstruct(x, get(CGAL::vertex_point, out)); }),
-              AllOf(HasSubstr("invalid coordinates"), HasSubstr("edges")));
-  x = c.interpolation.key_frame_coordinates(1);
-  x.dihedral_angles[7] = NaN;
-  EXPECT_THAT(error_message([&] { c.interpolation.reconstruct(x, get(CGAL::vertex_point, out)); }),
-              AllOf(HasSubstr("edge 7"), HasSubstr("non-finite")));
+  Coordinates x = key_frame_coordinates(c.interpolation, c.k0, 1);
+  std::size_t interior = 0;
+  while(x.is_border[interior]) ++interior;
+  x.dihedral_angles[interior] = NaN;
+  EXPECT_THAT(error_message([&] { reconstruct(c.interpolation, c.k0, x, get(CGAL::vertex_point, out)); }),
+              AllOf(HasSubstr("edge " + std::to_string(interior)), HasSubstr("non-finite")));
+  x = key_frame_coordinates(c.interpolation, c.k0, 1);
+  x.lengths[3] = INF;
+  EXPECT_THAT(error_message([&] { reconstruct(c.interpolation, c.k0, x, get(CGAL::vertex_point, out)); }),
+              AllOf(HasSubstr("edge 3"), HasSubstr("non-finite")));
+  // A distortion needs positive finite target lengths (it divides by them).
+  x = key_frame_coordinates(c.interpolation, c.k0, 1);
+  x.lengths[5] = 0.;
+  EXPECT_THAT(error_message([&] { distortion(c.k1, x); }), AllOf(HasSubstr("edge 5"), HasSubstr("target length")));
 }
 
 // =============================================================================================
@@ -728,7 +734,7 @@ TEST(Bad_file, HugeDeclaredCountsAreRefusedWithoutAllocating)
       Mesh tm;
       try {
         CGAL::IO::read_key_frame(fname, tm);
-      } catch(const CGAL::Isometric_shape_interpolation_error&) {
+      } catch(const ISI::Invalid_input&) {
         _exit(0);
       } catch(const std::bad_alloc&) {
         _exit(3);
@@ -1266,7 +1272,7 @@ TEST(Example_program, InterpolatesAGoodPair)
   // It is the in-between of the library, not a copy of an input.
   Mesh k1, expected;
   CGAL::IO::read_key_frame(files.target, k1);
-  CGAL::interpolate_isometrically(k0, k1, 0.5, expected);
+  ISI::interpolate_isometrically(k0, k1, 0.5, expected);
   EXPECT_LE(max_distance(positions(out), positions(expected)), 1e-9 * bbox_diagonal(positions(k0)));
   // No temporary file is left next to the output.
   std::size_t n = 0;

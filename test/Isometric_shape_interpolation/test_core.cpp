@@ -2,10 +2,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Author(s): The Isometric_shape_interpolation authors
 
-// The core behaviour of the package on procedural key-frames with known answers (issue 2,
-// "Tests it must have"): coordinates and their invariance, round trips, key-frame
+// The core behaviour of the package on procedural key-frames with known answers: coordinates and their invariance, round trips, key-frame
 // reproduction, rigid and isometric morphs, angle wrapping, mesh data structures, solver
-// traits, and every option.
+// traits, value semantics, named parameters, and every option.
 
 #include "test_support.h"
 
@@ -15,6 +14,9 @@
 #include <CGAL/boost/graph/properties_Polyhedron_3.h>
 
 #include <Eigen/SparseLU>
+
+#include <cstring>
+#include <type_traits>
 #ifdef CGAL_ISI_HAS_CHOLMOD
 #include <Eigen/CholmodSupport>
 #endif
@@ -88,7 +90,7 @@ Mesh mesh(const Triangle_soup& s) { return ISI_support::to_mesh<Mesh>(s); }
 /// The in-between at t of an interpolation whose reference is `ref`, as positions.
 template <typename Interp>
 Positions in_between(Interp& interpolation, const Mesh& ref, double t,
-                     CGAL::Isometric_shape_interpolation_report* report = nullptr)
+                     Report* report = nullptr)
 {
   Mesh out(ref);
   const auto r = interpolation.interpolate(t, out);
@@ -98,7 +100,7 @@ Positions in_between(Interp& interpolation, const Mesh& ref, double t,
 
 template <typename Interp>
 Positions blended(Interp& interpolation, const Mesh& ref, const std::vector<double>& w,
-                  CGAL::Isometric_shape_interpolation_report* report = nullptr)
+                  Report* report = nullptr)
 {
   Mesh out(ref);
   const auto r = interpolation.blend(w, out);
@@ -107,9 +109,9 @@ Positions blended(Interp& interpolation, const Mesh& ref, const std::vector<doub
 }
 
 /// rms relative edge-length error of positions P (on the connectivity of `ref`) against target.
-double rms_error(const Mesh& ref, const Positions& P, const CGAL::Isometry_invariant_coordinates& target)
+double rms_error(const Mesh& ref, const Positions& P, const Coordinates& target)
 {
-  return CGAL::measure_interpolation_errors(with_positions(ref, P), target).edge_length_rms;
+  return distortion(with_positions(ref, P), target).edge_length_rms;
 }
 
 } // namespace
@@ -122,7 +124,7 @@ TEST(Coordinates, HingeHasTheDihedralAngleAndBorderEdgesCarryOnlyALength)
   double sign = 0.;
   for(double alpha : {0.3, 1., 2., 3.}) {
     const Mesh tm = mesh(hinge(alpha));
-    const CGAL::Isometry_invariant_coordinates x = CGAL::compute_isometry_invariant_coordinates(tm);
+    const Coordinates x = coordinates_of(tm);
     ASSERT_EQ(x.number_of_edges(), num_edges(tm));
     std::size_t borders = 0, interior = 0;
     for(std::size_t k = 0; k < x.number_of_edges(); ++k) {
@@ -148,7 +150,7 @@ TEST(Coordinates, HingeHasTheDihedralAngleAndBorderEdgesCarryOnlyALength)
 
 TEST(Coordinates, FlatStripHasZeroDihedralAngles)
 {
-  const CGAL::Isometry_invariant_coordinates x = CGAL::compute_isometry_invariant_coordinates(mesh(open_strip(0.)));
+  const Coordinates x = coordinates_of(mesh(open_strip(0.)));
   for(std::size_t k = 0; k < x.number_of_edges(); ++k) EXPECT_NEAR(x.dihedral_angles[k], 0., 1e-15);
 }
 
@@ -158,13 +160,13 @@ TEST(Coordinates, InvariantUnderRandomRigidMotions)
   std::uniform_real_distribution<double> shift(-5., 5.);
   for(const Triangle_soup& s : {closed_tube(), open_strip(), two_components()}) {
     const Mesh tm = mesh(s);
-    const CGAL::Isometry_invariant_coordinates x = CGAL::compute_isometry_invariant_coordinates(tm);
+    const Coordinates x = coordinates_of(tm);
     for(int trial = 0; trial < 5; ++trial) {
       const Eigen::Matrix3d R = random_rotation(rng);
       const Eigen::Vector3d T(shift(rng), shift(rng), shift(rng));
       Positions P = positions(tm);
       for(Eigen::Index i = 0; i < P.cols(); ++i) P.col(i) = R * P.col(i) + T;
-      const CGAL::Isometry_invariant_coordinates y = CGAL::compute_isometry_invariant_coordinates(with_positions(tm, P));
+      const Coordinates y = coordinates_of(with_positions(tm, P));
       ASSERT_EQ(y.number_of_edges(), x.number_of_edges());
       double dl = 0., dtheta = 0., dphi = 0.;
       for(std::size_t k = 0; k < x.number_of_edges(); ++k) {
@@ -183,7 +185,7 @@ TEST(Coordinates, InvariantUnderRandomRigidMotions)
 TEST(Coordinates, InPlaneAngleIsAFunctionOfTheLengths)
 {
   // CONSISTENT mode recomputes phi from the blended lengths; at a key-frame's own weights this
-  // must give back the key-frame's phi (METHOD.md section 2).
+  // must give back the key-frame's phi (manual section isi_coordinates).
   const Mesh tm = mesh(closed_tube());
   Interpolation interpolation(tm);
   interpolation.add_key_frame(tm);
@@ -191,8 +193,8 @@ TEST(Coordinates, InPlaneAngleIsAFunctionOfTheLengths)
   for(std::size_t i = 0; i < 2; ++i) {
     std::vector<double> w(2, 0.);
     w[i] = 1.;
-    const CGAL::Isometry_invariant_coordinates x = interpolation.blended_coordinates(w);
-    const CGAL::Isometry_invariant_coordinates& key = interpolation.key_frame_coordinates(i);
+    const Coordinates x = blended_coordinates(interpolation, tm, w);
+    const Coordinates& key = key_frame_coordinates(interpolation, tm, i);
     double dphi = 0., dtheta = 0.;
     for(std::size_t k = 0; k < x.number_of_edges(); ++k) {
       dphi = (std::max)(dphi, angle_distance(x.in_plane_angles[k], key.in_plane_angles[k]));
@@ -247,14 +249,14 @@ TEST(Round_trip, ReconstructionEqualsTheMeshUpToARigidMotion)
     const Mesh tm = mesh(c.soup);
     const Positions P = positions(tm);
     const double diagonal = bbox_diagonal(P);
-    const CGAL::Isometry_invariant_coordinates x = CGAL::compute_isometry_invariant_coordinates(tm);
+    const Coordinates x = coordinates_of(tm);
 
     // Without key-frames the anchors get the identity frame and the origin: compare each
     // component up to its own rigid motion.
     Interpolation interpolation(tm);
     EXPECT_EQ(interpolation.number_of_connected_components(), c.components.size());
     Mesh out(tm);
-    const auto report = interpolation.reconstruct(x, get(CGAL::vertex_point, out));
+    const auto report = reconstruct(interpolation, tm, x, get(CGAL::vertex_point, out));
     EXPECT_EQ(report.number_of_clamped_faces, 0u);
     const Positions Q = positions(out);
     ASSERT_TRUE(all_finite(Q));
@@ -267,7 +269,7 @@ TEST(Round_trip, ReconstructionEqualsTheMeshUpToARigidMotion)
     // With the mesh as key-frame 0 the reconstruction is placed like it: no motion left.
     interpolation.add_key_frame(tm);
     Mesh placed(tm);
-    interpolation.reconstruct(x, get(CGAL::vertex_point, placed));
+    reconstruct(interpolation, tm, x, get(CGAL::vertex_point, placed));
     const double d = max_distance(positions(placed), P);
     EXPECT_LE(d, 1e-9 * diagonal);
     worst = (std::max)(worst, d / diagonal);
@@ -281,8 +283,8 @@ TEST(Round_trip, TwoComponentsHaveOneAnchorEach)
   Interpolation interpolation(tm);
   ASSERT_EQ(interpolation.number_of_connected_components(), 2u);
   ASSERT_EQ(interpolation.anchor_faces().size(), 2u);
-  EXPECT_EQ(interpolation.anchor_faces()[0], 0u);
-  EXPECT_EQ(interpolation.anchor_faces()[1], closed_tube().triangles.size());
+  EXPECT_EQ(interpolation.anchor_faces()[0], *faces(tm).begin());
+  EXPECT_EQ(interpolation.anchor_faces()[1], *std::next(faces(tm).begin(), std::ptrdiff_t(closed_tube().triangles.size())));
 }
 
 // =============================================================================================
@@ -340,22 +342,22 @@ TEST(Key_frames, ReconstructionOfAKeyFramesCoordinatesIsPlacedLikeKeyFrameZero)
   interpolation.add_key_frame(k0);
   interpolation.add_key_frame(k1);
   Mesh out(k0);
-  interpolation.reconstruct(interpolation.key_frame_coordinates(0), get(CGAL::vertex_point, out));
+  reconstruct(interpolation, k0, key_frame_coordinates(interpolation, k0, 0), get(CGAL::vertex_point, out));
   EXPECT_LE(max_distance(positions(out), positions(k0)), 1e-9 * bbox_diagonal(positions(k0)));
   // Key-frame 1's shape is rebuilt exactly, placed like key-frame 0.
-  interpolation.reconstruct(interpolation.key_frame_coordinates(1), get(CGAL::vertex_point, out));
+  reconstruct(interpolation, k0, key_frame_coordinates(interpolation, k0, 1), get(CGAL::vertex_point, out));
   EXPECT_LE(rigid_distance(positions(out), positions(k1)), 1e-9 * bbox_diagonal(positions(k1)));
 }
 
 TEST(Key_frames, ErrorMeasureIsZeroOnAKeyFrame)
 {
   const Mesh k0 = mesh(closed_tube());
-  const CGAL::Isometry_invariant_coordinates x = CGAL::compute_isometry_invariant_coordinates(k0);
-  const CGAL::Isometric_interpolation_errors e = CGAL::measure_interpolation_errors(k0, x);
+  const Coordinates x = coordinates_of(k0);
+  const ISI::Distortion e = distortion(k0, x);
   EXPECT_EQ(e.edge_length_max, 0.);
   EXPECT_EQ(e.dihedral_max, 0.);
   // And it sees a difference where there is one.
-  const CGAL::Isometric_interpolation_errors f = CGAL::measure_interpolation_errors(mesh(closed_tube(0.5)), x);
+  const ISI::Distortion f = distortion(mesh(closed_tube(0.5)), x);
   EXPECT_GT(f.edge_length_rms, 1e-3);
   EXPECT_GT(f.dihedral_max, 1e-2);
 }
@@ -377,14 +379,14 @@ TEST(Rigid, MeshAndRotatedCopyGiveRigidInBetweens)
   interpolation.add_key_frame(k1);
   const Positions P0 = positions(k0);
   const double diagonal = bbox_diagonal(P0);
-  const CGAL::Isometry_invariant_coordinates x0 = CGAL::compute_isometry_invariant_coordinates(k0);
+  const Coordinates x0 = coordinates_of(k0);
   const Eigen::Vector3d c0 = P0.rowwise().mean(), c1 = positions(k1).rowwise().mean();
   double worst_length = 0., worst_position = 0.;
   for(double t : {0.25, 0.5, 0.75, -0.5, 1.5}) {
     SCOPED_TRACE(t);
     const Positions P = in_between(interpolation, k0, t);
     ASSERT_TRUE(all_finite(P));
-    const double dl = max_relative_length_difference(CGAL::compute_isometry_invariant_coordinates(with_positions(k0, P)), x0);
+    const double dl = max_relative_length_difference(coordinates_of(with_positions(k0, P)), x0);
     EXPECT_LE(dl, 1e-9);
     worst_length = (std::max)(worst_length, dl);
     // The placement is the screw blend: rotation by t * angle about the axis, centroid lerped.
@@ -409,10 +411,10 @@ TEST(Isometry, FlatStripToRolledStripKeepsLengthsAndBeatsLerp)
   Interpolation interpolation(k0);
   interpolation.add_key_frame(k0);
   interpolation.add_key_frame(k1);
-  const CGAL::Isometry_invariant_coordinates target = interpolation.blended_coordinates({0.5, 0.5});
+  const Coordinates target = blended_coordinates(interpolation, k0, {0.5, 0.5});
   const Positions P = in_between(interpolation, k0, 0.5);
   ASSERT_TRUE(all_finite(P));
-  const CGAL::Isometric_interpolation_errors iic = CGAL::measure_interpolation_errors(with_positions(k0, P), target);
+  const ISI::Distortion iic = distortion(with_positions(k0, P), target);
   const double lerp_rms = rms_error(k0, lerp(positions(k0), positions(k1), 0.5), target);
   report_figure("strip_rms_edge_error_iic_percent", 100. * iic.edge_length_rms);
   report_figure("strip_rms_edge_error_lerp_percent", 100. * lerp_rms);
@@ -428,13 +430,13 @@ TEST(Isometry, FlatStripToRolledStripKeepsLengthsAndBeatsLerp)
 TEST(Isometry, BlendedInPlaneAngleModeAlsoKeepsTheStripIsometric)
 {
   Options options;
-  options.in_plane_angle = CGAL::In_plane_angle_mode::BLENDED;
+  options.in_plane_angle = ISI::In_plane_angle::BLENDED;
   const Mesh k0 = mesh(ISI_support::rolled_strip(60, 10, 6., 1., 0.));
   const Mesh k1 = mesh(ISI_support::rolled_strip(60, 10, 6., 1., 1.8 * PI));
   Interpolation interpolation(k0, options);
   interpolation.add_key_frame(k0);
   interpolation.add_key_frame(k1);
-  const CGAL::Isometry_invariant_coordinates target = interpolation.blended_coordinates({0.5, 0.5});
+  const Coordinates target = blended_coordinates(interpolation, k0, {0.5, 0.5});
   const double rms = rms_error(k0, in_between(interpolation, k0, 0.5), target);
   report_figure("strip_rms_edge_error_blended_phi_percent", 100. * rms);
   EXPECT_LT(rms, 1e-3);
@@ -456,8 +458,8 @@ TEST(Angle_wrap, HingeFoldedPastPiFollowsTheShortWay)
   interpolation.add_key_frame(k0);
   interpolation.add_key_frame(k1);
   std::size_t hinge_edge = 0;
-  const auto& x0 = interpolation.key_frame_coordinates(0);
-  const auto& x1 = interpolation.key_frame_coordinates(1);
+  const auto& x0 = key_frame_coordinates(interpolation, k0, 0);
+  const auto& x1 = key_frame_coordinates(interpolation, k0, 1);
   while(x0.is_border[hinge_edge]) ++hinge_edge;
   // The case is what it claims: the two keys are on either side of the branch cut.
   ASSERT_GT(std::abs(x0.dihedral_angles[hinge_edge]), PI - 0.2);
@@ -467,13 +469,13 @@ TEST(Angle_wrap, HingeFoldedPastPiFollowsTheShortWay)
   const double diagonal = bbox_diagonal(positions(k0));
   for(double t : {0., 0.25, 0.5, 0.75, 1.}) {
     SCOPED_TRACE(t);
-    const CGAL::Isometry_invariant_coordinates xt = interpolation.blended_coordinates({1. - t, t});
+    const Coordinates xt = blended_coordinates(interpolation, k0, {1. - t, t});
     EXPECT_NEAR(angle_distance(xt.dihedral_angles[hinge_edge], x0.dihedral_angles[hinge_edge]), t * 0.3, 1e-12);
     const Positions P = in_between(interpolation, k0, t);
     ASSERT_TRUE(all_finite(P));
     // Lengths are equal in both keys, so the in-between is the hinge folded to the lerped angle.
     EXPECT_LE(rigid_distance(P, positions(hinge(a0 + t * (a1 - a0)))), 1e-9 * diagonal);
-    EXPECT_LE(max_relative_length_difference(CGAL::compute_isometry_invariant_coordinates(with_positions(k0, P)), x0),
+    EXPECT_LE(max_relative_length_difference(coordinates_of(with_positions(k0, P)), x0),
               1e-9);
   }
 }
@@ -488,7 +490,7 @@ TEST(Angle_wrap, AccordionFoldedThroughPiStaysIsometric)
   interpolation.add_key_frame(k0);
   interpolation.add_key_frame(k1);
   const double diagonal = bbox_diagonal(positions(k0));
-  const auto& x0 = interpolation.key_frame_coordinates(0);
+  const auto& x0 = key_frame_coordinates(interpolation, k0, 0);
   std::size_t near_pi = 0;
   for(std::size_t k = 0; k < x0.number_of_edges(); ++k)
     if(!x0.is_border[k] && std::abs(x0.dihedral_angles[k]) > PI - 0.2) ++near_pi;
@@ -498,7 +500,7 @@ TEST(Angle_wrap, AccordionFoldedThroughPiStaysIsometric)
     const Positions P = in_between(interpolation, k0, t);
     ASSERT_TRUE(all_finite(P));
     EXPECT_LE(rigid_distance(P, positions(accordion(8, f0 + t * (f1 - f0)))), 1e-9 * diagonal);
-    EXPECT_LE(max_relative_length_difference(CGAL::compute_isometry_invariant_coordinates(with_positions(k0, P)), x0),
+    EXPECT_LE(max_relative_length_difference(coordinates_of(with_positions(k0, P)), x0),
               1e-9);
   }
 }
@@ -536,8 +538,8 @@ TEST(Angle_wrap, InPlaneAngleCrossingZeroIsBlendedTheShortWay)
   std::size_t edge = 0;
   for(int rl = 0; rl < 3 && found_L < 0; ++rl)
     for(int rr = 0; rr < 3 && found_L < 0; ++rr) {
-      const auto x0 = CGAL::compute_isometry_invariant_coordinates(mesh(phi_case(-delta, 0.6, rl, rr)));
-      const auto x1 = CGAL::compute_isometry_invariant_coordinates(mesh(phi_case(delta, 0.2, rl, rr)));
+      const auto x0 = coordinates_of(mesh(phi_case(-delta, 0.6, rl, rr)));
+      const auto x1 = coordinates_of(mesh(phi_case(delta, 0.2, rl, rr)));
       for(std::size_t k = 0; k < x0.number_of_edges(); ++k)
         if(!x0.is_border[k] && ((x0.in_plane_angles[k] < 2. * delta && x1.in_plane_angles[k] > 2. * PI - 2. * delta) ||
                                 (x1.in_plane_angles[k] < 2. * delta && x0.in_plane_angles[k] > 2. * PI - 2. * delta))) {
@@ -548,8 +550,8 @@ TEST(Angle_wrap, InPlaneAngleCrossingZeroIsBlendedTheShortWay)
     }
   ASSERT_GE(found_L, 0) << "no vertex listing gives phi near 0 in one key and near 2 pi in the other";
 
-  for(CGAL::In_plane_angle_mode mode : {CGAL::In_plane_angle_mode::CONSISTENT, CGAL::In_plane_angle_mode::BLENDED}) {
-    const bool is_blended = mode == CGAL::In_plane_angle_mode::BLENDED;
+  for(ISI::In_plane_angle mode : {ISI::In_plane_angle::CONSISTENT, ISI::In_plane_angle::BLENDED}) {
+    const bool is_blended = mode == ISI::In_plane_angle::BLENDED;
     SCOPED_TRACE(is_blended ? "blended phi" : "consistent phi");
     Options options;
     options.in_plane_angle = mode;
@@ -561,16 +563,15 @@ TEST(Angle_wrap, InPlaneAngleCrossingZeroIsBlendedTheShortWay)
     EXPECT_LE(max_distance(in_between(interpolation, k0, 0.), positions(k0)), 1e-9 * diagonal);
     EXPECT_LE(max_distance(in_between(interpolation, k0, 1.), positions(k1)), 1e-9 * diagonal);
 
-    const CGAL::Isometry_invariant_coordinates target = interpolation.blended_coordinates({0.5, 0.5});
+    const Coordinates target = blended_coordinates(interpolation, k0, {0.5, 0.5});
     // A lerp of the raw angles would give about pi; the short way gives about 0.
     EXPECT_LT(angle_distance(target.in_plane_angles[edge], 0.), delta);
-    EXPECT_NEAR(target.dihedral_angles[edge], interpolation.key_frame_coordinates(0).dihedral_angles[edge] +
-                                              0.5 * (interpolation.key_frame_coordinates(1).dihedral_angles[edge] -
-                                                     interpolation.key_frame_coordinates(0).dihedral_angles[edge]),
-                1e-12);
+    const Coordinates x0 = key_frame_coordinates(interpolation, k0, 0), x1 = key_frame_coordinates(interpolation, k0, 1);
+    EXPECT_NEAR(target.dihedral_angles[edge],
+                x0.dihedral_angles[edge] + 0.5 * (x1.dihedral_angles[edge] - x0.dihedral_angles[edge]), 1e-12);
     const Positions P = in_between(interpolation, k0, 0.5);
     ASSERT_TRUE(all_finite(P));
-    const CGAL::Isometry_invariant_coordinates xr = CGAL::compute_isometry_invariant_coordinates(with_positions(k0, P));
+    const Coordinates xr = coordinates_of(with_positions(k0, P));
     EXPECT_LT(angle_distance(xr.in_plane_angles[edge], 0.), delta);
     EXPECT_LT(angle_distance(xr.dihedral_angles[edge], target.dihedral_angles[edge]), is_blended ? 1e-2 : 1e-9);
     // Two faces, one interior edge: with consistent phi the blend is integrable, hence exact.
@@ -604,7 +605,7 @@ TEST(Data_structures, SurfaceMeshAndPolyhedronGiveTheSameInBetween)
   // A non-isometric morph of a mesh with two components, so the least-squares solves matter.
   const Triangle_soup s0 = two_components(0., 0.3 * PI);
   const Triangle_soup s1 = concatenated(closed_tube(2.5, 1.), translated(open_strip(1.5 * PI), 2., 1., 0.));
-  for(const Options& options : {Options(), [] { Options o; o.placement = CGAL::Placement_mode::ANCHOR; o.refinement_iterations = 2; return o; }()}) {
+  for(const Options& options : {Options(), [] { Options o; o.placement = ISI::Placement::ANCHOR; o.refinement_iterations = 2; return o; }()}) {
     const Positions a = in_between_on<Mesh>(s0, s1, 0.4, options);
     const Positions b = in_between_on<Polyhedron>(s0, s1, 0.4, options);
     const Positions c = in_between_on<Polyhedron_with_id>(s0, s1, 0.4, options);
@@ -620,7 +621,7 @@ TEST(Data_structures, FreeFunctionGivesTheClassResult)
 {
   const Mesh k0 = mesh(open_tube(0.)), k1 = mesh(open_tube(2.5));
   Mesh out;
-  const auto report = CGAL::interpolate_isometrically(k0, k1, 0.3, out);
+  const auto report = ISI::interpolate_isometrically(k0, k1, 0.3, out);
   EXPECT_EQ(report.number_of_clamped_faces, 0u);
   ASSERT_EQ(num_vertices(out), num_vertices(k0));
   ASSERT_EQ(num_faces(out), num_faces(k0));
@@ -645,6 +646,119 @@ TEST(Data_structures, KeyFrameThroughAVertexPointMap)
   b.add_key_frame(k0);
   b.add_key_frame(get(CGAL::vertex_point, static_cast<const Mesh&>(holder)));
   EXPECT_LE(max_distance(in_between(a, k0, 0.6), in_between(b, k0, 0.6)), 1e-14 * bbox_diagonal(P1));
+}
+
+// =============================================================================================
+// Value semantics: the object holds factorizations whose solvers point into it
+
+namespace {
+
+/// A non-isometric pair, so that the conjugate-gradient frame solve iterates.
+std::vector<Mesh> value_semantics_key_frames()
+{
+  return {mesh(closed_tube(0., 0.)), mesh(closed_tube(2., 1.))};
+}
+
+Interpolation make_interpolation(const std::vector<Mesh>& keys, const Options& options = Options())
+{
+  Interpolation interpolation(keys[0], options);
+  for(const Mesh& k : keys) interpolation.add_key_frame(k);
+  return interpolation; // a move (or elided): factories are an ordinary use
+}
+
+/// Bitwise equality of two shapes: a moved object must be the same object, not a close one.
+void expect_identical(const Positions& a, const Positions& b)
+{
+  ASSERT_EQ(a.cols(), b.cols());
+  EXPECT_EQ(0, std::memcmp(a.data(), b.data(), sizeof(double) * std::size_t(a.size())));
+}
+
+} // namespace
+
+TEST(Value_semantics, Not_copyable_but_movable)
+{
+  static_assert(!std::is_copy_constructible<Interpolation>::value, "it holds factorizations");
+  static_assert(!std::is_copy_assignable<Interpolation>::value, "it holds factorizations");
+  static_assert(std::is_nothrow_move_constructible<Interpolation>::value, "containers move it");
+  static_assert(std::is_move_assignable<Interpolation>::value, "");
+}
+
+TEST(Value_semantics, A_vector_that_reallocates_gives_the_in_betweens_of_fresh_objects)
+{
+  const std::vector<Mesh> keys = value_semantics_key_frames();
+  for(ISI::Frame_solver solver : {ISI::Frame_solver::CONJUGATE_GRADIENT, ISI::Frame_solver::DIRECT}) {
+    Options options;
+    options.frame_solver = solver;
+    options.polish = true; // the polish keeps pointers too
+    options.polish_iterations = 2;
+    Interpolation fresh = make_interpolation(keys, options);
+    const Positions expected = in_between(fresh, keys[0], 0.5);
+    std::vector<Interpolation> interpolations;
+    for(int i = 0; i < 4; ++i) interpolations.push_back(make_interpolation(keys, options)); // reallocates
+    interpolations.insert(interpolations.begin(), make_interpolation(keys, options));       // moves every element
+    for(Interpolation& interpolation : interpolations) expect_identical(in_between(interpolation, keys[0], 0.5), expected);
+  }
+}
+
+TEST(Value_semantics, A_moved_from_object_assigned_again_works)
+{
+  const std::vector<Mesh> keys = value_semantics_key_frames();
+  Interpolation a = make_interpolation(keys);
+  const Positions expected = in_between(a, keys[0], 0.3);
+  Interpolation b(std::move(a));
+  expect_identical(in_between(b, keys[0], 0.3), expected);
+  a = std::move(b); // the moved-from object takes a state again
+  expect_identical(in_between(a, keys[0], 0.3), expected);
+  // Assigning over a working object replaces it whole: its own set-up is released.
+  Interpolation c = make_interpolation({mesh(open_tube(0.)), mesh(open_tube(2.))});
+  c = std::move(a);
+  expect_identical(in_between(c, keys[0], 0.3), expected);
+  EXPECT_EQ(c.number_of_key_frames(), 2u);
+}
+
+// =============================================================================================
+// Named parameters: every mesh may bring its own point map
+
+TEST(Named_parameters, Point_maps_of_each_mesh_are_read_and_written)
+{
+  const Mesh k0 = mesh(open_tube(0.)), k1 = mesh(open_tube(2.5));
+  // Key-frame 1's points live in a second property of the reference mesh, not in its points.
+  Mesh holder(k0);
+  auto other_points = holder.add_property_map<Mesh::Vertex_index, Point_3>("v:other_points").first;
+  const Positions P1 = positions(k1);
+  Eigen::Index i = 0;
+  for(auto v : vertices(holder)) other_points[v] = Point_3(P1(0, i), P1(1, i), P1(2, i)), ++i;
+
+  Interpolation expected(k0);
+  expected.add_key_frame(k0);
+  expected.add_key_frame(k1);
+  const Positions reference = in_between(expected, k0, 0.6);
+  const double diagonal = bbox_diagonal(P1);
+
+  // The class: add_key_frame(mesh, np) and interpolate(t, mesh, np).
+  Interpolation interpolation(holder);
+  interpolation.add_key_frame(k0);
+  interpolation.add_key_frame(holder, CGAL::parameters::vertex_point_map(other_points));
+  Mesh out(holder);
+  auto out_points = out.add_property_map<Mesh::Vertex_index, Point_3>("v:out_points").first;
+  interpolation.interpolate(0.6, out, CGAL::parameters::vertex_point_map(out_points));
+  Positions written(3, Eigen::Index(num_vertices(out)));
+  i = 0;
+  for(auto v : vertices(out)) written.col(i++) = Eigen::Vector3d(out_points[v].x(), out_points[v].y(), out_points[v].z());
+  EXPECT_LE(max_distance(written, reference), 1e-14 * diagonal);
+  EXPECT_EQ(max_distance(positions(out), positions(holder)), 0.) << "the points of the output were not to change";
+
+  // The free function: np_source, np_target.
+  Mesh result;
+  ISI::interpolate_isometrically(k0, holder, 0.6, result, Options(), CGAL::parameters::default_values(),
+                                 CGAL::parameters::vertex_point_map(other_points));
+  EXPECT_LE(max_distance(positions(result), reference), 1e-14 * diagonal);
+
+  // The coordinates through a point map other than the points.
+  const Coordinates direct = coordinates_of(k1);
+  Edge_coordinate_storage<Mesh> storage;
+  ISI::compute_isometry_invariant_coordinates(holder, edge_map<Mesh>(storage), CGAL::parameters::vertex_point_map(other_points));
+  EXPECT_LE(max_relative_length_difference(to_arrays(holder, storage), direct), 1e-15);
 }
 
 // =============================================================================================
@@ -694,7 +808,7 @@ TEST(Solver_traits, OtherSolversGiveTheSameInBetween)
   // Both frame solvers: the direct one factors the frame system with the traits, the
   // conjugate-gradient one (the default) factors its dual-graph preconditioner with them.
   std::vector<Options> all_options;
-  for(CGAL::Frame_solver frame_solver : {CGAL::Frame_solver::CONJUGATE_GRADIENT, CGAL::Frame_solver::DIRECT})
+  for(ISI::Frame_solver frame_solver : {ISI::Frame_solver::CONJUGATE_GRADIENT, ISI::Frame_solver::DIRECT})
     for(unsigned int iterations : {0u, 2u}) {
       Options o;
       o.frame_solver = frame_solver;
@@ -702,7 +816,7 @@ TEST(Solver_traits, OtherSolversGiveTheSameInBetween)
       all_options.push_back(o);
     }
   for(const Options& options : all_options) {
-    SCOPED_TRACE(std::string(options.frame_solver == CGAL::Frame_solver::DIRECT ? "direct" : "conjugate gradient") +
+    SCOPED_TRACE(std::string(options.frame_solver == ISI::Frame_solver::DIRECT ? "direct" : "conjugate gradient") +
                  " frame solver, refinement iterations " + std::to_string(options.refinement_iterations));
     const Positions reference = in_between_with<CGAL::Default>(k0, k1, 0.4, options);
     ASSERT_TRUE(all_finite(reference));
@@ -730,7 +844,7 @@ TEST(Solver_traits, RepeatedInBetweensReuseTheFactorizationsCorrectly)
   // other weights, then the first weights again, must give the first result again.
   const Mesh k0 = mesh(closed_tube(0., 0.)), k1 = mesh(closed_tube(2.5, 1.));
   Options options;
-  options.frame_solver = CGAL::Frame_solver::DIRECT;
+  options.frame_solver = ISI::Frame_solver::DIRECT;
   CGAL::Isometric_shape_interpolation<Mesh, CGAL::Default, SparseLU_traits> lu(k0, options);
   Interpolation ldlt(k0, options);
   for(Mesh const* k : {&k0, &k1}) { lu.add_key_frame(*k); ldlt.add_key_frame(*k); }
@@ -753,11 +867,11 @@ TEST(Options, AnchorPlacementFixesTheAnchorAndGivesTheSameShape)
   for(std::size_t anchor : {std::size_t(0), std::size_t(300)}) {
     SCOPED_TRACE(anchor);
     Options options;
-    options.placement = CGAL::Placement_mode::ANCHOR;
-    if(anchor != 0) options.anchor_faces = {anchor};
-    Interpolation by_anchor(k0, options);
+    options.placement = ISI::Placement::ANCHOR;
+    const std::vector<Mesh::Face_index> anchor_faces = {*std::next(faces(k0).begin(), std::ptrdiff_t(anchor))};
+    Interpolation by_anchor(k0, anchor_faces, options);
     ASSERT_EQ(by_anchor.anchor_faces().size(), 1u);
-    EXPECT_EQ(by_anchor.anchor_faces()[0], anchor);
+    EXPECT_EQ(by_anchor.anchor_faces()[0], anchor_faces[0]);
     by_anchor.add_key_frame(k0);
     by_anchor.add_key_frame(k1);
     // Key-frames are reproduced: their coordinates are integrable and the anchor is theirs.
@@ -776,8 +890,8 @@ TEST(Options, AnchorPlacementFixesTheAnchorAndGivesTheSameShape)
 
     // Placement changes the rigid motion only: same shape as the default placement with the same anchors.
     Options same_anchors = options;
-    same_anchors.placement = CGAL::Placement_mode::KEY_FRAME_ALIGNMENT;
-    Interpolation by_alignment(k0, same_anchors);
+    same_anchors.placement = ISI::Placement::KEY_FRAME_ALIGNMENT;
+    Interpolation by_alignment(k0, anchor_faces, same_anchors);
     by_alignment.add_key_frame(k0);
     by_alignment.add_key_frame(k1);
     const Positions a = in_between(by_anchor, k0, 0.5), b = in_between(by_alignment, k0, 0.5);
@@ -792,12 +906,11 @@ TEST(Options, AnchorFacesDoNotMatterForIntegrableBlends)
   const Triangle_soup s0 = two_components();
   const Mesh k0 = mesh(s0), k1 = mesh(translated(ISI_support::rotated(s0, 0., 1., 0., 1.), 1., 2., 3.));
   const std::size_t tube_faces = closed_tube().triangles.size();
-  Options options;
-  options.anchor_faces = {tube_faces + 17, 123};
-  Interpolation custom(k0, options), standard(k0);
+  auto face = [&](std::size_t i) { return *std::next(faces(k0).begin(), std::ptrdiff_t(i)); };
+  Interpolation custom(k0, std::vector<Mesh::Face_index>{face(tube_faces + 17), face(123)}, Options()), standard(k0);
   ASSERT_EQ(custom.anchor_faces().size(), 2u);
-  EXPECT_EQ(custom.anchor_faces()[0], 123u);            // component 0 is the tube
-  EXPECT_EQ(custom.anchor_faces()[1], tube_faces + 17); // component 1 is the strip
+  EXPECT_EQ(custom.anchor_faces()[0], face(123));            // component 0 is the tube
+  EXPECT_EQ(custom.anchor_faces()[1], face(tube_faces + 17)); // component 1 is the strip
   for(Interpolation* i : {&custom, &standard}) { i->add_key_frame(k0); i->add_key_frame(k1); }
   const double diagonal = bbox_diagonal(positions(k0));
   EXPECT_LE(max_distance(in_between(custom, k0, 0.4), in_between(standard, k0, 0.4)), 1e-9 * diagonal);
@@ -816,7 +929,7 @@ TEST(Options, RefinementDoesNotIncreaseTheEdgeLengthError)
     Interpolation interpolation(k0, options);
     interpolation.add_key_frame(k0);
     interpolation.add_key_frame(k1);
-    const CGAL::Isometry_invariant_coordinates target = interpolation.blended_coordinates({0.5, 0.5});
+    const Coordinates target = blended_coordinates(interpolation, k0, {0.5, 0.5});
     const Positions P = in_between(interpolation, k0, 0.5);
     ASSERT_TRUE(all_finite(P));
     const double rms = rms_error(k0, P, target);
@@ -835,7 +948,7 @@ TEST(Options, CatmullRomWeightsInterpolateAndAreSmooth)
 {
   const std::vector<Mesh> keys = {mesh(open_tube(0.)), mesh(open_tube(1.)), mesh(open_tube(2.5)), mesh(open_tube(1.5))};
   Options options;
-  options.time_curve = CGAL::Time_curve::CATMULL_ROM;
+  options.time_curve = ISI::Time_curve::CATMULL_ROM;
   Interpolation interpolation(keys[0], options);
   for(const Mesh& k : keys) interpolation.add_key_frame(k);
   for(double t = -1.; t <= 4.; t += 0.125) {
@@ -892,12 +1005,12 @@ TEST(Options, ExtrapolationClampsFacesAndNeverGivesNaN)
   Interpolation interpolation(k0);
   interpolation.add_key_frame(k0);
   interpolation.add_key_frame(k1);
-  CGAL::Isometric_shape_interpolation_report report;
+  Report report;
   const Positions P = blended(interpolation, k0, {5., -4.}, &report);
   EXPECT_TRUE(all_finite(P));
   EXPECT_GE(report.number_of_clamped_faces, 1u);
   report_figure("extrapolated_triangle_clamped_faces", double(report.number_of_clamped_faces));
-  const CGAL::Isometry_invariant_coordinates x = interpolation.blended_coordinates({5., -4.});
+  const Coordinates x = blended_coordinates(interpolation, k0, {5., -4.});
   for(std::size_t k = 0; k < x.number_of_edges(); ++k)
     EXPECT_TRUE(std::isfinite(x.lengths[k]) && std::isfinite(x.dihedral_angles[k]) && std::isfinite(x.in_plane_angles[k]));
   // Within range nothing is clamped.
@@ -924,11 +1037,13 @@ TEST(Options, ThreeKeyFramesWithBlendWeights)
   const std::vector<double> w = {0.2, 0.5, 0.3};
   const Positions P = blended(interpolation, keys[0], w);
   ASSERT_TRUE(all_finite(P));
-  const CGAL::Isometry_invariant_coordinates target = interpolation.blended_coordinates(w);
+  const Coordinates target = blended_coordinates(interpolation, keys[0], w);
+  std::vector<Coordinates> key;
+  for(std::size_t i = 0; i < 3; ++i) key.push_back(key_frame_coordinates(interpolation, keys[0], i));
   // The blended lengths are the weighted sums.
   for(std::size_t k = 0; k < target.number_of_edges(); ++k) {
     double l = 0.;
-    for(std::size_t i = 0; i < 3; ++i) l += w[i] * interpolation.key_frame_coordinates(i).lengths[k];
+    for(std::size_t i = 0; i < 3; ++i) l += w[i] * key[i].lengths[k];
     ASSERT_NEAR(target.lengths[k], l, 1e-14 * l);
   }
   const double rms = rms_error(keys[0], P, target);

@@ -47,8 +47,8 @@ TEST(Properties, Random_meshes_and_rigid_motions)
     const Eigen::Matrix3d R = random_rotation(rng);
     const Eigen::Vector3d t(10. * uniform(rng), 10. * uniform(rng), 10. * uniform(rng));
     const Mesh moved_mesh = with_positions(mesh, moved(P, R, t));
-    const auto x = CGAL::compute_isometry_invariant_coordinates(mesh);
-    const auto y = CGAL::compute_isometry_invariant_coordinates(moved_mesh);
+    const auto x = coordinates_of(mesh);
+    const auto y = coordinates_of(moved_mesh);
     EXPECT_LE(max_relative_length_difference(x, y), 1e-12);
     for(std::size_t k = 0; k < x.number_of_edges(); ++k) {
       EXPECT_LE(angle_distance(x.dihedral_angles[k], y.dihedral_angles[k]), 1e-9) << "edge " << k;
@@ -65,7 +65,7 @@ TEST(Properties, Random_meshes_and_rigid_motions)
     interpolation.add_key_frame(mesh);
     interpolation.add_key_frame(key_1);
     Mesh out(mesh);
-    interpolation.reconstruct(x, out.points());
+    reconstruct(interpolation, mesh, x, out.points());
     EXPECT_LE(rigid_distance(positions(out), P), 1e-9 * diagonal);
     interpolation.interpolate(0., out);
     EXPECT_LE(max_distance(positions(out), P), 1e-9 * diagonal);
@@ -151,9 +151,9 @@ TEST(Robustness, Single_triangle_two_triangles_open_boundaries_and_several_compo
     interpolation.add_key_frame(k0);
     interpolation.add_key_frame(k1);
     const double diagonal = bbox_diagonal(positions(k0));
-    const CGAL::Isometry_invariant_coordinates x0 = CGAL::compute_isometry_invariant_coordinates(k0);
+    const Coordinates x0 = coordinates_of(k0);
     Mesh out(k0);
-    interpolation.reconstruct(x0, out.points());
+    reconstruct(interpolation, k0, x0, out.points());
     EXPECT_LE(max_distance(positions(out), positions(k0)), 1e-9 * diagonal) << "round trip";
     interpolation.interpolate(0., out);
     EXPECT_LE(max_distance(positions(out), positions(k0)), 1e-9 * diagonal) << "key-frame 0";
@@ -162,7 +162,7 @@ TEST(Robustness, Single_triangle_two_triangles_open_boundaries_and_several_compo
     for(double t : {0.25, 0.5, -1., 2.}) {
       interpolation.interpolate(t, out);
       ASSERT_TRUE(all_finite(positions(out))) << "t = " << t;
-      EXPECT_LE(max_relative_length_difference(CGAL::compute_isometry_invariant_coordinates(out), x0), 1e-9) << "t = " << t;
+      EXPECT_LE(max_relative_length_difference(coordinates_of(out), x0), 1e-9) << "t = " << t;
     }
   }
 }

@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Author(s): The Isometric_shape_interpolation authors
 
-// Real key-frames from ../shared/data (issue 2): round trip, key-frame reproduction, rigid
+// Real key-frames from ../shared/data: round trip, key-frame reproduction, rigid
 // in-betweens, and the edge-length error against vertex LERP. The data are read in place,
 // never copied into the repository; without them every test here is skipped, saying why.
 
@@ -58,10 +58,10 @@ double round_trip_error(const Mesh& tm)
 {
   const Positions P = positions(tm);
   const double diagonal = bbox_diagonal(P);
-  const CGAL::Isometry_invariant_coordinates x = CGAL::compute_isometry_invariant_coordinates(tm);
+  const Coordinates x = coordinates_of(tm);
   Interpolation interpolation(tm);
   Mesh out(tm);
-  interpolation.reconstruct(x, get(CGAL::vertex_point, out));
+  reconstruct(interpolation, tm, x, get(CGAL::vertex_point, out));
   double worst = 0.;
   if(interpolation.number_of_connected_components() == 1) {
     const double d = rigid_distance(positions(out), P);
@@ -69,7 +69,7 @@ double round_trip_error(const Mesh& tm)
     worst = d / diagonal;
   }
   interpolation.add_key_frame(tm);
-  interpolation.reconstruct(x, get(CGAL::vertex_point, out));
+  reconstruct(interpolation, tm, x, get(CGAL::vertex_point, out));
   const double d = max_distance(positions(out), P);
   EXPECT_LE(d, 1e-9 * diagonal);
   return (std::max)(worst, d / diagonal);
@@ -103,12 +103,12 @@ Comparison compare_with_lerp(Interpolation& interpolation, const std::vector<Mes
   std::vector<double> w(keys.size(), 0.);
   w[a] = 1. - t;
   w[b] = t;
-  const CGAL::Isometry_invariant_coordinates target = interpolation.blended_coordinates(w);
+  const Coordinates target = blended_coordinates(interpolation, keys[0], w);
   Mesh out(keys[0]);
   interpolation.blend(w, out);
   EXPECT_TRUE(all_finite(positions(out)));
-  const auto iic = CGAL::measure_interpolation_errors(out, target);
-  const auto lin = CGAL::measure_interpolation_errors(
+  const auto iic = distortion(out, target);
+  const auto lin = distortion(
     with_positions(keys[0], lerp(positions(keys[a]), positions(keys[b]), t)), target);
   return {iic.edge_length_rms, lin.edge_length_rms, iic.edge_length_max, lin.edge_length_max};
 }
@@ -183,7 +183,7 @@ TEST_F(Real_data, Plates)
   Interpolation interpolation(keys[0]);
   for(const Mesh& k : keys) interpolation.add_key_frame(k);
   report_figure("plate121_key_frame_reproduction_error_over_diagonal", key_frame_reproduction_error(interpolation, keys));
-  // rolledA -> rolledB: half a roll in x plus half a roll in y is doubly curved (METHOD.md section 9).
+  // rolledA -> rolledB: half a roll in x plus half a roll in y is doubly curved (manual section isi_limits).
   const Comparison ab = compare_with_lerp(interpolation, keys, 1, 2, 0.5);
   report_comparison("plate121_rolledA_rolledB", ab);
   EXPECT_LT(ab.iic_rms, ab.lerp_rms);
@@ -226,7 +226,7 @@ TEST_F(Real_data, RigidCylinders)
   if(!read({"rigid/xcylinder.obj", "rigid/ycylinder.obj", "rigid/zcylinder.obj"}, keys))
     GTEST_SKIP() << "rigid cylinder data missing";
   report_figure("cylinder_round_trip_error_over_diagonal", round_trip_error(keys[0]));
-  const CGAL::Isometry_invariant_coordinates x0 = CGAL::compute_isometry_invariant_coordinates(keys[0]);
+  const Coordinates x0 = coordinates_of(keys[0]);
   const double diagonal = bbox_diagonal(positions(keys[0]));
   double worst_length = 0., worst_shape = 0., lerp_rms = 0.;
   for(std::size_t target : {std::size_t(1), std::size_t(2)}) {
@@ -237,14 +237,14 @@ TEST_F(Real_data, RigidCylinders)
     for(double t : {0.25, 0.5, 0.75}) {
       Mesh out(keys[0]);
       interpolation.interpolate(t, out);
-      const double dl = max_relative_length_difference(CGAL::compute_isometry_invariant_coordinates(out), x0);
+      const double dl = max_relative_length_difference(coordinates_of(out), x0);
       EXPECT_LE(dl, 1e-9) << "cylinder 0 -> " << target << ", t = " << t;
       worst_length = (std::max)(worst_length, dl);
       const double ds = rigid_distance(positions(out), positions(keys[0]));
       EXPECT_LE(ds, 1e-9 * diagonal);
       worst_shape = (std::max)(worst_shape, ds / diagonal);
     }
-    lerp_rms = (std::max)(lerp_rms, CGAL::measure_interpolation_errors(
+    lerp_rms = (std::max)(lerp_rms, distortion(
       with_positions(keys[0], lerp(positions(keys[0]), positions(keys[target]), 0.5)), x0).edge_length_rms);
   }
   report_figure("cylinder_max_relative_edge_length_change_iic", worst_length);
@@ -261,8 +261,8 @@ TEST_F(Real_data, MirrorImageKeyFramesGiveFiniteInBetweensWithTheDocumentedError
     GTEST_SKIP() << "monkey saddle data missing";
   // The premise: the key-frames are isometric (same lengths), reflected (every dihedral angle
   // changes sign), and no rigid motion joins them.
-  const CGAL::Isometry_invariant_coordinates x0 = CGAL::compute_isometry_invariant_coordinates(keys[0]);
-  const CGAL::Isometry_invariant_coordinates x1 = CGAL::compute_isometry_invariant_coordinates(keys[1]);
+  const Coordinates x0 = coordinates_of(keys[0]);
+  const Coordinates x1 = coordinates_of(keys[1]);
   const double length_difference = max_relative_length_difference(x1, x0);
   double largest_angle = 0., sign_change = 0.;
   for(std::size_t k = 0; k < x0.number_of_edges(); ++k) {

@@ -50,7 +50,7 @@ std::vector<Key_frame_pair> cases()
 
 template <typename Interp>
 Positions in_between(const Mesh& a, const Mesh& b, const Options& options, double t,
-                     CGAL::Isometric_shape_interpolation_report* report = nullptr)
+                     Report* report = nullptr)
 {
   Interp interpolation(a, options);
   interpolation.add_key_frame(a);
@@ -68,10 +68,10 @@ TEST(Frame_solvers, Conjugate_gradients_agree_with_the_direct_solve)
   for(const Key_frame_pair& c : cases()) {
     const Mesh a = ISI_support::to_mesh<Mesh>(c.a), b = ISI_support::to_mesh<Mesh>(c.b);
     Options cg, direct;
-    cg.frame_solver = CGAL::Frame_solver::CONJUGATE_GRADIENT;
-    direct.frame_solver = CGAL::Frame_solver::DIRECT;
+    cg.frame_solver = ISI::Frame_solver::CONJUGATE_GRADIENT;
+    direct.frame_solver = ISI::Frame_solver::DIRECT;
     for(double t : {0.25, 0.5, 1.7}) {
-      CGAL::Isometric_shape_interpolation_report report;
+      Report report;
       const Positions P_cg = in_between<Interpolation>(a, b, cg, t, &report);
       const Positions P_direct = in_between<Interpolation>(a, b, direct, t);
       const double d = max_distance(P_cg, P_direct) / bbox_diagonal(positions(a));
@@ -92,7 +92,7 @@ TEST(Frame_solvers, Refinement_iterations_agree_across_frame_solvers)
   const Mesh a = ISI_support::to_mesh<Mesh>(c.a), b = ISI_support::to_mesh<Mesh>(c.b);
   Options cg, direct;
   cg.refinement_iterations = direct.refinement_iterations = 2;
-  direct.frame_solver = CGAL::Frame_solver::DIRECT;
+  direct.frame_solver = ISI::Frame_solver::DIRECT;
   const double d = max_distance(in_between<Interpolation>(a, b, cg, 0.5), in_between<Interpolation>(a, b, direct, 0.5));
   EXPECT_LE(d / bbox_diagonal(positions(a)), 1e-6);
 }
@@ -100,12 +100,12 @@ TEST(Frame_solvers, Refinement_iterations_agree_across_frame_solvers)
 #ifdef CGAL_LINKED_WITH_TBB
 TEST(Concurrency, Parallel_runs_give_identical_positions)
 {
-  typedef CGAL::Isometric_shape_interpolation<Mesh, CGAL::Default, CGAL::Default, CGAL::Default, CGAL::Parallel_tag>
+  typedef CGAL::Isometric_shape_interpolation<Mesh, CGAL::Default, CGAL::Default, CGAL::Parallel_tag>
     Parallel_interpolation;
   // Large enough for the parallel loops to split (they stay sequential below 1024 elements).
   const Mesh a = ISI_support::to_mesh<Mesh>(ISI_support::bent_tube(32, 96, 0.5, 10., 0.));
   const Mesh b = ISI_support::to_mesh<Mesh>(ISI_support::bent_tube(32, 96, 0.5, 10., 1.5 * PI));
-  for(CGAL::Frame_solver solver : {CGAL::Frame_solver::CONJUGATE_GRADIENT, CGAL::Frame_solver::DIRECT}) {
+  for(ISI::Frame_solver solver : {ISI::Frame_solver::CONJUGATE_GRADIENT, ISI::Frame_solver::DIRECT}) {
     Options options;
     options.frame_solver = solver;
     options.refinement_iterations = 1;
@@ -124,11 +124,11 @@ TEST(Concurrency, Parallel_runs_give_identical_positions)
 #ifdef CGAL_ISI_HAS_CHOLMOD
 TEST(Solver_traits, Cholmod_agrees_with_the_default)
 {
-  typedef CGAL::Isometric_shape_interpolation<Mesh, CGAL::Default, CGAL::Cholmod_supernodal_solver_traits>
+  typedef CGAL::Isometric_shape_interpolation<Mesh, CGAL::Default, ISI::Cholmod_supernodal_solver_traits>
     Cholmod_interpolation;
   for(const Key_frame_pair& c : cases()) {
     const Mesh a = ISI_support::to_mesh<Mesh>(c.a), b = ISI_support::to_mesh<Mesh>(c.b);
-    for(CGAL::Frame_solver solver : {CGAL::Frame_solver::CONJUGATE_GRADIENT, CGAL::Frame_solver::DIRECT}) {
+    for(ISI::Frame_solver solver : {ISI::Frame_solver::CONJUGATE_GRADIENT, ISI::Frame_solver::DIRECT}) {
       Options options;
       options.frame_solver = solver;
       const double d = max_distance(in_between<Interpolation>(a, b, options, 0.5),
@@ -234,8 +234,8 @@ TEST(Polish, Lowers_the_energy_monotonically_and_the_length_error)
   linear.add_key_frame(b);
   Mesh out(a);
   linear.interpolate(0.5, out);
-  const auto target = linear.blended_coordinates({0.5, 0.5});
-  const double linear_rms = CGAL::measure_interpolation_errors(out, target).edge_length_rms;
+  const auto target = blended_coordinates(linear, a, {0.5, 0.5});
+  const double linear_rms = distortion(out, target).edge_length_rms;
 
   double previous = std::numeric_limits<double>::infinity();
   for(unsigned int iterations = 1; iterations <= 6; ++iterations) {
@@ -252,7 +252,7 @@ TEST(Polish, Lowers_the_energy_monotonically_and_the_length_error)
     EXPECT_LE(report.polish_final_energy, previous * (1. + 1e-12)) << iterations << " iterations";
     previous = report.polish_final_energy;
     if(iterations == 6) {
-      const double polished_rms = CGAL::measure_interpolation_errors(out, target).edge_length_rms;
+      const double polished_rms = distortion(out, target).edge_length_rms;
       report_figure("doubly_curved_linear_rms", linear_rms);
       report_figure("doubly_curved_polished_rms", polished_rms);
       EXPECT_LT(polished_rms, 0.5 * linear_rms);

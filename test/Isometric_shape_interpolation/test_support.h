@@ -18,7 +18,9 @@
 #include <CGAL/Surface_mesh.h>
 
 #include <CGAL/Isometric_shape_interpolation.h>
-#include <CGAL/Isometric_shape_interpolation/measure_interpolation_errors.h>
+#include <CGAL/Isometric_shape_interpolation/measure_distortion.h>
+
+#include <boost/property_map/property_map.hpp>
 
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
@@ -29,6 +31,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <random>
 #include <sstream>
 #include <string>
@@ -41,7 +44,9 @@ typedef Kernel::Point_3 Point_3;
 typedef CGAL::Surface_mesh<Point_3> Mesh;
 typedef Eigen::Matrix<double, 3, Eigen::Dynamic> Positions; // one column per vertex
 typedef CGAL::Isometric_shape_interpolation<Mesh> Interpolation;
-typedef CGAL::Isometric_shape_interpolation_options Options;
+namespace ISI = CGAL::Isometric_interpolation;
+typedef ISI::Options Options;
+typedef ISI::Report Report;
 
 using ISI_support::PI;
 using ISI_support::Triangle_soup;
@@ -160,9 +165,101 @@ inline double rigid_distance(const Positions& A, const Positions& B)
 /// Vertex LERP of two key-frames, the baseline every test compares with.
 inline Positions lerp(const Positions& A, const Positions& B, double t) { return (1. - t) * A + t * B; }
 
+/// The coordinates of every edge of a mesh in `edges(tm)` order, as the tests compare them. The
+/// package gives them through edge property maps; the functions below convert.
+struct Coordinates
+{
+  std::vector<double> lengths, dihedral_angles, in_plane_angles;
+  std::vector<bool> is_border;
+  std::size_t number_of_edges() const { return lengths.size(); }
+};
+
+/// An edge property map of the package's type, backed by a map the caller keeps.
+template <typename TriangleMesh>
+using Edge_coordinate_storage = std::map<typename boost::graph_traits<TriangleMesh>::edge_descriptor, ISI::Edge_coordinates>;
+
+template <typename TriangleMesh>
+boost::associative_property_map<Edge_coordinate_storage<TriangleMesh>> edge_map(Edge_coordinate_storage<TriangleMesh>& storage)
+{
+  return boost::associative_property_map<Edge_coordinate_storage<TriangleMesh>>(storage);
+}
+
+/// The arrays of the coordinates in `storage`, in `edges(tm)` order.
+template <typename TriangleMesh>
+Coordinates to_arrays(const TriangleMesh& tm, const Edge_coordinate_storage<TriangleMesh>& storage)
+{
+  Coordinates x;
+  for(auto e : edges(tm)) {
+    const ISI::Edge_coordinates& c = storage.at(e);
+    x.lengths.push_back(c.length);
+    x.dihedral_angles.push_back(c.dihedral_angle);
+    x.in_plane_angles.push_back(c.in_plane_angle);
+    x.is_border.push_back(is_border(e, tm));
+  }
+  return x;
+}
+
+/// The map of the arrays x, given in `edges(tm)` order.
+template <typename TriangleMesh>
+Edge_coordinate_storage<TriangleMesh> to_storage(const TriangleMesh& tm, const Coordinates& x)
+{
+  Edge_coordinate_storage<TriangleMesh> storage;
+  std::size_t k = 0;
+  for(auto e : edges(tm)) {
+    ISI::Edge_coordinates& c = storage[e];
+    c.length = x.lengths.at(k);
+    c.dihedral_angle = x.dihedral_angles.at(k);
+    c.in_plane_angle = x.in_plane_angles.at(k);
+    ++k;
+  }
+  return storage;
+}
+
+template <typename TriangleMesh>
+Coordinates coordinates_of(const TriangleMesh& tm)
+{
+  Edge_coordinate_storage<TriangleMesh> storage;
+  ISI::compute_isometry_invariant_coordinates(tm, edge_map<TriangleMesh>(storage));
+  return to_arrays(tm, storage);
+}
+
+/// Key-frame i's coordinates; `reference` is the mesh the interpolation was built on.
+template <typename Interpolation_type, typename TriangleMesh>
+Coordinates key_frame_coordinates(const Interpolation_type& interpolation, const TriangleMesh& reference, std::size_t i)
+{
+  Edge_coordinate_storage<TriangleMesh> storage;
+  interpolation.key_frame_coordinates(i, edge_map<TriangleMesh>(storage));
+  return to_arrays(reference, storage);
+}
+
+template <typename Interpolation_type, typename TriangleMesh>
+Coordinates blended_coordinates(const Interpolation_type& interpolation, const TriangleMesh& reference,
+                                const std::vector<double>& weights)
+{
+  Edge_coordinate_storage<TriangleMesh> storage;
+  interpolation.blended_coordinates(weights, edge_map<TriangleMesh>(storage));
+  return to_arrays(reference, storage);
+}
+
+/// The shape of coordinates x through `interpolation.reconstruct()`, into `output_vpm`.
+template <typename Interpolation_type, typename TriangleMesh, typename OutputVertexPointMap>
+Report reconstruct(Interpolation_type& interpolation, const TriangleMesh& reference, const Coordinates& x,
+                   OutputVertexPointMap output_vpm)
+{
+  Edge_coordinate_storage<TriangleMesh> storage = to_storage(reference, x);
+  return interpolation.reconstruct(edge_map<TriangleMesh>(storage), output_vpm);
+}
+
+/// The distortion of `shape` against the coordinates x (in `edges(shape)` order).
+template <typename TriangleMesh>
+ISI::Distortion distortion(const TriangleMesh& shape, const Coordinates& x)
+{
+  Edge_coordinate_storage<TriangleMesh> storage = to_storage(shape, x);
+  return ISI::measure_distortion(shape, edge_map<TriangleMesh>(storage));
+}
+
 /// The largest relative difference of the edge lengths of two coordinate sets.
-inline double max_relative_length_difference(const CGAL::Isometry_invariant_coordinates& x,
-                                             const CGAL::Isometry_invariant_coordinates& y)
+inline double max_relative_length_difference(const Coordinates& x, const Coordinates& y)
 {
   EXPECT_EQ(x.number_of_edges(), y.number_of_edges());
   double d = 0.;

@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 namespace CGAL {
 namespace Isometric_interpolation {
@@ -52,7 +53,7 @@ struct Distortion
 ///        `vertex_index_map` and `face_index_map`, as in `compute_isometry_invariant_coordinates()`
 ///
 /// \throws Invalid_input if `tm` is not a manifold triangle mesh or is degenerate (see
-///         `compute_isometry_invariant_coordinates()`)
+///         `compute_isometry_invariant_coordinates()`), or a target length is not positive and finite
 template <typename TriangleMesh, typename EdgeCoordinateMap,
           typename NamedParameters = parameters::Default_named_parameters>
 Distortion measure_distortion(const TriangleMesh& tm, EdgeCoordinateMap target,
@@ -67,6 +68,11 @@ Distortion measure_distortion(const TriangleMesh& tm, EdgeCoordinateMap target,
   std::size_t k = 0, interior = 0;
   for(auto e : descriptors.edges) {
     const Edge_coordinates& t = get(target, e);
+    if(!(t.length > 0.) || !std::isfinite(t.length) || !std::isfinite(t.dihedral_angle)) {
+      std::ostringstream out;
+      out << "invalid coordinates: edge " << k << " has a target length that is not positive and finite, or a non-finite angle";
+      throw Invalid_input(out.str());
+    }
     const double error = std::abs(x.lengths[k] - t.length) / t.length;
     distortion.edge_length_mean += error;
     sum2 += error * error;
