@@ -3,8 +3,8 @@
 // Author(s): The Isometric_shape_interpolation authors
 
 // An animation through three key-frames written to files, with one interpolation object: the
-// connectivity is analysed and the vertex system factored once, in the constructor; every
-// frame then costs one numerical factorization of the frame system and a few solves.
+// connectivity is analysed and the constant matrices factored once, in the constructor; every
+// frame then costs a few conjugate-gradient iterations and back-substitutions.
 // The time curve is Catmull-Rom, smooth through the middle key-frame.
 //
 //   animation_sequence [OUTPUT_DIRECTORY [NUMBER_OF_FRAMES]]   (default: animation/ and 25)
@@ -44,8 +44,8 @@ int main(int argc, char* argv[])
   auto sheet = [](double roll) { return ISI_support::to_mesh<Mesh>(ISI_support::rolled_strip(48, 12, 6., 1.5, roll)); };
   const Mesh key_frames[] = {sheet(0.), sheet(ISI_support::PI), sheet(2. * ISI_support::PI)};
 
-  CGAL::Isometric_shape_interpolation_options options;
-  options.time_curve = CGAL::Time_curve::CATMULL_ROM;
+  CGAL::Isometric_interpolation::Options options;
+  options.time_curve = CGAL::Isometric_interpolation::Time_curve::CATMULL_ROM;
   Interpolation interpolation(key_frames[0], options);
   for(const Mesh& key_frame : key_frames) interpolation.add_key_frame(key_frame);
 

@@ -36,7 +36,7 @@ typedef CGAL::Surface_mesh<Kernel::Point_3> Mesh;
 typedef CGAL::Eigen_sparse_matrix<double>::EigenType Eigen_matrix;
 
 #ifdef CGAL_ISI_HAS_CHOLMOD
-typedef CGAL::Cholmod_supernodal_solver_traits Solver_traits;
+typedef CGAL::Isometric_interpolation::Cholmod_supernodal_solver_traits Solver_traits;
 const char* const solver_name = "CHOLMOD supernodal LLT";
 #else
 typedef CGAL::Eigen_solver_traits<Eigen::SparseLU<Eigen_matrix, Eigen::COLAMDOrdering<int>>> Solver_traits;
