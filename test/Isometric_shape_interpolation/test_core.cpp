@@ -119,7 +119,7 @@ double rms_error(const Mesh& ref, const Positions& P, const Coordinates& target)
 // =============================================================================================
 // Coordinates
 
-TEST(Coordinates, HingeHasTheDihedralAngleAndBorderEdgesCarryOnlyALength)
+TEST(Coordinates, Hinge_has_the_dihedral_angle_and_border_edges_carry_only_a_length)
 {
   double sign = 0.;
   for(double alpha : {0.3, 1., 2., 3.}) {
@@ -148,13 +148,13 @@ TEST(Coordinates, HingeHasTheDihedralAngleAndBorderEdgesCarryOnlyALength)
   }
 }
 
-TEST(Coordinates, FlatStripHasZeroDihedralAngles)
+TEST(Coordinates, Flat_strip_has_zero_dihedral_angles)
 {
   const Coordinates x = coordinates_of(mesh(open_strip(0.)));
   for(std::size_t k = 0; k < x.number_of_edges(); ++k) EXPECT_NEAR(x.dihedral_angles[k], 0., 1e-15);
 }
 
-TEST(Coordinates, InvariantUnderRandomRigidMotions)
+TEST(Coordinates, Invariant_under_random_rigid_motions)
 {
   std::mt19937 rng(20260101);
   std::uniform_real_distribution<double> shift(-5., 5.);
@@ -182,7 +182,7 @@ TEST(Coordinates, InvariantUnderRandomRigidMotions)
   }
 }
 
-TEST(Coordinates, InPlaneAngleIsAFunctionOfTheLengths)
+TEST(Coordinates, In_plane_angle_is_a_function_of_the_lengths)
 {
   // CONSISTENT mode recomputes phi from the blended lengths; at a key-frame's own weights this
   // must give back the key-frame's phi (manual section isi_coordinates).
@@ -241,7 +241,7 @@ std::vector<Round_trip_case> round_trip_cases()
 
 } // namespace
 
-TEST(Round_trip, ReconstructionEqualsTheMeshUpToARigidMotion)
+TEST(Round_trip, Reconstruction_equals_the_mesh_up_to_a_rigid_motion)
 {
   double worst = 0.;
   for(const Round_trip_case& c : round_trip_cases()) {
@@ -277,7 +277,7 @@ TEST(Round_trip, ReconstructionEqualsTheMeshUpToARigidMotion)
   report_figure("round_trip_max_error_over_diagonal", worst);
 }
 
-TEST(Round_trip, TwoComponentsHaveOneAnchorEach)
+TEST(Round_trip, Two_components_have_one_anchor_each)
 {
   const Mesh tm = mesh(two_components());
   Interpolation interpolation(tm);
@@ -290,7 +290,7 @@ TEST(Round_trip, TwoComponentsHaveOneAnchorEach)
 // =============================================================================================
 // Key-frame reproduction by the default placement
 
-TEST(Key_frames, TwoKeyFramesReproducedAtZeroAndOne)
+TEST(Key_frames, Two_key_frames_reproduced_at_zero_and_one)
 {
   const Mesh k0 = mesh(closed_tube(0., 0.));
   const Mesh k1 = mesh(ISI_support::rotated(closed_tube(2.5, 1.), 0.6, 0.0, 0.8, 1.3));
@@ -303,7 +303,7 @@ TEST(Key_frames, TwoKeyFramesReproducedAtZeroAndOne)
   EXPECT_LE(max_distance(in_between(interpolation, k0, 1.), positions(k1)), 1e-9 * diagonal);
 }
 
-TEST(Key_frames, ThreeKeyFramesReproducedAtZeroOneAndTwo)
+TEST(Key_frames, Three_key_frames_reproduced_at_zero_one_and_two)
 {
   const std::vector<Mesh> keys = {mesh(closed_tube(0., 0.)), mesh(closed_tube(1.5, 0.5)),
                                   mesh(ISI_support::rotated(closed_tube(3., -0.5), 0., 1., 0., 2.))};
@@ -320,7 +320,7 @@ TEST(Key_frames, ThreeKeyFramesReproducedAtZeroOneAndTwo)
   EXPECT_TRUE(all_finite(a));
 }
 
-TEST(Key_frames, EachComponentIsPlacedOnItsOwn)
+TEST(Key_frames, Each_component_is_placed_on_its_own)
 {
   const Triangle_soup s0 = two_components();
   // Key 1: the tube bends and turns one way, the strip unrolls and moves elsewhere.
@@ -335,7 +335,7 @@ TEST(Key_frames, EachComponentIsPlacedOnItsOwn)
   EXPECT_LE(max_distance(in_between(interpolation, k0, 1.), positions(k1)), 1e-9 * diagonal);
 }
 
-TEST(Key_frames, ReconstructionOfAKeyFramesCoordinatesIsPlacedLikeKeyFrameZero)
+TEST(Key_frames, Reconstruction_of_a_key_frames_coordinates_is_placed_like_key_frame_zero)
 {
   const Mesh k0 = mesh(open_tube(0.)), k1 = mesh(open_tube(2.));
   Interpolation interpolation(k0);
@@ -349,7 +349,7 @@ TEST(Key_frames, ReconstructionOfAKeyFramesCoordinatesIsPlacedLikeKeyFrameZero)
   EXPECT_LE(rigid_distance(positions(out), positions(k1)), 1e-9 * bbox_diagonal(positions(k1)));
 }
 
-TEST(Key_frames, ErrorMeasureIsZeroOnAKeyFrame)
+TEST(Key_frames, Error_measure_is_zero_on_a_key_frame)
 {
   const Mesh k0 = mesh(closed_tube());
   const Coordinates x = coordinates_of(k0);
@@ -365,7 +365,7 @@ TEST(Key_frames, ErrorMeasureIsZeroOnAKeyFrame)
 // =============================================================================================
 // Rigid key-frames give rigid in-betweens
 
-TEST(Rigid, MeshAndRotatedCopyGiveRigidInBetweens)
+TEST(Rigid, Mesh_and_rotated_copy_give_rigid_in_betweens)
 {
   const Triangle_soup s0 = closed_tube();
   const Eigen::Vector3d axis = Eigen::Vector3d(1., 2., 3.).normalized();
@@ -404,7 +404,7 @@ TEST(Rigid, MeshAndRotatedCopyGiveRigidInBetweens)
 // =============================================================================================
 // Exact isometry: a flat strip and the same strip rolled into most of a cylinder
 
-TEST(Isometry, FlatStripToRolledStripKeepsLengthsAndBeatsLerp)
+TEST(Isometry, Flat_strip_to_rolled_strip_keeps_lengths_and_beats_lerp)
 {
   const Mesh k0 = mesh(ISI_support::rolled_strip(60, 10, 6., 1., 0.));
   const Mesh k1 = mesh(ISI_support::rolled_strip(60, 10, 6., 1., 1.8 * PI));
@@ -427,7 +427,7 @@ TEST(Isometry, FlatStripToRolledStripKeepsLengthsAndBeatsLerp)
   EXPECT_LT(d, 1e-2 * bbox_diagonal(positions(k0)));
 }
 
-TEST(Isometry, BlendedInPlaneAngleModeAlsoKeepsTheStripIsometric)
+TEST(Isometry, Blended_in_plane_angle_mode_also_keeps_the_strip_isometric)
 {
   Options options;
   options.in_plane_angle = ISI::In_plane_angle::BLENDED;
@@ -448,7 +448,7 @@ TEST(Isometry, BlendedInPlaneAngleModeAlsoKeepsTheStripIsometric)
 // =============================================================================================
 // Angle wrapping: theta near +-pi, phi crossing 0 / 2 pi
 
-TEST(Angle_wrap, HingeFoldedPastPiFollowsTheShortWay)
+TEST(Angle_wrap, Hinge_folded_past_pi_follows_the_short_way)
 {
   // Key 0 folded to pi - 0.15, key 1 to pi + 0.15: theta jumps from about +pi to about -pi.
   // The in-betweens must fold through pi (a raw average of theta would open the hinge flat).
@@ -480,7 +480,7 @@ TEST(Angle_wrap, HingeFoldedPastPiFollowsTheShortWay)
   }
 }
 
-TEST(Angle_wrap, AccordionFoldedThroughPiStaysIsometric)
+TEST(Angle_wrap, Accordion_folded_through_pi_stays_isometric)
 {
   // Every fold line of the accordion has |theta| near pi, with alternating signs, and crosses
   // the branch cut between the keys.
@@ -529,7 +529,7 @@ Triangle_soup phi_case(double delta, double fold, int rotation_L, int rotation_R
 
 } // namespace
 
-TEST(Angle_wrap, InPlaneAngleCrossingZeroIsBlendedTheShortWay)
+TEST(Angle_wrap, In_plane_angle_crossing_zero_is_blended_the_short_way)
 {
   const double delta = 0.1;
   // Find the listing whose first halfedges put phi on either side of 0 / 2 pi; which halfedge
@@ -598,7 +598,7 @@ Positions in_between_on(const Triangle_soup& s0, const Triangle_soup& s1, double
 
 } // namespace
 
-TEST(Data_structures, SurfaceMeshAndPolyhedronGiveTheSameInBetween)
+TEST(Data_structures, Surface_mesh_and_polyhedron_give_the_same_in_between)
 {
   typedef CGAL::Polyhedron_3<Kernel> Polyhedron;
   typedef CGAL::Polyhedron_3<Kernel, CGAL::Polyhedron_items_with_id_3> Polyhedron_with_id;
@@ -617,7 +617,7 @@ TEST(Data_structures, SurfaceMeshAndPolyhedronGiveTheSameInBetween)
   }
 }
 
-TEST(Data_structures, FreeFunctionGivesTheClassResult)
+TEST(Data_structures, Free_function_gives_the_class_result)
 {
   const Mesh k0 = mesh(open_tube(0.)), k1 = mesh(open_tube(2.5));
   Mesh out;
@@ -631,7 +631,7 @@ TEST(Data_structures, FreeFunctionGivesTheClassResult)
   EXPECT_LE(max_distance(positions(out), in_between(interpolation, k0, 0.3)), 1e-12 * bbox_diagonal(positions(k0)));
 }
 
-TEST(Data_structures, KeyFrameThroughAVertexPointMap)
+TEST(Data_structures, Key_frame_through_a_vertex_point_map)
 {
   const Mesh k0 = mesh(open_tube(0.)), k1 = mesh(open_tube(2.5));
   // Key-frame 1 as points of the reference's vertices, through a property map of the reference.
@@ -801,7 +801,7 @@ Positions in_between_with(const Mesh& k0, const Mesh& k1, double t, const Option
 
 } // namespace
 
-TEST(Solver_traits, OtherSolversGiveTheSameInBetween)
+TEST(Solver_traits, Other_solvers_give_the_same_in_between)
 {
   const Mesh k0 = mesh(two_components(0., 0.3 * PI));
   const Mesh k1 = mesh(concatenated(closed_tube(2.5, 1.), translated(open_strip(1.5 * PI), 2., 1., 0.)));
@@ -838,7 +838,7 @@ TEST(Solver_traits, OtherSolversGiveTheSameInBetween)
   }
 }
 
-TEST(Solver_traits, RepeatedInBetweensReuseTheFactorizationsCorrectly)
+TEST(Solver_traits, Repeated_in_betweens_reuse_the_factorizations_correctly)
 {
   // The frame system is refactored per in-between on a fixed pattern: a second call with
   // other weights, then the first weights again, must give the first result again.
@@ -859,7 +859,7 @@ TEST(Solver_traits, RepeatedInBetweensReuseTheFactorizationsCorrectly)
 // =============================================================================================
 // Options
 
-TEST(Options, AnchorPlacementFixesTheAnchorAndGivesTheSameShape)
+TEST(Options, Anchor_placement_fixes_the_anchor_and_gives_the_same_shape)
 {
   const Mesh k0 = mesh(closed_tube(0., 0.));
   const Mesh k1 = mesh(ISI_support::rotated(closed_tube(2., 1.), 0., 0., 1., 0.7));
@@ -900,7 +900,7 @@ TEST(Options, AnchorPlacementFixesTheAnchorAndGivesTheSameShape)
   }
 }
 
-TEST(Options, AnchorFacesDoNotMatterForIntegrableBlends)
+TEST(Options, Anchor_faces_do_not_matter_for_integrable_blends)
 {
   // Rigid key-frames: every blend is integrable, so any anchor gives the same in-between.
   const Triangle_soup s0 = two_components();
@@ -917,7 +917,7 @@ TEST(Options, AnchorFacesDoNotMatterForIntegrableBlends)
   EXPECT_LE(max_distance(in_between(custom, k0, 1.), positions(k1)), 1e-9 * diagonal);
 }
 
-TEST(Options, RefinementDoesNotIncreaseTheEdgeLengthError)
+TEST(Options, Refinement_does_not_increase_the_edge_length_error)
 {
   // A strongly non-isometric morph: a straight tube into a 270 degree bend.
   const Mesh k0 = mesh(open_tube(0.)), k1 = mesh(open_tube(1.5 * PI));
@@ -944,7 +944,7 @@ TEST(Options, RefinementDoesNotIncreaseTheEdgeLengthError)
   }
 }
 
-TEST(Options, CatmullRomWeightsInterpolateAndAreSmooth)
+TEST(Options, Catmull_Rom_weights_interpolate_and_are_smooth)
 {
   const std::vector<Mesh> keys = {mesh(open_tube(0.)), mesh(open_tube(1.)), mesh(open_tube(2.5)), mesh(open_tube(1.5))};
   Options options;
@@ -975,7 +975,7 @@ TEST(Options, CatmullRomWeightsInterpolateAndAreSmooth)
   EXPECT_TRUE(all_finite(in_between(interpolation, keys[0], 1.5)));
 }
 
-TEST(Options, PiecewiseLinearTimeWeightsExtrapolate)
+TEST(Options, Piecewise_linear_time_weights_extrapolate)
 {
   const Mesh k0 = mesh(open_tube(0.));
   Interpolation interpolation(k0);
@@ -993,7 +993,7 @@ TEST(Options, PiecewiseLinearTimeWeightsExtrapolate)
   EXPECT_NEAR(u[2], 0.25, 1e-15);
 }
 
-TEST(Options, ExtrapolationClampsFacesAndNeverGivesNaN)
+TEST(Options, Extrapolation_clamps_faces_and_never_gives_nan)
 {
   // A triangle whose base shrinks from 1 to 0.5 while its sides shrink less: weights (5, -4)
   // give base 3 and sides 1.47, which violates the triangle inequality.
@@ -1028,7 +1028,7 @@ TEST(Options, ExtrapolationClampsFacesAndNeverGivesNaN)
   EXPECT_LE(report.number_of_clamped_faces, num_faces(t0));
 }
 
-TEST(Options, ThreeKeyFramesWithBlendWeights)
+TEST(Options, Three_key_frames_with_blend_weights)
 {
   // Example-based blending of three poses with arbitrary affine weights.
   const std::vector<Mesh> keys = {mesh(closed_tube(0., 0.)), mesh(closed_tube(1.5, 0.)), mesh(closed_tube(0., 1.5))};

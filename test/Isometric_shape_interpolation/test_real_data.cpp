@@ -136,7 +136,7 @@ TEST_F(Real_data, Finger)
   EXPECT_LT(c.iic_rms, c.lerp_rms);
 }
 
-TEST_F(Real_data, FingerRefinementDoesNotIncreaseTheError)
+TEST_F(Real_data, Finger_refinement_does_not_increase_the_error)
 {
   std::vector<Mesh> keys;
   if(!read({"goast/finger/finger0.ply", "goast/finger/finger1.ply"}, keys)) GTEST_SKIP() << "finger data missing";
@@ -155,7 +155,7 @@ TEST_F(Real_data, FingerRefinementDoesNotIncreaseTheError)
   }
 }
 
-TEST_F(Real_data, CactusThreeKeyFrames)
+TEST_F(Real_data, Cactus_three_key_frames)
 {
   std::vector<Mesh> keys;
   if(!read({"goast/cactus/cactus0.ply", "goast/cactus/cactus1.ply", "goast/cactus/cactus2.ply"}, keys))
@@ -192,7 +192,7 @@ TEST_F(Real_data, Plates)
   EXPECT_LT(flat_a.iic_rms, flat_a.lerp_rms);
 }
 
-TEST_F(Real_data, FinePlate)
+TEST_F(Real_data, Fine_plate)
 {
   std::vector<Mesh> keys;
   if(!read({"goast/plate/plate4SD.ply", "goast/plate/plate4SD_rolledA.ply", "goast/plate/plate4SD_rolledB.ply"}, keys))
@@ -220,7 +220,7 @@ TEST_F(Real_data, Leaf)
   EXPECT_LT(c.iic_rms, c.lerp_rms);
 }
 
-TEST_F(Real_data, RigidCylinders)
+TEST_F(Real_data, Rigid_cylinders)
 {
   std::vector<Mesh> keys;
   if(!read({"rigid/xcylinder.obj", "rigid/ycylinder.obj", "rigid/zcylinder.obj"}, keys))
@@ -252,7 +252,7 @@ TEST_F(Real_data, RigidCylinders)
   report_figure("cylinder_rms_edge_error_lerp_percent", 100. * lerp_rms);
 }
 
-TEST_F(Real_data, MirrorImageKeyFramesGiveFiniteInBetweensWithTheDocumentedError)
+TEST_F(Real_data, Mirror_image_key_frames_give_finite_in_betweens_with_the_documented_error)
 {
   // The manual (section "Limits of a Linear Method") documents this case: the rms edge-length
   // error at t = 0.5 is 28 % (maximum 166 %; vertex LERP 48 %), and the output stays finite.
