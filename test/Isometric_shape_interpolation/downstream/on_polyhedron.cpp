@@ -24,8 +24,8 @@ int main()
       "Polyhedron_3, sequential");
 #ifdef CGAL_LINKED_WITH_TBB
     ok = downstream::in_between_is_rigid<
-           CGAL::Isometric_shape_interpolation<Mesh, CGAL::Default, CGAL::Default, CGAL::Default, CGAL::Parallel_tag>,
-           Mesh>("Polyhedron_3, CGAL::Parallel_tag") && ok;
+           CGAL::Isometric_shape_interpolation<Mesh, CGAL::Default, CGAL::Default, CGAL::Parallel_tag>, Mesh>(
+           "Polyhedron_3, CGAL::Parallel_tag") && ok;
 #endif
     return ok;
   });

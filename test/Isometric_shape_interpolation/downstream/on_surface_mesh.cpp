@@ -25,8 +25,8 @@ int main()
     bool ok = downstream::in_between_is_rigid<CGAL::Isometric_shape_interpolation<Mesh>, Mesh>(
       "Surface_mesh, default solver traits");
 #ifdef CGAL_ISI_HAS_CHOLMOD
-    ok = downstream::in_between_is_rigid<
-           CGAL::Isometric_shape_interpolation<Mesh, CGAL::Default, CGAL::Cholmod_supernodal_solver_traits>, Mesh>(
+    typedef CGAL::Isometric_interpolation::Cholmod_supernodal_solver_traits Cholmod;
+    ok = downstream::in_between_is_rigid<CGAL::Isometric_shape_interpolation<Mesh, CGAL::Default, Cholmod>, Mesh>(
            "Surface_mesh, CHOLMOD solver traits") && ok;
 #endif
     return ok;
