@@ -4,14 +4,16 @@
 # The ctest downstream_cmake: the package as a user gets it. Installs the package from its
 # build tree into a fresh prefix, then configures, builds and runs the outside project beside
 # this file with that prefix on CMAKE_PREFIX_PATH, with the commands the README gives:
-#   cmake --install <build> --prefix <prefix>
-#   cmake -S <project> -B <project build> -DCMAKE_PREFIX_PATH=<prefix>
+#   cmake --install <build> --prefix <prefix>           (and --config <CONFIG>, Release by default)
+#   cmake -S <project> -B <project build> -DCMAKE_BUILD_TYPE=<CONFIG> -DCMAKE_PREFIX_PATH=<prefix>
 #   cmake --build <project build>
 # Run by the package's CMakeLists.txt as
 #   cmake -DPACKAGE_BUILD_DIR=... -DPROJECT_DIR=... -DWORK_DIR=... [-DCONFIG=...]
 #         [-DGENERATOR=... -DGENERATOR_PLATFORM=... -DGENERATOR_TOOLSET=... -DMAKE_PROGRAM=...]
 #         [-DCXX_COMPILER=...] [-DPREFIX_PATH=a|b] [-DEXE_SUFFIX=.exe]
 #         [-DEXPECT_CHOLMOD=ON] [-DEXPECT_TBB=ON] -P run_downstream.cmake
+# GENERATOR to CXX_COMPILER: the settings of the package's build, which the outside project
+# gets too (as -G and CMAKE_<setting>); PREFIX_PATH: its CMAKE_PREFIX_PATH, | for ;.
 # EXPECT_CHOLMOD / EXPECT_TBB: the package's build has that back-end, so the installed package
 # must give the outside project its target, and the program using it must report on it.
 # Everything is written under WORK_DIR, which is emptied first; nothing is downloaded.
@@ -56,18 +58,11 @@ set(configure ${CMAKE_COMMAND} -S "${PROJECT_DIR}" -B "${project_build}" "-DCMAK
 if(GENERATOR)
   list(APPEND configure -G "${GENERATOR}")
 endif()
-if(GENERATOR_PLATFORM)
-  list(APPEND configure -A "${GENERATOR_PLATFORM}")
-endif()
-if(GENERATOR_TOOLSET)
-  list(APPEND configure -T "${GENERATOR_TOOLSET}")
-endif()
-if(MAKE_PROGRAM)
-  list(APPEND configure "-DCMAKE_MAKE_PROGRAM=${MAKE_PROGRAM}")
-endif()
-if(CXX_COMPILER)
-  list(APPEND configure "-DCMAKE_CXX_COMPILER=${CXX_COMPILER}")
-endif()
+foreach(setting GENERATOR_PLATFORM GENERATOR_TOOLSET MAKE_PROGRAM CXX_COMPILER)
+  if(${setting})
+    list(APPEND configure "-DCMAKE_${setting}=${${setting}}")
+  endif()
+endforeach()
 run(${configure})
 
 # The package must come from the prefix, not from an installation elsewhere.
