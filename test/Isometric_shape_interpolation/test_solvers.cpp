@@ -65,7 +65,9 @@ Positions in_between(const Mesh& a, const Mesh& b, const Options& options, doubl
 
 TEST(Frame_solvers, Conjugate_gradients_agree_with_the_direct_solve)
 {
-  for(const Key_frame_pair& c : cases()) {
+  const std::vector<Key_frame_pair> all = cases();
+  for(std::size_t i = 0; i < all.size(); ++i) {
+    const Key_frame_pair& c = all[i];
     const Mesh a = ISI_support::to_mesh<Mesh>(c.a), b = ISI_support::to_mesh<Mesh>(c.b);
     Options cg, direct;
     cg.frame_solver = ISI::Frame_solver::CONJUGATE_GRADIENT;
@@ -79,11 +81,38 @@ TEST(Frame_solvers, Conjugate_gradients_agree_with_the_direct_solve)
       EXPECT_FALSE(report.used_direct_frame_solver_fallback) << c.name;
       EXPECT_GT(report.frame_solver_iterations, 0u) << c.name;
       if(t == 0.5) {
-        report_figure("cg_vs_direct_" + std::to_string(&c - &cases()[0]) + "_relative_distance", d);
+        report_figure("cg_vs_direct_" + std::to_string(i) + "_relative_distance", d);
         std::cout << c.name << ": " << report.frame_solver_iterations << " CG iterations" << std::endl;
       }
     }
   }
+}
+
+TEST(Frame_solvers, Automatic_choice_keeps_the_accuracy_of_the_direct_solve_far_from_isometry)
+{
+  // Poses that differ in proportions: conjugate gradients converge slowly there, and the
+  // automatic choice gives up on them for the direct solve; near isometry it keeps them.
+  const Mesh a = ISI_support::to_mesh<Mesh>(ISI_support::proportioned_tube(16, 64, 0.3, 4., 3., 0.));
+  const Mesh b = ISI_support::to_mesh<Mesh>(ISI_support::proportioned_tube(16, 64, 0.3, 4., 3., 1.));
+  Options direct;
+  direct.frame_solver = ISI::Frame_solver::DIRECT;
+  const double diagonal = bbox_diagonal(positions(b));
+  double worst = 0.;
+  for(double t : {0.125, 0.5, 0.875}) {
+    Report report;
+    const Positions P = in_between<Interpolation>(a, b, Options(), t, &report);
+    const double d = max_distance(P, in_between<Interpolation>(a, b, direct, t)) / diagonal;
+    EXPECT_LE(d, 1e-7) << "t = " << t << ": " << report.frame_solver_choice;
+    EXPECT_FALSE(report.frame_solver_choice.empty());
+    worst = (std::max)(worst, d);
+    std::cout << "t = " << t << ": " << report.frame_solver_choice << std::endl;
+  }
+  report_figure("automatic_vs_direct_far_from_isometry_relative_distance", worst);
+
+  const Key_frame_pair tube = cases()[0];
+  Report report;
+  in_between<Interpolation>(ISI_support::to_mesh<Mesh>(tube.a), ISI_support::to_mesh<Mesh>(tube.b), Options(), 0.5, &report);
+  EXPECT_EQ(report.frame_solver_used, ISI::Frame_solver::CONJUGATE_GRADIENT) << report.frame_solver_choice;
 }
 
 TEST(Frame_solvers, Refinement_iterations_agree_across_frame_solvers)

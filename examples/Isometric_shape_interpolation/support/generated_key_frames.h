@@ -12,6 +12,7 @@
 #include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/helpers.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -94,6 +95,40 @@ inline Triangle_soup bent_tube(std::size_t n_around, std::size_t n_along, double
       const std::size_t i1 = (i + 1) % n_around;
       s.triangles.push_back({bottom, i1, i});
       s.triangles.push_back({top, last + i, last + i1});
+    }
+  }
+  return s;
+}
+
+/// Two poses of one tube that differ in proportions, not only in bending: far from isometric,
+/// as two different animals sharing one connectivity are. `morph` = 0 is the straight tube of
+/// radius r and length L (open ends) of `bent_tube()`; with `morph` = m the first half's
+/// cross-section is stretched by 1 + 0.5 m along x and shrunk by 1 - 0.3 m along y, the second
+/// half is stretched along its length by 1 + 0.5 m, the skin carries waves of relative height
+/// `bumps` m (a pattern of 5 x 7 across the surface), and the axis bends by m `bend` radians
+/// in the x-z plane. With bend = 3 and bumps = 0.5 the linear in-between at m = 1 and t = 0.5
+/// distorts the blended edge lengths by about 3 % rms.
+inline Triangle_soup proportioned_tube(std::size_t n_around, std::size_t n_along, double r, double L, double bend,
+                                       double morph, double bumps = 0.5)
+{
+  Triangle_soup s = bent_tube(n_around, n_along, r, L, 0.);
+  const double m = morph;
+  for(auto& p : s.points) {
+    const double t = p[2] / L;
+    const double first_half = 0.5 - 0.5 * std::tanh(12. * (t - 0.5)); // 1, then a smooth step to 0
+    const double around = std::atan2(p[1], p[0]);
+    const double wave = 1. + bumps * m * std::sin(5. * around + 14. * PI * t) * std::sin(6. * PI * t + 2. * around);
+    p[0] *= (1. + 0.5 * m * first_half) * wave;
+    p[1] *= (1. - 0.3 * m * first_half) * wave;
+    p[2] += 0.5 * m * L * (std::max)(t - 0.5, 0.);
+  }
+  const double length = L * (1. + 0.25 * m), angle = bend * m;
+  if(angle != 0.) {
+    const double R = length / angle;
+    for(auto& p : s.points) {
+      const double a = p[2] / R, x = p[0];
+      p[0] = R * (1. - std::cos(a)) + x * std::cos(a);
+      p[2] = R * std::sin(a) - x * std::sin(a);
     }
   }
   return s;

@@ -55,9 +55,16 @@ enum class Time_curve {
 /// How the frame system (the first of the two least-squares solves) is solved (manual section
 /// \ref isi_frame_solve).
 enum class Frame_solver {
+  /// The cheaper of the two below for each in-between (the default): conjugate gradients while
+  /// their observed rate of convergence predicts that they finish before a direct solve would,
+  /// the direct solve otherwise, and outright on meshes so small that a direct solve costs less
+  /// than a few iterations. The choice is a function of the input only (counts of operations,
+  /// never timings), so results are reproducible; `Report` says which ran and why.
+  AUTOMATIC,
   /// Conjugate gradients preconditioned by the dual-graph Laplacian in the gauge of frames
-  /// propagated along a spanning tree (the default): the only factorization is done once per
-  /// connectivity. Falls back to `DIRECT` if it does not converge.
+  /// propagated along a spanning tree: the only factorization is done once per connectivity.
+  /// Fast when the key-frames are nearly isometric; slow when they are far from it. Falls back
+  /// to `DIRECT` if it does not converge.
   CONJUGATE_GRADIENT,
   /// A sparse factorization of the frame system for every in-between (the paper's way); the
   /// symbolic analysis is reused where the solver traits allow it.
@@ -116,12 +123,12 @@ struct Options
   /// Weight of the bending term of the polish energy relative to the length term; smaller
   /// values favour lengths over bending. Default: 1e-3.
   double bending_weight = 1e-3;
-  /// How the frame system is solved. Default: `Frame_solver::CONJUGATE_GRADIENT`.
-  Frame_solver frame_solver = Frame_solver::CONJUGATE_GRADIENT;
-  /// Stopping rule of `Frame_solver::CONJUGATE_GRADIENT`: the residual relative to the initial
-  /// one; must be in (0, 1). Smaller values cost a few more iterations. What the default
-  /// guarantees is measured in the manual's section \ref isi_performance. Default: 1e-7.
-  double frame_solver_tolerance = 1e-7;
+  /// How the frame system is solved. Default: `Frame_solver::AUTOMATIC`.
+  Frame_solver frame_solver = Frame_solver::AUTOMATIC;
+  /// Stopping rule of the conjugate gradients: the residual relative to the initial one; must
+  /// be in (0, 1). Smaller values cost a few more iterations. What the default gives in
+  /// positions is measured in the manual's section \ref isi_frame_solve. Default: 1e-10.
+  double frame_solver_tolerance = 1e-10;
 };
 
 /// \ingroup PkgIsometricShapeInterpolationRef

@@ -8,7 +8,10 @@
 /// \file Report.h
 /// What a reconstruction reports besides the shape.
 
+#include <CGAL/Isometric_shape_interpolation/Options.h>
+
 #include <cstddef>
+#include <string>
 #include <vector>
 
 namespace CGAL {
@@ -21,8 +24,15 @@ struct Report
   /// Number of faces whose blended edge lengths violated the triangle inequality or were not
   /// positive (it happens under extrapolation); they were clamped, never turned into NaN.
   std::size_t number_of_clamped_faces = 0;
-  /// Conjugate-gradient iterations of the frame solves (0 with `Frame_solver::DIRECT`).
+  /// Conjugate-gradient iterations of the frame solves, those of a solve given up for the
+  /// direct one included (0 when only the direct solve ran).
   std::size_t frame_solver_iterations = 0;
+  /// The frame solver that gave the frames: `Frame_solver::CONJUGATE_GRADIENT` or
+  /// `Frame_solver::DIRECT` (with refinement iterations, that of the last frame solve).
+  Frame_solver frame_solver_used = Frame_solver::CONJUGATE_GRADIENT;
+  /// Why that solver ran, in words (for example the predicted iterations that made
+  /// `Frame_solver::AUTOMATIC` switch to the direct solve).
+  std::string frame_solver_choice;
   /// Whether the conjugate gradients did not converge and the direct frame solve was used.
   bool used_direct_frame_solver_fallback = false;
   /// Iterations of the nonlinear polish (0 when it is off).

@@ -16,7 +16,9 @@
 #include <CGAL/Isometric_shape_interpolation/internal/Frame_unknowns.h>
 
 #include <cmath>
+#include <algorithm>
 #include <deque>
+#include <limits>
 #include <vector>
 
 namespace CGAL {
@@ -28,8 +30,40 @@ class Gauge_preconditioned_frame_solver
 {
 public:
   /// Relative residual (against the initial residual) at which the iterations stop.
-  double tolerance = 1e-7; // set from the options
+  double tolerance = 1e-10; // set from the options
   std::size_t maximum_iterations = 1000;
+
+  enum Status { CONVERGED, NOT_CONVERGED, PREDICTED_SLOWER };
+  struct Result
+  {
+    Status status = CONVERGED;
+    std::size_t iterations = 0;
+    double predicted_remaining_iterations = 0.; // when PREDICTED_SLOWER
+  };
+
+  /// The number of iterations that cost as much as one direct solve of the frame system (a
+  /// numerical factorization of M and a solve with three right-hand sides), estimated from
+  /// operation counts of the factor of the dual Laplacian, never from timings, so that the
+  /// choice it drives is reproducible. M has the dual Laplacian's pattern with 3 x 3 blocks:
+  /// its factorization has about 27 times the multiply-adds. The two constants were fitted to
+  /// the measured ratio of the two costs on this package's systems from 1k to 32k faces (manual
+  /// section isi_frame_solve): a multiply-add of the factorization costs about twice one of a
+  /// solve, and assembling, factoring and projecting add a per-face overhead. Without the
+  /// factor's statistics (solver traits other than Eigen's SimplicialLDLT) the estimate
+  /// assumes the growth of the factor of a surface mesh's graph.
+  double direct_solve_in_iterations() const
+  {
+    const double n = double(m_unknowns->size);
+    double nonzeros = 0., factor_flops = 0.;
+    if(!m_dual_solver.factor_statistics(nonzeros, factor_flops)) {
+      nonzeros = 12. * n * std::log2(n + 2.);
+      factor_flops = 4. * n * std::sqrt(n);
+    }
+    const double solve = 4. * nonzeros + 2. * n;    // operations of one right-hand side
+    const double iteration = 9. * solve + 450. * n; // preconditioner, product with M, updates
+    const double direct = 2. * 27. * factor_flops + 3. * 9. * solve + 15000. * n;
+    return direct / iteration;
+  }
 
   void set_up(const Frame_unknowns& unknowns)
   {
@@ -78,14 +112,18 @@ public:
     m_soft_weight = 0.;
   }
 
-  /// Solves and projects; `frames` receives every face's frame. Returns the iteration count,
-  /// or `maximum_iterations + 1` when the iterations did not converge (frames are then unusable).
-  std::size_t solve(const Frame_problem& problem, std::vector<Matrix3>& frames)
+  /// Solves and projects; `frames` receives every face's frame unless the status is not
+  /// CONVERGED. With a finite `iteration_budget` the iterations stop early (PREDICTED_SLOWER)
+  /// as soon as the observed rate of convergence predicts that more than that many iterations
+  /// remain: the caller has a cheaper way to the answer (manual section isi_frame_solve).
+  Result solve(const Frame_problem& problem, std::vector<Matrix3>& frames,
+               double iteration_budget = std::numeric_limits<double>::infinity())
   {
+    Result result;
     const Frame_unknowns& unknowns = *m_unknowns;
     const std::size_t n = unknowns.size;
     unknowns.set_anchor_frames(problem, frames);
-    if(n == 0) return 0;
+    if(n == 0) return result;
     if(problem.soft_weight != 0. && problem.soft_weight != m_soft_weight) {
       // The refinement adds w I to M, hence to the preconditioner: one more constant factorization.
       m_soft_weight = problem.soft_weight;
@@ -106,31 +144,64 @@ public:
     m_r = m_b - m_ax;
     const double r0 = m_r.norm();
     const double stop = tolerance * (std::max)(r0, 1e-300);
-    std::size_t iterations = 0;
+    std::size_t& iterations = result.iterations;
     if(r0 > 0.) {
       apply_preconditioner(preconditioner, m_r, m_z);
       m_p = m_z;
       double rz = dot(m_r, m_z);
       bool is_converged = false;
+      m_residuals.assign(1, r0);
+      // Judged late enough that erratic first residuals do not mislead, early enough that the
+      // iterations given up cost little against the budget (a seventh of it at most, from 4 to 8).
+      const std::size_t first_checkpoint =
+        std::size_t(std::clamp(iteration_budget / 7., double(MIN_CHECKPOINT), double(MAX_CHECKPOINT)));
       while(iterations < maximum_iterations) {
         ++iterations;
         apply_matrix(problem, m_p, m_ax);
         const double alpha = rz / dot(m_p, m_ax);
         m_x += alpha * m_p;
         m_r -= alpha * m_ax;
-        if(m_r.norm() <= stop) { is_converged = true; break; }
+        const double r = m_r.norm();
+        m_residuals.push_back(r);
+        if(r <= stop) { is_converged = true; break; }
+        if(iterations >= first_checkpoint && (iterations - first_checkpoint) % CHECKPOINT_STEP == 0) {
+          const double remaining = predicted_remaining_iterations(stop);
+          if(remaining > iteration_budget) {
+            result.status = PREDICTED_SLOWER;
+            result.predicted_remaining_iterations = remaining;
+            return result;
+          }
+        }
         apply_preconditioner(preconditioner, m_r, m_z);
         const double rz_next = dot(m_r, m_z);
         m_p = m_z + (rz_next / rz) * m_p;
         rz = rz_next;
       }
-      if(!is_converged || !m_x.allFinite()) return maximum_iterations + 1;
+      if(!is_converged || !m_x.allFinite()) {
+        result.status = NOT_CONVERGED;
+        return result;
+      }
     }
     unknowns.project<ConcurrencyTag>(m_x, frames);
-    return iterations;
+    return result;
   }
 
 private:
+  // The rate of convergence is judged on the second half of the iterations so far, every
+  // second iteration from a first checkpoint between these two.
+  static constexpr std::size_t MIN_CHECKPOINT = 4, MAX_CHECKPOINT = 8, CHECKPOINT_STEP = 2;
+
+  /// Iterations still needed to bring the residual to `stop` at the rate of the second half
+  /// of the iterations so far (infinite if the residual did not decrease there).
+  double predicted_remaining_iterations(double stop) const
+  {
+    const std::size_t k = m_residuals.size() - 1, half = k / 2;
+    const double now = m_residuals[k], before = m_residuals[half];
+    if(!(now < before) || !(now > 0.)) return std::numeric_limits<double>::infinity();
+    const double log_rate = std::log(now / before) / double(k - half);
+    return std::log(stop / now) / log_rate;
+  }
+
   struct Neighbor
   {
     std::size_t unknown; // NONE for an anchor
@@ -223,6 +294,7 @@ private:
   // Per in-between work arrays.
   std::vector<Matrix3> m_face_gauge, m_gauge;
   Dense_matrix m_b, m_x, m_r, m_z, m_p, m_ax;
+  std::vector<double> m_residuals; // per iteration, the first the initial residual
   Row_matrix m_gauged;
 };
 

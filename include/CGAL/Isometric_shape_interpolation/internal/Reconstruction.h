@@ -20,7 +20,10 @@
 #include <CGAL/Isometric_shape_interpolation/internal/Mesh_topology.h>
 #include <CGAL/Isometric_shape_interpolation/internal/Vertex_system.h>
 
+#include <cmath>
+#include <limits>
 #include <memory>
+#include <sstream>
 #include <vector>
 
 namespace CGAL {
@@ -47,6 +50,7 @@ public:
     } else {
       m_cg.tolerance = options.frame_solver_tolerance;
       m_cg.set_up(m_frame_unknowns);
+      m_direct_in_iterations = m_cg.direct_solve_in_iterations();
     }
     m_vertex_system.set_up(topo);
   }
@@ -82,19 +86,45 @@ private:
 
   void solve_frames(const Frame_problem& problem, Report& report)
   {
-    if(m_options.frame_solver == Frame_solver::CONJUGATE_GRADIENT) {
-      const std::size_t iterations = m_cg.solve(problem, m_frames);
-      if(iterations <= m_cg.maximum_iterations) {
-        report.frame_solver_iterations += iterations;
+    typedef Gauge_preconditioned_frame_solver<SolverTraits, ConcurrencyTag> Cg;
+    const Frame_solver choice = m_options.frame_solver;
+    std::ostringstream why;
+    if(choice == Frame_solver::DIRECT) {
+      why << "the direct solve, as the options ask";
+    } else if(choice == Frame_solver::AUTOMATIC && m_direct_in_iterations < SMALL_MESH_ITERATIONS) {
+      why << "the direct solve: on this mesh it costs as much as " << rounded(m_direct_in_iterations)
+          << " conjugate-gradient iterations, fewer than even a fast convergence needs";
+    } else {
+      const double budget = choice == Frame_solver::AUTOMATIC ? m_direct_in_iterations
+                                                               : std::numeric_limits<double>::infinity();
+      const typename Cg::Result result = m_cg.solve(problem, m_frames, budget);
+      report.frame_solver_iterations += result.iterations;
+      if(result.status == Cg::CONVERGED) {
+        report.frame_solver_used = Frame_solver::CONJUGATE_GRADIENT;
+        std::ostringstream converged;
+        converged << "conjugate gradients, converged in " << result.iterations << " iterations";
+        if(choice == Frame_solver::AUTOMATIC)
+          converged << " (a direct solve costs as much as " << rounded(m_direct_in_iterations) << ")";
+        report.frame_solver_choice = converged.str();
         return;
       }
-      // Not converged (a strongly non-integrable blend): the direct solve always answers.
-      report.frame_solver_iterations += m_cg.maximum_iterations;
-      report.used_direct_frame_solver_fallback = true;
-      if(!m_direct) set_up_direct();
+      if(result.status == Cg::PREDICTED_SLOWER) {
+        why << "the direct solve: after " << result.iterations << " conjugate-gradient iterations their rate predicted "
+            << rounded(result.predicted_remaining_iterations) << " more, and a direct solve costs as much as "
+            << rounded(m_direct_in_iterations);
+      } else {
+        // Not converged (a strongly non-integrable blend): the direct solve always answers.
+        report.used_direct_frame_solver_fallback = true;
+        why << "the direct solve: the conjugate gradients did not converge in " << result.iterations << " iterations";
+      }
     }
+    if(!m_direct) set_up_direct();
     m_direct->solve(problem, m_frames);
+    report.frame_solver_used = Frame_solver::DIRECT;
+    report.frame_solver_choice = why.str();
   }
+
+  static long rounded(double x) { return std::isfinite(x) ? std::lround(x) : -1; }
 
   /// The soft targets of the refinement: per face, the rotation that best maps the target
   /// local triangle onto the face of P (its edge vectors, plus the normal onto z so that the
@@ -123,6 +153,11 @@ private:
   Frame_unknowns m_frame_unknowns;
   Gauge_preconditioned_frame_solver<SolverTraits, ConcurrencyTag> m_cg;
   std::unique_ptr<Direct_frame_solver<SolverTraits, ConcurrencyTag>> m_direct; // set up when chosen or needed
+  // What a direct frame solve costs in conjugate-gradient iterations (AUTOMATIC's budget).
+  double m_direct_in_iterations = 0.;
+  // Below this budget AUTOMATIC does not try conjugate gradients: nearly isometric blends take
+  // about ten iterations, and the rate is first judged after eight.
+  static constexpr double SMALL_MESH_ITERATIONS = 12.;
   Vertex_system<SolverTraits, ConcurrencyTag> m_vertex_system;
   // Per in-between work arrays, kept to avoid reallocations.
   std::vector<Matrix3> m_Q, m_frames, m_current_frames;

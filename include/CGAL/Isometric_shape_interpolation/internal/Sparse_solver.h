@@ -125,6 +125,9 @@ public:
   /// Solves in place for the right-hand sides stored row by row.
   bool solve_rows(Row_matrix& B) { return solve_rows_by_columns(*this, B, m_columns, m_solution); }
 
+  /// The size of the factor is not known through the concept.
+  bool factor_statistics(double&, double&) const { return false; }
+
 private:
   SolverTraits m_traits;
   Dense_matrix m_columns, m_solution;
@@ -180,6 +183,29 @@ public:
     } else {
       // Some Eigen solvers (SparseLU) only solve into column-major matrices.
       return solve_rows_by_columns(*this, B, m_columns, m_solution);
+    }
+  }
+
+  /// For Eigen::SimplicialLDLT: the number of off-diagonal entries of L and the sum of their
+  /// squares per column (the multiply-adds of the factorization, up to lower-order terms).
+  bool factor_statistics(double& nonzeros, double& factor_flops) const
+  {
+    if constexpr(Is_simplicial_ldlt<EigenSolver>::value) {
+      // CGAL's traits only give the solver through a non-const member.
+      const EigenSolver& solver = const_cast<CGAL::Eigen_solver_traits<EigenSolver>&>(m_traits).solver();
+      if(solver.info() != Eigen::Success) return false;
+      const auto& L = solver.matrixL().nestedExpression();
+      nonzeros = double(L.nonZeros());
+      factor_flops = 0.;
+      for(Eigen::Index j = 0; j < L.outerSize(); ++j) {
+        const double c = double(L.outerIndexPtr()[j + 1] - L.outerIndexPtr()[j]);
+        factor_flops += c * c;
+      }
+      return true;
+    } else {
+      (void)nonzeros;
+      (void)factor_flops;
+      return false;
     }
   }
 
