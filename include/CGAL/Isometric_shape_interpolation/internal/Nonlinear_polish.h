@@ -124,16 +124,24 @@ public:
       for(int attempt = 0; attempt < 12 && !is_accepted; ++attempt) {
         ++report.polish_factorizations;
         if(!solve_step(damping)) { damping *= 10.; continue; }
-        trial = P;
-        for(std::size_t v = 0; v < topo.number_of_vertices; ++v)
-          if(m_unknown[v] != NONE) trial.col(v) -= m_step.row(Eigen::Index(m_unknown[v])).transpose();
-        const double trial_energy = trial.allFinite() ? evaluate(x, trial, false) : energy + 1.;
+        // A step that raises the energy is shortened before the damping is raised: an energy
+        // costs one pass over the edges, a damping attempt a factorization.
+        double trial_energy = energy + 1.;
+        double scale = 2.;
+        for(int halving = 0; halving <= STEP_HALVINGS && !(trial_energy < energy); ++halving) {
+          scale *= 0.5;
+          trial = P;
+          for(std::size_t v = 0; v < topo.number_of_vertices; ++v)
+            if(m_unknown[v] != NONE) trial.col(v) -= scale * m_step.row(Eigen::Index(m_unknown[v])).transpose();
+          trial_energy = trial.allFinite() ? evaluate(x, trial, false) : energy + 1.;
+        }
         if(trial_energy < energy) {
           const double decrease = (energy - trial_energy) / energy;
           P.swap(trial);
           energy = trial_energy;
           report.polish_energies.push_back(energy);
-          damping = (std::max)(damping / 3., 1e-9);
+          // A full step says the damping may fall; a shortened one that it should rise.
+          damping = scale == 1. ? (std::max)(damping / 3., 1e-9) : damping * 2.;
           is_accepted = true;
           report.polish_iterations = it + 1;
           if(decrease < tolerance) it = maximum_iterations; // converged
@@ -186,6 +194,8 @@ public:
   }
 
 private:
+  static constexpr int STEP_HALVINGS = 3;
+
   struct Hinge
   {
     std::array<std::size_t, 4> v; // i, j, a (left opposite), b (right opposite or NONE)
