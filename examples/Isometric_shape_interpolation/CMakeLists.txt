@@ -1,5 +1,6 @@
-# Examples of the package, each built to build/bin/ and run by ctest on data it makes or carries,
-# and the command-line tool isometric_interpolation with its tests.
+# Examples of the package, each built to build/bin/ and run by ctest on data it makes or carries
+# (interpolate_two_meshes runs on the key-frames of the tool's demo: its test is in
+# demo/Isometric_shape_interpolation/CMakeLists.txt).
 function(isi_add_example name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE Isometric_shape_interpolation isi_warnings)
@@ -14,15 +15,6 @@ if(TARGET Isometric_shape_interpolation_CHOLMOD)
   target_link_libraries(choose_solver PRIVATE Isometric_shape_interpolation_CHOLMOD)
 endif()
 
-# The command-line tool: one translation unit (CGAL headers are slow to compile); every
-# solver of --solver is an instantiation in it, CHOLMOD when the package found it.
-add_executable(isometric_interpolation tool/isometric_interpolation.cpp)
-target_link_libraries(isometric_interpolation PRIVATE Isometric_shape_interpolation isi_warnings)
-if(TARGET Isometric_shape_interpolation_CHOLMOD)
-  target_link_libraries(isometric_interpolation PRIVATE Isometric_shape_interpolation_CHOLMOD)
-endif()
-target_compile_definitions(isometric_interpolation PRIVATE ISI_VERSION="${PROJECT_VERSION}")
-
 # Tests. Every run writes under the build tree, in a directory of its own.
 set(isi_runs ${CMAKE_CURRENT_BINARY_DIR}/runs)
 file(MAKE_DIRECTORY ${isi_runs}/examples)
@@ -32,22 +24,3 @@ add_test(NAME example_polyhedron_with_property_maps COMMAND polyhedron_with_prop
 add_test(NAME example_blend_key_frames COMMAND blend_key_frames WORKING_DIRECTORY ${isi_runs}/examples)
 add_test(NAME example_animation_sequence COMMAND animation_sequence animation 25 WORKING_DIRECTORY ${isi_runs}/examples)
 add_test(NAME example_choose_solver COMMAND choose_solver WORKING_DIRECTORY ${isi_runs}/examples)
-
-# The tool's demo runs first and leaves its key-frames for the other tests (a fixture).
-set(isi_tool_test ${CMAKE_CURRENT_SOURCE_DIR}/tool/tests/test_tool.sh)
-add_test(NAME tool_demo COMMAND bash ${isi_tool_test} demo $<TARGET_FILE:isometric_interpolation> ${isi_runs}/tool)
-set_tests_properties(tool_demo PROPERTIES FIXTURES_SETUP isi_demo_key_frames)
-foreach(case good_input weights missing_file empty_file non_mesh_file truncated_file mismatched_connectivity
-             isolated_vertex bad_option_values wrong_number_of_weights missing_output_directory
-             read_only_output_directory no_partial_output report frames preview quiet_and_progress
-             version_and_help solvers frame_solvers polish demo_options)
-  add_test(NAME tool_${case} COMMAND bash ${isi_tool_test} ${case} $<TARGET_FILE:isometric_interpolation> ${isi_runs}/tool)
-  set_tests_properties(tool_${case} PROPERTIES FIXTURES_REQUIRED isi_demo_key_frames)
-endforeach()
-
-# The example of the core issue, on the demo's key-frames.
-add_test(NAME example_interpolate_two_meshes
-         COMMAND interpolate_two_meshes ${isi_runs}/tool/demo/isometric_interpolation_demo/key_frame_0.off
-                 ${isi_runs}/tool/demo/isometric_interpolation_demo/key_frame_1.off 0.5 in_between.off
-         WORKING_DIRECTORY ${isi_runs}/examples)
-set_tests_properties(example_interpolate_two_meshes PROPERTIES FIXTURES_REQUIRED isi_demo_key_frames)

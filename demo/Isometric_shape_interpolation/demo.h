@@ -10,7 +10,7 @@
 // straight line, so its in-betweens shrink and squash the tube; the isometric in-betweens bend
 // it, keeping its lengths. The key-frames are generated in-process (nothing is downloaded).
 
-#include "../support/generated_key_frames.h"
+#include "support/generated_key_frames.h" // examples/Isometric_shape_interpolation/support/
 
 #include <string>
 #include <vector>

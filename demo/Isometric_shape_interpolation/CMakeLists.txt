@@ -1,0 +1,39 @@
+# The command-line tool isometric_interpolation (built to build/bin/) and its tests.
+
+# One translation unit (CGAL headers are slow to compile); every solver of --solver is an
+# instantiation in it, CHOLMOD when the package found it. The demo's key-frames come from the
+# examples' support header.
+add_executable(isometric_interpolation isometric_interpolation.cpp)
+target_include_directories(isometric_interpolation PRIVATE ${PROJECT_SOURCE_DIR}/examples/Isometric_shape_interpolation)
+target_link_libraries(isometric_interpolation PRIVATE Isometric_shape_interpolation isi_warnings)
+if(TARGET Isometric_shape_interpolation_CHOLMOD)
+  target_link_libraries(isometric_interpolation PRIVATE Isometric_shape_interpolation_CHOLMOD)
+endif()
+target_compile_definitions(isometric_interpolation PRIVATE ISI_VERSION="${PROJECT_VERSION}")
+
+# Tests. Every run writes under the build tree, in a directory of its own.
+set(isi_runs ${CMAKE_CURRENT_BINARY_DIR}/runs)
+set(isi_demo_key_frames ${isi_runs}/tool/demo/isometric_interpolation_demo)
+
+# The tool's demo runs first and leaves its key-frames for the other tests (a fixture).
+set(isi_tool_test ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_tool.sh)
+add_test(NAME tool_demo COMMAND bash ${isi_tool_test} demo $<TARGET_FILE:isometric_interpolation> ${isi_runs}/tool)
+set_tests_properties(tool_demo PROPERTIES FIXTURES_SETUP isi_demo_key_frames)
+foreach(case good_input weights missing_file empty_file non_mesh_file truncated_file mismatched_connectivity
+             isolated_vertex bad_option_values wrong_number_of_weights missing_output_directory
+             read_only_output_directory no_partial_output report frames preview quiet_and_progress
+             version_and_help solvers frame_solvers polish demo_options)
+  add_test(NAME tool_${case} COMMAND bash ${isi_tool_test} ${case} $<TARGET_FILE:isometric_interpolation> ${isi_runs}/tool)
+  set_tests_properties(tool_${case} PROPERTIES FIXTURES_REQUIRED isi_demo_key_frames)
+endforeach()
+
+# The example interpolate_two_meshes on the demo's key-frames (when the examples are built,
+# which the top-level CMakeLists.txt adds before this directory).
+if(TARGET interpolate_two_meshes)
+  file(MAKE_DIRECTORY ${isi_runs}/examples)
+  add_test(NAME example_interpolate_two_meshes
+           COMMAND interpolate_two_meshes ${isi_demo_key_frames}/key_frame_0.off ${isi_demo_key_frames}/key_frame_1.off
+                   0.5 in_between.off
+           WORKING_DIRECTORY ${isi_runs}/examples)
+  set_tests_properties(example_interpolate_two_meshes PROPERTIES FIXTURES_REQUIRED isi_demo_key_frames)
+endif()
