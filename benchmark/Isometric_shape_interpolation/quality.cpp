@@ -18,7 +18,7 @@
 
 #include "support/generated_key_frames.h"
 
-#include <CGAL/Isometric_shape_interpolation/IO/read_key_frame.h>
+#include "read_key_frame.h" // the command-line tool's strict readers (demo/Isometric_shape_interpolation/)
 #include <CGAL/Isometric_shape_interpolation/measure_interpolation_errors.h>
 
 #include <algorithm>
@@ -162,7 +162,7 @@ std::vector<Case> data_cases(const std::string& data_dir, bool quick)
         const std::string path = data_dir + "/" + f;
         if(!file_exists(path)) throw std::runtime_error(path + " not found");
         Mesh m;
-        CGAL::IO::read_key_frame(path, m);
+        ISI_tool::read_key_frame(path, m);
         c.keys.push_back(std::move(m));
       }
     } catch(const std::exception& e) {

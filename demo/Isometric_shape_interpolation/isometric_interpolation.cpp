@@ -11,6 +11,7 @@
 #include "atomic_file.h"
 #include "command_line.h"
 #include "demo.h"
+#include "read_key_frame.h"
 #include "report.h"
 #include "solvers.h"
 #include "svg_preview.h"
@@ -19,7 +20,6 @@
 #include <CGAL/Surface_mesh.h>
 
 #include <CGAL/Isometric_shape_interpolation.h>
-#include <CGAL/Isometric_shape_interpolation/IO/read_key_frame.h>
 #include <CGAL/Isometric_shape_interpolation/compute_isometry_invariant_coordinates.h>
 #include <CGAL/Isometric_shape_interpolation/measure_interpolation_errors.h>
 
@@ -468,7 +468,7 @@ inline int main_with_exit_codes(int argc, char* argv[])
         });
       }
     } else {
-      for(std::size_t i = 0; i < key_frames.size(); ++i) CGAL::IO::read_key_frame(plan.key_frames[i], key_frames[i]);
+      for(std::size_t i = 0; i < key_frames.size(); ++i) read_key_frame(plan.key_frames[i], key_frames[i]);
     }
     record.read_seconds = seconds_since(clock);
     record.number_of_vertices = num_vertices(key_frames[0]);
@@ -484,8 +484,12 @@ inline int main_with_exit_codes(int argc, char* argv[])
   } catch(const Usage_error& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
+  } catch(const Key_frame_file_error& e) {
+    // A refused key-frame file: the message starts with the file name.
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
   } catch(const CGAL::Isometric_shape_interpolation_error& e) {
-    // Bad input: the reader's messages start with the file name.
+    // Bad input the library refuses.
     std::cerr << "error: " << e.what() << "\n";
     return 2;
   } catch(const Write_error& e) {

@@ -2,13 +2,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Author(s): The Isometric_shape_interpolation authors
 
-// Real key-frames from ../shared/data (issue 2): round trip, key-frame reproduction, rigid
+// Real key-frames from ../shared/data: round trip, key-frame reproduction, rigid
 // in-betweens, and the edge-length error against vertex LERP. The data are read in place,
 // never copied into the repository; without them every test here is skipped, saying why.
 
 #include "test_support.h"
 
-#include <CGAL/Isometric_shape_interpolation/IO/read_key_frame.h>
+#include "read_key_frame.h" // the command-line tool's strict readers (demo/Isometric_shape_interpolation/)
 
 using namespace ISI_test;
 
@@ -46,7 +46,7 @@ protected:
         return false;
       }
       meshes.emplace_back();
-      CGAL::IO::read_key_frame(fname, meshes.back());
+      ISI_tool::read_key_frame(fname, meshes.back());
     }
     return true;
   }
@@ -183,7 +183,7 @@ TEST_F(Real_data, Plates)
   Interpolation interpolation(keys[0]);
   for(const Mesh& k : keys) interpolation.add_key_frame(k);
   report_figure("plate121_key_frame_reproduction_error_over_diagonal", key_frame_reproduction_error(interpolation, keys));
-  // rolledA -> rolledB: half a roll in x plus half a roll in y is doubly curved (METHOD.md section 9).
+  // rolledA -> rolledB: half a roll in x plus half a roll in y is doubly curved (manual, section isi_limits).
   const Comparison ab = compare_with_lerp(interpolation, keys, 1, 2, 0.5);
   report_comparison("plate121_rolledA_rolledB", ab);
   EXPECT_LT(ab.iic_rms, ab.lerp_rms);

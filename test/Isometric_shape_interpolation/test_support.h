@@ -6,8 +6,9 @@
 #define CGAL_ISOMETRIC_SHAPE_INTERPOLATION_TEST_SUPPORT_H
 
 // Measurements shared by the test executables: positions of a mesh, distances between shapes
-// (plain and up to a rigid motion), vertex LERP, temporary files. The procedural key-frames
-// come from the examples' support header, shared with the demo and the benchmarks.
+// (plain and up to a rigid motion), vertex LERP, temporary files, the messages of refusals.
+// The procedural key-frames come from the examples' support header, shared with the demo and
+// the benchmarks.
 //
 // The rigid alignment here is written independently of the library's placement code on
 // purpose: a test oracle that shared the code under test could not catch its bugs.
@@ -237,6 +238,28 @@ inline void write_text(const std::string& fname, const std::string& text)
   std::ofstream out(fname);
   out << text;
   ASSERT_TRUE(out.good()) << "cannot write " << fname;
+}
+
+/// The small rolled strip of the bad-input tests (28 vertices, 36 faces), as a soup and a mesh.
+inline Triangle_soup strip() { return ISI_support::rolled_strip(6, 3, 3., 1., 0.5); }
+inline Mesh strip_mesh() { return ISI_support::to_mesh<Mesh>(strip()); }
+
+/// The message of the exception of type `Error` that `f` throws, also printed so that the log
+/// shows what a user would read; fails the test if `f` throws nothing or another type.
+template <typename Error, typename F>
+std::string message_of(F f)
+{
+  try {
+    f();
+  } catch(const Error& e) {
+    std::cout << "[ message ] " << e.what() << std::endl;
+    return e.what();
+  } catch(const std::exception& e) {
+    ADD_FAILURE() << "threw another exception: " << e.what();
+    return std::string();
+  }
+  ADD_FAILURE() << "threw nothing";
+  return std::string();
 }
 
 } // namespace ISI_test

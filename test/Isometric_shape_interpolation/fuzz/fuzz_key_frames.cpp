@@ -2,17 +2,19 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Author(s): The Isometric_shape_interpolation authors
 
-// libFuzzer target over the key-frame readers and the validation behind them. The first byte
-// picks the format; the rest is the file. A file that is accepted becomes both key-frames of
-// an interpolation (so the topology checks, the solves and the placement run on it too).
-// The only acceptable outcomes are success or Isometric_shape_interpolation_error: any crash,
-// sanitizer report, other exception or non-finite output is a finding.
+// libFuzzer target over the key-frame readers of the command-line tool and the library's
+// validation behind them. The first byte picks the format; the rest is the file. A file that is
+// accepted becomes both key-frames of an interpolation (so the topology checks, the solves and
+// the placement run on it too). The only acceptable outcomes are success,
+// ISI_tool::Key_frame_file_error or Isometric_shape_interpolation_error: any crash, sanitizer
+// report, other exception or non-finite output is a finding.
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 
 #include <CGAL/Isometric_shape_interpolation.h>
-#include <CGAL/Isometric_shape_interpolation/IO/read_key_frame.h>
+
+#include "read_key_frame.h" // demo/Isometric_shape_interpolation/: the tool's strict readers
 
 #include <cmath>
 #include <cstdint>
@@ -31,7 +33,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::istringstream in(std::string(reinterpret_cast<const char*>(data) + 1, size - 1), std::ios::binary);
   Mesh mesh;
   try {
-    CGAL::IO::read_key_frame(in, format, mesh, "fuzz input");
+    ISI_tool::read_key_frame(in, format, mesh, "fuzz input");
     if(num_faces(mesh) > 5000) return 0; // keep each run fast
     CGAL::Isometric_shape_interpolation<Mesh> interpolation(mesh);
     interpolation.add_key_frame(mesh);
@@ -42,8 +44,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       const auto& p = out.point(v);
       if(!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z())) std::abort();
     }
+  } catch(const ISI_tool::Key_frame_file_error&) {
+    // a refusal of the file with a message: the expected outcome for bad input
   } catch(const CGAL::Isometric_shape_interpolation_error&) {
-    // a refusal with a message: the expected outcome for bad input
+    // a refusal of the mesh by the library, with a message: expected too
   }
   return 0;
 }

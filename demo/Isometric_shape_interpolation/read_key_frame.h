@@ -2,13 +2,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Author(s): The Isometric_shape_interpolation authors
 
-#ifndef CGAL_ISOMETRIC_SHAPE_INTERPOLATION_IO_READ_KEY_FRAME_H
-#define CGAL_ISOMETRIC_SHAPE_INTERPOLATION_IO_READ_KEY_FRAME_H
+#ifndef CGAL_ISOMETRIC_SHAPE_INTERPOLATION_TOOL_READ_KEY_FRAME_H
+#define CGAL_ISOMETRIC_SHAPE_INTERPOLATION_TOOL_READ_KEY_FRAME_H
 
-// Reading a key-frame file with every check a key-frame needs, so that a bad file is refused
-// with a message naming the file and the problem instead of being half-read or "repaired".
-
-#include <CGAL/Isometric_shape_interpolation/Options.h>
+// The strict key-frame readers of the command-line tool: a key-frame file is read with every
+// check a key-frame needs, so that a bad file is refused with a message naming the file and the
+// problem instead of being half-read, "repaired", or crashing CGAL's reader. What they guard
+// against in CGAL 5.5's readers, with the fuzz seeds and tests that show it: READER_NOTES.md.
 
 #include <CGAL/IO/PLY.h>
 #include <CGAL/Simple_cartesian.h>
@@ -27,20 +27,26 @@
 #include <limits>
 #include <istream>
 #include <map>
+#include <stdexcept>
 #include <numeric>
 #include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
 
-namespace CGAL {
-namespace IO {
+namespace ISI_tool {
 
-namespace Isometric_interpolation_internal {
-
-inline Isometric_shape_interpolation_error file_error(const std::string& fname, const std::string& what)
+/// A key-frame file that is refused: what() starts with the file name and names the problem.
+struct Key_frame_file_error : std::runtime_error
 {
-  return Isometric_shape_interpolation_error(fname + ": " + what);
+  using std::runtime_error::runtime_error;
+};
+
+namespace file_internal {
+
+inline Key_frame_file_error file_error(const std::string& fname, const std::string& what)
+{
+  return Key_frame_file_error(fname + ": " + what);
 }
 
 /// Checks a triangle soup for what a key-frame mesh needs: indices in range, no repeated
@@ -126,9 +132,9 @@ inline void check_triangle_soup(const std::string& fname, std::size_t number_of_
   }
 }
 
-} // namespace Isometric_interpolation_internal
+} // namespace file_internal
 
-namespace Isometric_interpolation_internal {
+namespace file_internal {
 
 /// Parses a number that is the whole of `token` (strtod syntax); false otherwise.
 inline bool parse_number(const std::string& token, double& value)
@@ -488,9 +494,9 @@ void read_stl_soup(const std::string& data, const std::string& name, std::vector
         ++facet;
       }
     }
-  } catch(const Isometric_shape_interpolation_error& e) {
+  } catch(const Key_frame_file_error& e) {
     if(binary_note.empty()) throw;
-    throw Isometric_shape_interpolation_error(e.what() + binary_note);
+    throw Key_frame_file_error(e.what() + binary_note);
   }
   points.swap(read_points);
   polygons.swap(read_polygons);
@@ -823,28 +829,26 @@ template <typename TriangleMesh>
 using Point_of = typename boost::property_traits<
   typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::type>::value_type;
 
-} // namespace Isometric_interpolation_internal
+} // namespace file_internal
 
-/// \ingroup PkgIsometricShapeInterpolationRef
-///
 /// Reads a key-frame mesh in the format `format` (`"off"`, `"obj"`, `"ply"` or `"stl"`) from the
 /// stream `in` into `tm`, with the checks of `read_key_frame(const std::string&, TriangleMesh&)`;
 /// `name` names the stream in messages. Binary PLY and STL need a stream opened in binary mode.
 ///
 /// \tparam TriangleMesh a model of `MutableFaceGraph`
-/// \throws Isometric_shape_interpolation_error whose message starts with `name`
+/// \throws Key_frame_file_error whose message starts with `name`
 template <typename TriangleMesh>
 void read_key_frame(std::istream& in, const std::string& format, TriangleMesh& tm,
                     const std::string& name = "input stream")
 {
-  namespace internal = Isometric_interpolation_internal;
+  namespace internal = file_internal;
   const std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if(data.empty()) throw internal::file_error(name, "the file is empty");
   if(format == "ply") internal::check_ply(data, name); // before CGAL's reader, which trusts the file
   std::istringstream soup_in(data, std::ios::binary);
   std::vector<internal::Point_of<TriangleMesh>> points;
   std::vector<std::vector<std::size_t>> polygons;
-  const auto np = parameters::verbose(false);
+  const auto np = CGAL::parameters::verbose(false);
   bool is_read = false;
   if(format == "off") {
     internal::read_off_soup(data, name, points, polygons); // throws with the line on bad input
@@ -874,8 +878,6 @@ void read_key_frame(std::istream& in, const std::string& format, TriangleMesh& t
   internal::build_key_frame(name, points, polygons, tm);
 }
 
-/// \ingroup PkgIsometricShapeInterpolationRef
-///
 /// Reads a key-frame mesh from `fname` (`.off`, `.obj`, `.ply`, `.stl`: the format from the
 /// extension) into `tm`. Unlike `CGAL::IO::read_polygon_mesh()` it never repairs: a file that
 /// does not parse, has no face, a non-finite coordinate, a face that is not a triangle, an
@@ -884,11 +886,11 @@ void read_key_frame(std::istream& in, const std::string& format, TriangleMesh& t
 /// order. On an exception `tm` is left unchanged.
 ///
 /// \tparam TriangleMesh a model of `MutableFaceGraph`
-/// \throws Isometric_shape_interpolation_error whose message starts with `fname` and names the problem
+/// \throws Key_frame_file_error whose message starts with `fname` and names the problem
 template <typename TriangleMesh>
 void read_key_frame(const std::string& fname, TriangleMesh& tm)
 {
-  namespace internal = Isometric_interpolation_internal;
+  namespace internal = file_internal;
   {
     std::ifstream probe(fname);
     if(!probe) throw internal::file_error(fname, "cannot open the file");
@@ -905,7 +907,6 @@ void read_key_frame(const std::string& fname, TriangleMesh& tm)
   read_key_frame(in, format, tm, fname);
 }
 
-} // namespace IO
-} // namespace CGAL
+} // namespace ISI_tool
 
-#endif // CGAL_ISOMETRIC_SHAPE_INTERPOLATION_IO_READ_KEY_FRAME_H
+#endif // CGAL_ISOMETRIC_SHAPE_INTERPOLATION_TOOL_READ_KEY_FRAME_H
