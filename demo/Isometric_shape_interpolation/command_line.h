@@ -136,8 +136,8 @@ struct Option_spec
   std::function<void(Arguments&, const std::string& option, const std::string& value)> apply;
 };
 
-/// The options, in the order of the help text. Reserved for later issues, one line each:
-/// `--frame-solver direct|cg` (issue 7) and the `--polish...` options (issue 6).
+/// The options, in the order of the help text: the library's options (`--curve` to
+/// `--bending-weight`, the manual's section isi_options) and the tool's own.
 inline const std::vector<Option_spec>& option_table()
 {
   namespace in = command_line_internal;

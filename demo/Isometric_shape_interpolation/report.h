@@ -7,7 +7,8 @@
 
 // What a run of the tool measured, and its JSON form (`--report`). Errors are relative edge
 // lengths (fractions, not percent) and dihedral angles in radians, measured against the
-// blended coordinates of each shape, for the method and for vertex LERP (METHOD.md section 9).
+// blended coordinates of each shape, for the method and for vertex LERP, as
+// `CGAL::measure_interpolation_errors()` computes them (the manual's section isi_usage_class).
 
 #include <CGAL/Isometric_shape_interpolation/measure_interpolation_errors.h>
 
