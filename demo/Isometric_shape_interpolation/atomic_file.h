@@ -14,18 +14,24 @@
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
+#include <chrono>
 #include <csignal>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <ostream>
+#include <random>
 #include <stdexcept>
 #include <string>
+#include <system_error>
+#include <utility>
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <sys/types.h>
-#include <unistd.h>
+// The signal handler may only make async-signal-safe calls: the system's own ones.
+#if !defined(_WIN32)
+#include <unistd.h> // unlink
+#endif
 
 namespace ISI_tool {
 
@@ -38,10 +44,9 @@ struct Write_error : std::runtime_error
 /// The lower-case extension of the file name of `path` without the dot ("" if none).
 inline std::string extension_of(const std::string& path)
 {
-  const std::size_t slash = path.find_last_of('/');
-  const std::size_t dot = path.find_last_of('.');
-  if(dot == std::string::npos || (slash != std::string::npos && dot < slash) || dot + 1 == path.size()) return "";
-  std::string ext = path.substr(dot + 1);
+  std::string ext = std::filesystem::path(path).extension().string();
+  if(ext.size() <= 1) return ""; // none, or a name ending with a dot
+  ext.erase(0, 1);
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
   return ext;
 }
@@ -49,44 +54,58 @@ inline std::string extension_of(const std::string& path)
 /// The directory part of `path` ("." if none).
 inline std::string directory_of(const std::string& path)
 {
-  const std::size_t slash = path.find_last_of('/');
-  if(slash == std::string::npos) return ".";
-  return slash == 0 ? "/" : path.substr(0, slash);
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  return parent.empty() ? "." : parent.string();
 }
 
 inline std::string join_path(const std::string& directory, const std::string& name)
 {
-  return directory.empty() || directory.back() == '/' ? directory + name : directory + "/" + name;
+  return (std::filesystem::path(directory) / name).string();
 }
 
 namespace atomic_file_internal {
 
+namespace fs = std::filesystem;
+
 inline bool is_directory(const std::string& path)
 {
-  struct stat s;
-  return ::stat(path.c_str(), &s) == 0 && S_ISDIR(s.st_mode);
+  std::error_code ec;
+  return fs::is_directory(path, ec);
 }
 
 inline bool exists(const std::string& path)
 {
-  struct stat s;
-  return ::stat(path.c_str(), &s) == 0;
+  std::error_code ec;
+  return fs::exists(path, ec);
+}
+
+/// A suffix that makes the names of this process's temporaries and probes unique among
+/// concurrent runs: 64 random bits, drawn once.
+inline const std::string& unique_suffix()
+{
+  static const std::string suffix = [] {
+    std::random_device device;
+    std::seed_seq seed{device(), device(), unsigned(std::chrono::steady_clock::now().time_since_epoch().count())};
+    std::mt19937_64 generator(seed);
+    char text[17];
+    std::snprintf(text, sizeof(text), "%016llx", static_cast<unsigned long long>(generator()));
+    return std::string(text);
+  }();
+  return suffix;
 }
 
 inline void check_writable_directory(const std::string& directory, const std::string& what)
 {
   if(!exists(directory)) throw Usage_error(what + ": the directory " + directory + " does not exist");
   if(!is_directory(directory)) throw Usage_error(what + ": " + directory + " is not a directory");
-  if(::access(directory.c_str(), W_OK | X_OK) != 0) throw Usage_error(what + ": the directory " + directory + " is not writable");
-  // access() answers yes to root for every directory of a writable mount, also where no file
-  // can be made (/proc, /sys): only creating one tells. The probe is removed at once.
-  const std::string probe = (directory.back() == '/' ? directory : directory + "/") + ".isometric_interpolation-probe-" +
-                            std::to_string(::getpid());
-  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0600);
-  if(fd < 0)
+  // Only creating a file tells whether one can be made: permission bits do not say it for root,
+  // nor for read-only mounts, nor for /proc and /sys, where nobody can. The probe is removed at once.
+  const std::string probe = join_path(directory, ".isometric_interpolation-probe-" + unique_suffix());
+  std::FILE* file = std::fopen(probe.c_str(), "wx");
+  if(file == nullptr)
     throw Usage_error(what + ": cannot create files in the directory " + directory + " (" + std::strerror(errno) + ")");
-  ::close(fd);
-  ::unlink(probe.c_str());
+  std::fclose(file);
+  std::remove(probe.c_str());
 }
 
 /// The temporary being written, for the signal handler (a fixed buffer: async-signal-safe).
@@ -96,9 +115,19 @@ inline char* current_temporary()
   return name;
 }
 
+inline void set_name(char* buffer, const std::string& name)
+{
+  std::strncpy(buffer, name.c_str(), 4095);
+  buffer[4095] = '\0';
+}
+
 extern "C" inline void remove_temporary_and_exit(int signal_number)
 {
+#if defined(_WIN32)
+  if(current_temporary()[0] != '\0') std::remove(current_temporary());
+#else
   if(current_temporary()[0] != '\0') ::unlink(current_temporary());
+#endif
   std::signal(signal_number, SIG_DFL);
   std::raise(signal_number);
 }
@@ -111,10 +140,15 @@ extern "C" inline void remove_temporary_and_exit(int signal_number)
 inline void check_output_file(const std::string& path, const std::string& what)
 {
   namespace in = atomic_file_internal;
-  if(path.empty() || path.back() == '/') throw Usage_error(what + ": '" + path + "' is not a file name");
+  if(path.empty() || !std::filesystem::path(path).has_filename()) throw Usage_error(what + ": '" + path + "' is not a file name");
   if(in::is_directory(path)) throw Usage_error(what + ": " + path + " is a directory, not a file");
   in::check_writable_directory(directory_of(path), what + ": " + path);
-  if(in::exists(path) && ::access(path.c_str(), W_OK) != 0) throw Usage_error(what + ": " + path + " is not writable");
+  if(in::exists(path)) {
+    // Opened for appending, which changes nothing, to know that it could be written.
+    std::FILE* file = std::fopen(path.c_str(), "ab");
+    if(file == nullptr) throw Usage_error(what + ": " + path + " is not writable");
+    std::fclose(file);
+  }
 }
 
 /// Checks that `directory` exists and is writable, or can be created (its parent does and is).
@@ -125,21 +159,26 @@ inline void check_output_directory(const std::string& directory, const std::stri
   if(directory.empty()) throw Usage_error(what + ": the directory name is empty");
   if(in::exists(directory)) { in::check_writable_directory(directory, what); return; }
   std::string trimmed = directory;
-  while(trimmed.size() > 1 && trimmed.back() == '/') trimmed.pop_back();
+  while(trimmed.size() > 1 && (trimmed.back() == '/' || trimmed.back() == char(std::filesystem::path::preferred_separator)))
+    trimmed.pop_back();
   in::check_writable_directory(directory_of(trimmed), what + ": cannot create " + directory);
 }
 
 inline void make_output_directory(const std::string& directory)
 {
   if(atomic_file_internal::is_directory(directory)) return;
-  if(::mkdir(directory.c_str(), 0777) != 0 && !atomic_file_internal::is_directory(directory))
-    throw Write_error(directory + ": cannot create the directory (" + std::strerror(errno) + ")");
+  std::error_code ec;
+  if(!std::filesystem::create_directory(directory, ec) && !atomic_file_internal::is_directory(directory))
+    throw Write_error(directory + ": cannot create the directory (" + ec.message() + ")");
 }
 
 /// Installs handlers so that SIGINT, SIGTERM and SIGHUP remove the temporary being written.
 inline void remove_temporaries_on_signals()
 {
-  for(int s : {SIGINT, SIGTERM, SIGHUP}) std::signal(s, atomic_file_internal::remove_temporary_and_exit);
+  for(int s : {SIGINT, SIGTERM}) std::signal(s, atomic_file_internal::remove_temporary_and_exit);
+#ifdef SIGHUP
+  std::signal(SIGHUP, atomic_file_internal::remove_temporary_and_exit);
+#endif
 }
 
 /// Writes `path` by calling `write(temporary_name)`, which returns false on failure, then
@@ -149,13 +188,13 @@ inline void remove_temporaries_on_signals()
 template <typename Writer>
 void write_atomically(const std::string& path, Writer write)
 {
-  const std::string ext = extension_of(path);
-  const std::string stem = ext.empty() ? path : path.substr(0, path.size() - ext.size() - 1);
-  const std::string temporary = stem + ".partial-" + std::to_string(::getpid()) +
-                                (ext.empty() ? "" : path.substr(stem.size())); // the dot and the extension as given
-  char* pending = atomic_file_internal::current_temporary();
-  std::strncpy(pending, temporary.c_str(), 4095);
-  pending[4095] = '\0';
+  namespace in = atomic_file_internal;
+  const std::filesystem::path target(path);
+  const std::string temporary =
+    (target.parent_path() / (target.stem().string() + ".partial-" + in::unique_suffix() + target.extension().string()))
+      .string(); // the extension as given
+  char* pending = in::current_temporary();
+  in::set_name(pending, temporary);
   bool is_written = false;
   try {
     is_written = write(temporary);
@@ -165,8 +204,13 @@ void write_atomically(const std::string& path, Writer write)
     throw;
   }
   std::string reason;
-  if(!is_written) reason = "the writer failed";
-  else if(std::rename(temporary.c_str(), path.c_str()) != 0) reason = std::strerror(errno);
+  if(!is_written) {
+    reason = "the writer failed";
+  } else {
+    std::error_code ec;
+    std::filesystem::rename(temporary, path, ec); // replaces an existing file, also on Windows
+    if(ec) reason = ec.message();
+  }
   if(!reason.empty()) {
     std::remove(temporary.c_str());
     pending[0] = '\0';

@@ -36,7 +36,11 @@
 #include <string>
 #include <vector>
 
-#include <unistd.h>
+#if defined(_WIN32)
+#include <io.h> // _isatty, _fileno
+#else
+#include <unistd.h> // isatty
+#endif
 
 #ifndef ISI_VERSION
 #define ISI_VERSION "unknown"
@@ -51,6 +55,16 @@ typedef std::chrono::steady_clock Clock;
 inline double seconds_since(Clock::time_point start)
 {
   return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+/// Whether standard error is a terminal, where the progress of a sequence is shown.
+inline bool is_stderr_a_terminal()
+{
+#if defined(_WIN32)
+  return _isatty(_fileno(stderr)) != 0;
+#else
+  return ::isatty(STDERR_FILENO) != 0;
+#endif
 }
 
 /// What to produce, decided (and checked) before anything is read or computed.
@@ -319,7 +333,7 @@ int run(const Arguments& a, const Plan& plan, const std::vector<Mesh>& key_frame
   const bool wants_preview = !plan.preview.empty();
   const std::vector<std::size_t> selection = preview_selection(plan.shapes.size());
   std::vector<std::vector<std::array<double, 3>>> method_points, lerp_points;
-  const bool shows_progress = plan.is_sequence && !a.is_quiet && ::isatty(STDERR_FILENO);
+  const bool shows_progress = plan.is_sequence && !a.is_quiet && is_stderr_a_terminal();
   if(!plan.output_directory.empty()) make_output_directory(plan.output_directory);
 
   Mesh shape(reference), lerp(reference);
