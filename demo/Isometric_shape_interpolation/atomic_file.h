@@ -7,7 +7,9 @@
 
 // Output files of the tool: checked for writability before any computation, written under a
 // temporary name in the same directory and renamed into place, so that a failed or
-// interrupted run never leaves a partial file under the final name.
+// interrupted run never leaves a partial file under the final name. The directory of a
+// sequence is made when it is first needed, and removed again if the run fails before
+// anything is written into it.
 
 #include "command_line.h" // Usage_error
 
@@ -29,8 +31,10 @@
 #include <utility>
 
 // The signal handler may only make async-signal-safe calls: the system's own ones.
-#if !defined(_WIN32)
-#include <unistd.h> // unlink
+#if defined(_WIN32)
+#include <direct.h> // _rmdir
+#else
+#include <unistd.h> // unlink, rmdir
 #endif
 
 namespace ISI_tool {
@@ -94,6 +98,16 @@ inline const std::string& unique_suffix()
   return suffix;
 }
 
+/// The directory `directory`, absolute and normalised, without a trailing separator.
+inline fs::path normalised_directory(const std::string& directory)
+{
+  std::error_code ec;
+  fs::path p = fs::weakly_canonical(fs::absolute(directory, ec), ec);
+  if(ec) p = fs::absolute(directory, ec).lexically_normal();
+  if(!p.has_filename() && p != p.root_path()) p = p.parent_path();
+  return p;
+}
+
 inline void check_writable_directory(const std::string& directory, const std::string& what)
 {
   if(!exists(directory)) throw Usage_error(what + ": the directory " + directory + " does not exist");
@@ -108,8 +122,15 @@ inline void check_writable_directory(const std::string& directory, const std::st
   std::remove(probe.c_str());
 }
 
-/// The temporary being written, for the signal handler (a fixed buffer: async-signal-safe).
+/// The temporary being written and the directory made, for the signal handler (fixed buffers:
+/// async-signal-safe). Empty strings when there is none.
 inline char* current_temporary()
+{
+  static char name[4096] = "";
+  return name;
+}
+
+inline char* current_directory()
 {
   static char name[4096] = "";
   return name;
@@ -125,8 +146,10 @@ extern "C" inline void remove_temporary_and_exit(int signal_number)
 {
 #if defined(_WIN32)
   if(current_temporary()[0] != '\0') std::remove(current_temporary());
+  if(current_directory()[0] != '\0') _rmdir(current_directory()); // only if empty
 #else
   if(current_temporary()[0] != '\0') ::unlink(current_temporary());
+  if(current_directory()[0] != '\0') ::rmdir(current_directory()); // only if empty
 #endif
   std::signal(signal_number, SIG_DFL);
   std::raise(signal_number);
@@ -135,12 +158,17 @@ extern "C" inline void remove_temporary_and_exit(int signal_number)
 } // namespace atomic_file_internal
 
 /// Checks before any computation that `path` can be written as a file: its directory exists
-/// and is writable, and it is not itself a directory. `what` names the option in messages.
+/// and is writable, and it is not itself a directory. A file of `directory_to_make`, the
+/// directory of a sequence that `check_output_directory()` found can be made, only needs a
+/// name. `what` names the option in messages.
 /// \throws Usage_error naming the path and the problem
-inline void check_output_file(const std::string& path, const std::string& what)
+inline void check_output_file(const std::string& path, const std::string& what, const std::string& directory_to_make = "")
 {
   namespace in = atomic_file_internal;
   if(path.empty() || !std::filesystem::path(path).has_filename()) throw Usage_error(what + ": '" + path + "' is not a file name");
+  if(!directory_to_make.empty() &&
+     in::normalised_directory(directory_of(path)) == in::normalised_directory(directory_to_make))
+    return;
   if(in::is_directory(path)) throw Usage_error(what + ": " + path + " is a directory, not a file");
   in::check_writable_directory(directory_of(path), what + ": " + path);
   if(in::exists(path)) {
@@ -152,7 +180,7 @@ inline void check_output_file(const std::string& path, const std::string& what)
 }
 
 /// Checks that `directory` exists and is writable, or can be created (its parent does and is).
-/// Nothing is created: `make_output_directory()` does it when the first file is written.
+/// Nothing is created: `Output_directory::make()` does it when the first file is written.
 inline void check_output_directory(const std::string& directory, const std::string& what)
 {
   namespace in = atomic_file_internal;
@@ -164,15 +192,48 @@ inline void check_output_directory(const std::string& directory, const std::stri
   in::check_writable_directory(directory_of(trimmed), what + ": cannot create " + directory);
 }
 
-inline void make_output_directory(const std::string& directory)
+/// The output directory of a sequence: `make()` creates it if it does not exist. A directory
+/// this run made is removed again, if nothing was written into it, when the object goes out of
+/// scope before `keep()` (a failed run) and on SIGINT, SIGTERM or SIGHUP.
+class Output_directory
 {
-  if(atomic_file_internal::is_directory(directory)) return;
-  std::error_code ec;
-  if(!std::filesystem::create_directory(directory, ec) && !atomic_file_internal::is_directory(directory))
-    throw Write_error(directory + ": cannot create the directory (" + ec.message() + ")");
-}
+public:
+  /// `path` may be empty: then there is no directory and `make()` does nothing.
+  explicit Output_directory(std::string path) : m_path(std::move(path)) {}
+  Output_directory(const Output_directory&) = delete;
+  Output_directory& operator=(const Output_directory&) = delete;
 
-/// Installs handlers so that SIGINT, SIGTERM and SIGHUP remove the temporary being written.
+  ~Output_directory()
+  {
+    if(!m_is_made) return;
+    atomic_file_internal::current_directory()[0] = '\0';
+    std::error_code ec;
+    if(!m_is_kept) std::filesystem::remove(m_path, ec); // fails, leaving it, if it is not empty
+  }
+
+  /// \throws Write_error if it cannot be created
+  void make()
+  {
+    if(m_path.empty() || atomic_file_internal::is_directory(m_path)) return;
+    std::error_code ec;
+    if(!std::filesystem::create_directory(m_path, ec)) {
+      if(atomic_file_internal::is_directory(m_path)) return; // made by someone else meanwhile
+      throw Write_error(m_path + ": cannot create the directory (" + ec.message() + ")");
+    }
+    m_is_made = true;
+    atomic_file_internal::set_name(atomic_file_internal::current_directory(), m_path);
+  }
+
+  /// The run succeeded: the directory stays.
+  void keep() { m_is_kept = true; }
+
+private:
+  std::string m_path;
+  bool m_is_made = false, m_is_kept = false;
+};
+
+/// Installs handlers so that SIGINT, SIGTERM and SIGHUP remove the temporary being written
+/// (and the output directory made, while it is empty).
 inline void remove_temporaries_on_signals()
 {
   for(int s : {SIGINT, SIGTERM}) std::signal(s, atomic_file_internal::remove_temporary_and_exit);

@@ -30,6 +30,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <optional>
 #include <sstream>
@@ -152,12 +153,12 @@ inline Plan make_plan(const Arguments& a)
   }
   if(!plan.preview.empty() && extension_of(plan.preview) != "svg")
     throw Usage_error("--preview: " + plan.preview + ": the preview is an SVG file, its name must end in .svg");
-  // In the demo, the report and preview go into the directory made later.
-  const bool is_in_demo_directory = plan.is_demo;
-  if(!plan.report.empty() && plan.report != "-" && !(is_in_demo_directory && a.report.empty()))
-    check_output_file(plan.report, "--report");
-  if(!plan.preview.empty() && !(is_in_demo_directory && a.preview.empty()))
-    check_output_file(plan.preview, "--preview");
+  // The report and the preview may go into the directory of the sequence that the run makes
+  // (the demo's, or the one of `-n N -o DIR`), checked above.
+  const std::string directory_to_make =
+    plan.output_directory.empty() || std::filesystem::exists(plan.output_directory) ? "" : plan.output_directory;
+  if(!plan.report.empty() && plan.report != "-") check_output_file(plan.report, "--report", directory_to_make);
+  if(!plan.preview.empty()) check_output_file(plan.preview, "--preview", directory_to_make);
   if(!plan.is_demo && plan.shapes.front().file.empty() && plan.output_directory.empty() && plan.report.empty() && plan.preview.empty())
     throw Usage_error(std::string("nothing to write: give ") + (plan.is_sequence ? "-o DIRECTORY" : "-o FILE") +
                       ", --report or --preview");
@@ -299,7 +300,8 @@ inline Preview make_preview(const Plan& plan, const Mesh& reference, const std::
 
 /// The interpolation itself, for one choice of solver traits.
 template <typename SolverTraits>
-int run(const Arguments& a, const Plan& plan, const std::vector<Mesh>& key_frames, Run_record& record, Clock::time_point start)
+int run(const Arguments& a, const Plan& plan, const std::vector<Mesh>& key_frames, Output_directory& output_directory,
+        Run_record& record, Clock::time_point start)
 {
   typedef CGAL::Isometric_shape_interpolation<Mesh, CGAL::Default, SolverTraits> Interpolation;
   const Mesh& reference = key_frames.front();
@@ -334,7 +336,7 @@ int run(const Arguments& a, const Plan& plan, const std::vector<Mesh>& key_frame
   const std::vector<std::size_t> selection = preview_selection(plan.shapes.size());
   std::vector<std::vector<std::array<double, 3>>> method_points, lerp_points;
   const bool shows_progress = plan.is_sequence && !a.is_quiet && is_stderr_a_terminal();
-  if(!plan.output_directory.empty()) make_output_directory(plan.output_directory);
+  output_directory.make();
 
   Mesh shape(reference), lerp(reference);
   for(std::size_t k = 0; k < plan.shapes.size(); ++k) {
@@ -471,10 +473,11 @@ inline int main_with_exit_codes(int argc, char* argv[])
     record.bending_weight = a.options.bending_weight;
 
     Clock::time_point clock = Clock::now();
+    Output_directory output_directory(plan.output_directory); // made when first needed
     std::vector<Mesh> key_frames(plan.key_frames.size());
     if(plan.is_demo) {
       const std::vector<ISI_support::Triangle_soup> soups = Demo::key_frames();
-      make_output_directory(plan.output_directory);
+      output_directory.make();
       for(std::size_t i = 0; i < soups.size(); ++i) {
         key_frames[i] = ISI_support::to_mesh<Mesh>(soups[i]);
         write_atomically(plan.key_frames[i], [&](const std::string& temporary) {
@@ -490,8 +493,9 @@ inline int main_with_exit_codes(int argc, char* argv[])
     record.number_of_edges = num_edges(key_frames[0]);
 
     const int status = with_solver(a.solver, [&](auto tag) {
-      return run<typename decltype(tag)::type>(a, plan, key_frames, record, start);
+      return run<typename decltype(tag)::type>(a, plan, key_frames, output_directory, record, start);
     });
+    output_directory.keep();
     // The demo's summary is its main output; elsewhere stdout is kept for `--report -`.
     if(!a.is_quiet) print_summary(plan, record, plan.is_demo && plan.report != "-" ? std::cout : std::cerr);
     return status;

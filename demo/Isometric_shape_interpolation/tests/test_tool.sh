@@ -464,6 +464,30 @@ demo_options)
   run -o no_such_directory/demo
   expect_error no_such_directory
   ;;
+demo_next_step)
+  # The last line of the demo's summary, typed as shown in a fresh directory with the demo's
+  # key-frames as A.off and B.off: -o DIR makes DIR, and the preview goes into it.
+  cp "$k0" A.off
+  cp "$k1" B.off
+  line=$(sed -n 's/^Your own key-frames: //p' "$work/demo/out.txt")
+  read -r -a words <<<"$line"
+  [ "${words[0]:-}" = isometric_interpolation ] || fail "the demo does not end with a command line: '$line'"
+  run "${words[@]:1}"
+  expect_status 0
+  for i in 0 1 2 3 4 5 6; do [ -s "DIR/frame_000$i.off" ] || fail "DIR/frame_000$i.off missing: $last"; done
+  [ -s DIR/preview.svg ] || fail "DIR/preview.svg missing: $last"
+  # The same with the report in the new directory too.
+  run "${words[@]:1}" --report DIR2/report.json -o DIR2
+  expect_status 0
+  [ -s DIR2/report.json ] && [ -s DIR2/frame_0006.off ] || fail "DIR2/report.json or the frames missing: $last"
+  ls DIR DIR2 | grep -q partial && fail "temporary files left behind: $last"
+  # A run that fails (a bad key-frame) leaves no directory behind.
+  printf 'OFF\n3 1 0\n0 0 0\n1 0 0\nnan 1 0\n3 0 1 2\n' >bad.off
+  run -n 7 -o DIR3 --preview DIR3/preview.svg --report DIR3/report.json A.off bad.off
+  expect_error bad.off
+  [ -e DIR3 ] && fail "a failed run left the directory DIR3: $last"
+  expect_only A.off B.off bad.off DIR DIR2
+  ;;
 *)
   fail "unknown case"
   ;;
