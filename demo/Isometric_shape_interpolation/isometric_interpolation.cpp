@@ -347,14 +347,7 @@ int run(const Arguments& a, const Plan& plan, const std::vector<Mesh>& key_frame
     if(shows_progress) std::cerr << "\rshape " << (k + 1) << "/" << plan.shapes.size() << std::flush;
 
     clock = Clock::now();
-    const CGAL::Isometric_shape_interpolation_report report = interpolation->blend(s.weights, shape);
-    s.number_of_clamped_faces = report.number_of_clamped_faces;
-    s.frame_solver_iterations = report.frame_solver_iterations;
-    s.used_direct_frame_solver_fallback = report.used_direct_frame_solver_fallback;
-    s.polish_iterations = report.polish_iterations;
-    s.polish_factorizations = report.polish_factorizations;
-    s.polish_initial_energy = report.polish_initial_energy;
-    s.polish_final_energy = report.polish_final_energy;
+    s.blend = interpolation->blend(s.weights, shape);
     s.blend_seconds = seconds_since(clock);
 
     clock = Clock::now();
@@ -382,8 +375,8 @@ int run(const Arguments& a, const Plan& plan, const std::vector<Mesh>& key_frame
       method_points.push_back(points_of(shape));
       lerp_points.push_back(points_of(lerp));
     }
-    if(s.number_of_clamped_faces > 0 && !a.is_quiet)
-      std::cerr << (shows_progress ? "\n" : "") << "warning: " << parameter_label(s) << ": " << s.number_of_clamped_faces
+    if(s.blend.number_of_clamped_faces > 0 && !a.is_quiet)
+      std::cerr << (shows_progress ? "\n" : "") << "warning: " << parameter_label(s) << ": " << s.blend.number_of_clamped_faces
                 << " faces had blended lengths violating the triangle inequality and were clamped\n";
     record.shapes.push_back(std::move(s));
   }
@@ -499,23 +492,14 @@ inline int main_with_exit_codes(int argc, char* argv[])
     // The demo's summary is its main output; elsewhere stdout is kept for `--report -`.
     if(!a.is_quiet) print_summary(plan, record, plan.is_demo && plan.report != "-" ? std::cout : std::cerr);
     return status;
-  } catch(const Usage_error& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 2;
-  } catch(const Key_frame_file_error& e) {
-    // A refused key-frame file: the message starts with the file name.
-    std::cerr << "error: " << e.what() << "\n";
-    return 2;
-  } catch(const CGAL::Isometric_shape_interpolation_error& e) {
-    // Bad input the library refuses.
-    std::cerr << "error: " << e.what() << "\n";
-    return 2;
-  } catch(const Write_error& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 1;
   } catch(const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
-    return 1;
+    // 2 for bad usage or bad input: the tool's checks, a refused key-frame file (its message
+    // starts with the file name), what the library refuses; 1 for anything else (Write_error).
+    const bool is_bad_input = dynamic_cast<const Usage_error*>(&e) != nullptr ||
+                              dynamic_cast<const Key_frame_file_error*>(&e) != nullptr ||
+                              dynamic_cast<const CGAL::Isometric_shape_interpolation_error*>(&e) != nullptr;
+    return is_bad_input ? 2 : 1;
   }
 }
 

@@ -10,6 +10,7 @@
 // blended coordinates of each shape, for the method and for vertex LERP, as
 // `CGAL::measure_interpolation_errors()` computes them (the manual's section isi_usage_class).
 
+#include <CGAL/Isometric_shape_interpolation.h>
 #include <CGAL/Isometric_shape_interpolation/measure_interpolation_errors.h>
 
 #include <cmath>
@@ -34,12 +35,10 @@ struct Shape_record
   std::optional<double> time;  // the parameter along the sequence, if the shape has one
   std::vector<double> weights; // the blend weights (from the time, or given)
   std::string file;            // where it was written ("" if nowhere)
-  std::size_t number_of_clamped_faces = 0;
-  std::size_t frame_solver_iterations = 0; // conjugate-gradient iterations (0: direct solve)
-  bool used_direct_frame_solver_fallback = false;
-  std::size_t polish_iterations = 0;
-  std::size_t polish_factorizations = 0; // one per damping attempt: the polish's cost
-  double polish_initial_energy = 0., polish_final_energy = 0.;
+  // What the blend reports: clamped faces, conjugate-gradient iterations of the frame solve
+  // (0: direct solve) and its fallback, the polish's iterations, factorizations (one per damping
+  // attempt: its cost) and energies.
+  CGAL::Isometric_shape_interpolation_report blend;
   Measured_errors method, lerp;
   double blend_seconds = 0., measure_seconds = 0., write_seconds = 0.;
 };
@@ -116,12 +115,12 @@ inline std::string to_json(const Run_record& run)
         << ", \"weights\": [";
     for(std::size_t k = 0; k < s.weights.size(); ++k) out << (k ? ", " : "") << in::number(s.weights[k]);
     out << "], \"file\": " << (s.file.empty() ? "null" : in::string(s.file))
-        << ", \"clamped_faces\": " << s.number_of_clamped_faces
-        << ", \"frame_solver_iterations\": " << s.frame_solver_iterations
-        << ", \"direct_frame_solver_fallback\": " << (s.used_direct_frame_solver_fallback ? "true" : "false")
-        << ", \"polish\": {\"iterations\": " << s.polish_iterations
-        << ", \"factorizations\": " << s.polish_factorizations << ", \"initial_energy\": "
-        << in::number(s.polish_initial_energy) << ", \"final_energy\": " << in::number(s.polish_final_energy) << "}"
+        << ", \"clamped_faces\": " << s.blend.number_of_clamped_faces
+        << ", \"frame_solver_iterations\": " << s.blend.frame_solver_iterations
+        << ", \"direct_frame_solver_fallback\": " << (s.blend.used_direct_frame_solver_fallback ? "true" : "false")
+        << ", \"polish\": {\"iterations\": " << s.blend.polish_iterations
+        << ", \"factorizations\": " << s.blend.polish_factorizations << ", \"initial_energy\": "
+        << in::number(s.blend.polish_initial_energy) << ", \"final_energy\": " << in::number(s.blend.polish_final_energy) << "}"
         << ",\n     \"method\": " << in::errors(s.method)
         << ",\n     \"lerp\": " << in::errors(s.lerp)
         << ",\n     \"timings\": {\"blend\": " << in::number(s.blend_seconds) << ", \"measure\": "

@@ -49,6 +49,17 @@ expect_only() {
   done
   [ -z "$extra" ] || fail "files left behind:$extra: $last"
 }
+# same_shape A.off B.off TOLERANCE: both files have the same words, the numbers equal up to TOLERANCE.
+same_shape() {
+  python3 - "$@" <<'EOF'
+import sys
+a = open(sys.argv[1]).read().split()
+b = open(sys.argv[2]).read().split()
+assert len(a) == len(b)
+d = max((abs(float(x) - float(y)) for x, y in zip(a[1:], b[1:])), default=0)
+assert d < float(sys.argv[3]), d
+EOF
+}
 # json_check FILE EXPRESSION...: every Python EXPRESSION on the parsed JSON `r` is true (one run).
 json_check() {
   local file=$1
@@ -401,14 +412,7 @@ solvers)
     expect_status 0
   done
   for s in $solvers; do
-    python3 - "ldlt.off" "$s.off" <<'EOF' || fail "--solver $s differs from ldlt"
-import sys
-a = open(sys.argv[1]).read().split()
-b = open(sys.argv[2]).read().split()
-assert len(a) == len(b)
-d = max((abs(float(x) - float(y)) for x, y in zip(a[1:], b[1:])), default=0)
-assert d < 1e-8, d
-EOF
+    same_shape ldlt.off "$s.off" 1e-8 || fail "--solver $s differs from ldlt"
   done
   run --refine 2 --placement anchor --phi blended -o options.off "$k0" "$k1"
   expect_status 0
@@ -419,14 +423,7 @@ frame_solvers)
   expect_status 0
   run --frame-solver direct -o direct.off --report direct.json "$k0" "$k1"
   expect_status 0
-  python3 - cg.off direct.off <<'EOF' || fail "--frame-solver direct differs from cg"
-import sys
-a = open(sys.argv[1]).read().split()
-b = open(sys.argv[2]).read().split()
-assert len(a) == len(b)
-d = max((abs(float(x) - float(y)) for x, y in zip(a[1:], b[1:])), default=0)
-assert d < 1e-6, d
-EOF
+  same_shape cg.off direct.off 1e-6 || fail "--frame-solver direct differs from cg"
   python3 -c "import json; r=json.load(open('direct.json')); assert r['options']['frame_solver']=='direct'; assert r['shapes'][0]['frame_solver_iterations']==0" \
     || fail "the report of --frame-solver direct is wrong"
   run --frame-solver gauss "$k0" "$k1" -o x.off
