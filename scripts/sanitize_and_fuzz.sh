@@ -12,7 +12,7 @@
 # what it adds. A crash, leak, sanitizer report or timeout stops it (the script then exits with
 # 77, or 70 for a timeout) and is written to build-fuzz/findings/; replay one with
 #   build-fuzz/bin/fuzz_key_frames build-fuzz/findings/crash-<sha1>
-# and once fixed add it to the seeds, with a regression test in test_bad_input.cpp.
+# and once fixed add it to the seeds, with a regression test in test_key_frame_files.cpp.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"

@@ -38,8 +38,8 @@
 // |                                                | Bad_file.ObjFiles, Bad_file.StlFiles, tool_no_partial_output |
 // | zero-area or collinear face; sliver            | Bad_key_frame.ZeroAreaFace, tool_no_partial_output;      |
 // |                                                | Robustness.Sliver_faces_work_and_give_finite_output (test_properties.cpp) |
-// | non-manifold edge or vertex, inconsistent      | Bad_file.NonManifoldEdge, Bad_file.NonManifoldVertex,    |
-// | orientation                                    | Bad_file.InconsistentOrientation                         |
+// | non-manifold edge or vertex, inconsistent      | Bad_file.InconsistentOrientationNonManifoldEdgeAndVertex |
+// | orientation                                    |                                                          |
 // | isolated vertices: carried through, kept in    | Robust_file.IsolatedVerticesAreKeptInFileOrder,          |
 // | file order, placed at the blend of positions   | Robust_file.IsolatedVerticesAreCarriedThroughAsTheBlendOfTheirPositions, |
 // |                                                | tool_isolated_vertex                                     |

@@ -76,31 +76,6 @@ std::string read_error(const Temporary_directory& dir, const std::string& name, 
 
 } // namespace
 
-TEST(Bad_file, InconsistentOrientation)
-{
-  Temporary_directory dir;
-  // Faces 0 and 1 both use the edge 0 -> 1.
-  EXPECT_THAT(read_error(dir, "flipped.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n0 -1 0\n3 0 1 2\n3 0 1 3\n"),
-              AllOf(HasSubstr("faces 0 and 1"), HasSubstr("inconsistently oriented")));
-}
-
-TEST(Bad_file, NonManifoldEdge)
-{
-  Temporary_directory dir;
-  // Three faces on the edge 0-1 (orientations as consistent as they can be).
-  EXPECT_THAT(read_error(dir, "fin.off",
-                         "OFF\n5 3 0\n0 0 0\n1 0 0\n0 1 0\n0 -1 0\n0 0 1\n3 0 1 2\n3 1 0 3\n3 1 0 4\n"),
-              AllOf(HasSubstr("edge"), HasSubstr("non-manifold")));
-}
-
-TEST(Bad_file, NonManifoldVertex)
-{
-  Temporary_directory dir;
-  // Two triangles touching at vertex 0 only (a bow tie).
-  EXPECT_THAT(read_error(dir, "bowtie.off", "OFF\n5 2 0\n0 0 0\n1 0 0\n1 1 0\n-1 0 0\n-1 -1 0\n3 0 1 2\n3 0 3 4\n"),
-              AllOf(HasSubstr("vertex 0"), HasSubstr("non-manifold")));
-}
-
 TEST(Bad_file, NonTriangleFaceAndBadIndex)
 {
   Temporary_directory dir;
@@ -149,6 +124,21 @@ TEST(Good_file, ReadKeyFrameReadsAValidFile)
   EXPECT_EQ(num_vertices(tm), num_vertices(k0));
   EXPECT_EQ(num_faces(tm), num_faces(k0));
   EXPECT_EQ(max_distance(positions(tm), positions(k0)), 0.);
+}
+
+TEST(Bad_file, InconsistentOrientationNonManifoldEdgeAndVertex)
+{
+  Temporary_directory dir;
+  // Faces 0 and 1 both use the edge 0 -> 1.
+  EXPECT_THAT(read_error(dir, "flipped.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n0 -1 0\n3 0 1 2\n3 0 1 3\n"),
+              AllOf(HasSubstr("faces 0 and 1"), HasSubstr("inconsistently oriented")));
+  // Three faces on the edge 0-1 (orientations as consistent as they can be).
+  EXPECT_THAT(read_error(dir, "fin.off",
+                         "OFF\n5 3 0\n0 0 0\n1 0 0\n0 1 0\n0 -1 0\n0 0 1\n3 0 1 2\n3 1 0 3\n3 1 0 4\n"),
+              AllOf(HasSubstr("edge"), HasSubstr("non-manifold")));
+  // Two triangles touching at vertex 0 only (a bow tie).
+  EXPECT_THAT(read_error(dir, "bowtie.off", "OFF\n5 2 0\n0 0 0\n1 0 0\n1 1 0\n-1 0 0\n-1 -1 0\n3 0 1 2\n3 0 3 4\n"),
+              AllOf(HasSubstr("vertex 0"), HasSubstr("non-manifold")));
 }
 
 // =============================================================================================
