@@ -27,9 +27,9 @@
 #include <limits>
 #include <istream>
 #include <map>
-#include <stdexcept>
 #include <numeric>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
