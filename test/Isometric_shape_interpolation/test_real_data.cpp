@@ -8,7 +8,7 @@
 
 #include "test_support.h"
 
-#include <CGAL/Isometric_shape_interpolation/IO/read_key_frame.h>
+#include "read_key_frame.h" // the command-line tool's strict readers (demo/Isometric_shape_interpolation/)
 
 using namespace ISI_test;
 
@@ -46,7 +46,7 @@ protected:
         return false;
       }
       meshes.emplace_back();
-      CGAL::IO::read_key_frame(fname, meshes.back());
+      ISI_tool::read_key_frame(fname, meshes.back());
     }
     return true;
   }

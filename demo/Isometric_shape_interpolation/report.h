@@ -7,9 +7,11 @@
 
 // What a run of the tool measured, and its JSON form (`--report`). Errors are relative edge
 // lengths (fractions, not percent) and dihedral angles in radians, measured against the
-// blended coordinates of each shape, for the method and for vertex LERP (METHOD.md section 9).
+// blended coordinates of each shape, for the method and for vertex LERP, as
+// `CGAL::Isometric_interpolation::measure_distortion()` computes them (the manual's section isi_usage_class).
 
-#include <CGAL/Isometric_shape_interpolation/measure_interpolation_errors.h>
+#include <CGAL/Isometric_shape_interpolation.h>
+#include <CGAL/Isometric_shape_interpolation/measure_distortion.h>
 
 #include <cmath>
 #include <cstdio>
@@ -24,7 +26,7 @@ namespace ISI_tool {
 /// which vertex LERP produces easily), `problem` then says why.
 struct Measured_errors
 {
-  std::optional<CGAL::Isometric_interpolation_errors> errors;
+  std::optional<CGAL::Isometric_interpolation::Distortion> errors;
   std::string problem;
 };
 
@@ -33,12 +35,10 @@ struct Shape_record
   std::optional<double> time;  // the parameter along the sequence, if the shape has one
   std::vector<double> weights; // the blend weights (from the time, or given)
   std::string file;            // where it was written ("" if nowhere)
-  std::size_t number_of_clamped_faces = 0;
-  std::size_t frame_solver_iterations = 0; // conjugate-gradient iterations (0: direct solve)
-  bool used_direct_frame_solver_fallback = false;
-  std::size_t polish_iterations = 0;
-  std::size_t polish_factorizations = 0; // one per damping attempt: the polish's cost
-  double polish_initial_energy = 0., polish_final_energy = 0.;
+  // What the blend reports: clamped faces, conjugate-gradient iterations of the frame solve
+  // (0: direct solve) and its fallback, the polish's iterations, factorizations (one per damping
+  // attempt: its cost) and energies.
+  CGAL::Isometric_interpolation::Report blend;
   Measured_errors method, lerp;
   double blend_seconds = 0., measure_seconds = 0., write_seconds = 0.;
 };
@@ -83,7 +83,7 @@ inline std::string string(const std::string& s)
 inline std::string errors(const Measured_errors& m)
 {
   if(!m.errors) return "{\"edge_length\": null, \"dihedral\": null, \"problem\": " + string(m.problem) + "}";
-  const CGAL::Isometric_interpolation_errors& e = *m.errors;
+  const CGAL::Isometric_interpolation::Distortion& e = *m.errors;
   return "{\"edge_length\": {\"mean\": " + number(e.edge_length_mean) + ", \"rms\": " + number(e.edge_length_rms) +
          ", \"max\": " + number(e.edge_length_max) + "}, \"dihedral\": {\"mean\": " + number(e.dihedral_mean) +
          ", \"max\": " + number(e.dihedral_max) + "}}";
@@ -115,12 +115,15 @@ inline std::string to_json(const Run_record& run)
         << ", \"weights\": [";
     for(std::size_t k = 0; k < s.weights.size(); ++k) out << (k ? ", " : "") << in::number(s.weights[k]);
     out << "], \"file\": " << (s.file.empty() ? "null" : in::string(s.file))
-        << ", \"clamped_faces\": " << s.number_of_clamped_faces
-        << ", \"frame_solver_iterations\": " << s.frame_solver_iterations
-        << ", \"direct_frame_solver_fallback\": " << (s.used_direct_frame_solver_fallback ? "true" : "false")
-        << ", \"polish\": {\"iterations\": " << s.polish_iterations
-        << ", \"factorizations\": " << s.polish_factorizations << ", \"initial_energy\": "
-        << in::number(s.polish_initial_energy) << ", \"final_energy\": " << in::number(s.polish_final_energy) << "}"
+        << ", \"clamped_faces\": " << s.blend.number_of_clamped_faces
+        << ", \"frame_solver_iterations\": " << s.blend.frame_solver_iterations
+        << ", \"frame_solver_used\": "
+        << in::string(s.blend.frame_solver_used == CGAL::Isometric_interpolation::Frame_solver::DIRECT ? "direct" : "cg")
+        << ", \"frame_solver_choice\": " << in::string(s.blend.frame_solver_choice)
+        << ", \"direct_frame_solver_fallback\": " << (s.blend.used_direct_frame_solver_fallback ? "true" : "false")
+        << ", \"polish\": {\"iterations\": " << s.blend.polish_iterations
+        << ", \"factorizations\": " << s.blend.polish_factorizations << ", \"initial_energy\": "
+        << in::number(s.blend.polish_initial_energy) << ", \"final_energy\": " << in::number(s.blend.polish_final_energy) << "}"
         << ",\n     \"method\": " << in::errors(s.method)
         << ",\n     \"lerp\": " << in::errors(s.lerp)
         << ",\n     \"timings\": {\"blend\": " << in::number(s.blend_seconds) << ", \"measure\": "

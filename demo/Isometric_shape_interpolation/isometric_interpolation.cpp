@@ -11,6 +11,7 @@
 #include "atomic_file.h"
 #include "command_line.h"
 #include "demo.h"
+#include "read_key_frame.h"
 #include "report.h"
 #include "solvers.h"
 #include "svg_preview.h"
@@ -19,9 +20,8 @@
 #include <CGAL/Surface_mesh.h>
 
 #include <CGAL/Isometric_shape_interpolation.h>
-#include <CGAL/Isometric_shape_interpolation/IO/read_key_frame.h>
 #include <CGAL/Isometric_shape_interpolation/compute_isometry_invariant_coordinates.h>
-#include <CGAL/Isometric_shape_interpolation/measure_interpolation_errors.h>
+#include <CGAL/Isometric_shape_interpolation/measure_distortion.h>
 
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/version.h>
@@ -30,13 +30,18 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
 
-#include <unistd.h>
+#if defined(_WIN32)
+#include <io.h> // _isatty, _fileno
+#else
+#include <unistd.h> // isatty
+#endif
 
 #ifndef ISI_VERSION
 #define ISI_VERSION "unknown"
@@ -51,6 +56,16 @@ typedef std::chrono::steady_clock Clock;
 inline double seconds_since(Clock::time_point start)
 {
   return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+/// Whether standard error is a terminal, where the progress of a sequence is shown.
+inline bool is_stderr_a_terminal()
+{
+#if defined(_WIN32)
+  return _isatty(_fileno(stderr)) != 0;
+#else
+  return ::isatty(STDERR_FILENO) != 0;
+#endif
 }
 
 /// What to produce, decided (and checked) before anything is read or computed.
@@ -116,8 +131,8 @@ inline Plan make_plan(const Arguments& a)
     if(a.weights) {
       // The library's own check of the weights, before anything is read.
       try {
-        CGAL::Isometric_interpolation::internal::check_weights(*a.weights, K);
-      } catch(const CGAL::Isometric_shape_interpolation_error& e) {
+        CGAL::Isometric_interpolation::check_blend_weights(*a.weights, K);
+      } catch(const CGAL::Isometric_interpolation::Invalid_input& e) {
         std::string what = e.what();
         const std::string prefix = "invalid weights: ";
         if(what.rfind(prefix, 0) == 0) what = what.substr(prefix.size());
@@ -138,21 +153,26 @@ inline Plan make_plan(const Arguments& a)
   }
   if(!plan.preview.empty() && extension_of(plan.preview) != "svg")
     throw Usage_error("--preview: " + plan.preview + ": the preview is an SVG file, its name must end in .svg");
-  // In the demo, the report and preview go into the directory made later.
-  const bool is_in_demo_directory = plan.is_demo;
-  if(!plan.report.empty() && plan.report != "-" && !(is_in_demo_directory && a.report.empty()))
-    check_output_file(plan.report, "--report");
-  if(!plan.preview.empty() && !(is_in_demo_directory && a.preview.empty()))
-    check_output_file(plan.preview, "--preview");
+  // The report and the preview may go into the directory of the sequence that the run makes
+  // (the demo's, or the one of `-n N -o DIR`), checked above.
+  const std::string directory_to_make =
+    plan.output_directory.empty() || std::filesystem::exists(plan.output_directory) ? "" : plan.output_directory;
+  if(!plan.report.empty() && plan.report != "-") check_output_file(plan.report, "--report", directory_to_make);
+  if(!plan.preview.empty()) check_output_file(plan.preview, "--preview", directory_to_make);
   if(!plan.is_demo && plan.shapes.front().file.empty() && plan.output_directory.empty() && plan.report.empty() && plan.preview.empty())
     throw Usage_error(std::string("nothing to write: give ") + (plan.is_sequence ? "-o DIRECTORY" : "-o FILE") +
                       ", --report or --preview");
   return plan;
 }
 
-inline std::string curve_name(CGAL::Time_curve c) { return c == CGAL::Time_curve::CATMULL_ROM ? "cubic" : "linear"; }
-inline std::string phi_name(CGAL::In_plane_angle_mode m) { return m == CGAL::In_plane_angle_mode::BLENDED ? "blended" : "consistent"; }
-inline std::string placement_name(CGAL::Placement_mode m) { return m == CGAL::Placement_mode::ANCHOR ? "anchor" : "align"; }
+inline std::string frame_solver_name(CGAL::Isometric_interpolation::Frame_solver s)
+{
+  typedef CGAL::Isometric_interpolation::Frame_solver FS;
+  return s == FS::DIRECT ? "direct" : (s == FS::CONJUGATE_GRADIENT ? "cg" : "auto");
+}
+inline std::string curve_name(CGAL::Isometric_interpolation::Time_curve c) { return c == CGAL::Isometric_interpolation::Time_curve::CATMULL_ROM ? "cubic" : "linear"; }
+inline std::string phi_name(CGAL::Isometric_interpolation::In_plane_angle m) { return m == CGAL::Isometric_interpolation::In_plane_angle::BLENDED ? "blended" : "consistent"; }
+inline std::string placement_name(CGAL::Isometric_interpolation::Placement m) { return m == CGAL::Isometric_interpolation::Placement::ANCHOR ? "anchor" : "align"; }
 
 inline std::vector<std::array<double, 3>> points_of(const Mesh& m)
 {
@@ -164,12 +184,15 @@ inline std::vector<std::array<double, 3>> points_of(const Mesh& m)
   return points;
 }
 
-inline Measured_errors measure(const Mesh& shape, const CGAL::Isometry_invariant_coordinates& target)
+/// The blended coordinates of an in-between, per edge of the reference mesh.
+typedef Mesh::Property_map<Mesh::Edge_index, CGAL::Isometric_interpolation::Edge_coordinates> Target_map;
+
+inline Measured_errors measure(const Mesh& shape, Target_map target)
 {
   Measured_errors m;
   try {
-    m.errors = CGAL::measure_interpolation_errors(shape, target);
-  } catch(const CGAL::Isometric_shape_interpolation_error& e) {
+    m.errors = CGAL::Isometric_interpolation::measure_distortion(shape, target);
+  } catch(const CGAL::Isometric_interpolation::Invalid_input& e) {
     m.problem = e.what(); // e.g. a face of zero area: no dihedral angle to measure
   }
   return m;
@@ -285,7 +308,8 @@ inline Preview make_preview(const Plan& plan, const Mesh& reference, const std::
 
 /// The interpolation itself, for one choice of solver traits.
 template <typename SolverTraits>
-int run(const Arguments& a, const Plan& plan, const std::vector<Mesh>& key_frames, Run_record& record, Clock::time_point start)
+int run(const Arguments& a, const Plan& plan, const std::vector<Mesh>& key_frames, Output_directory& output_directory,
+        Run_record& record, Clock::time_point start)
 {
   typedef CGAL::Isometric_shape_interpolation<Mesh, CGAL::Default, SolverTraits> Interpolation;
   const Mesh& reference = key_frames.front();
@@ -295,13 +319,13 @@ int run(const Arguments& a, const Plan& plan, const std::vector<Mesh>& key_frame
   std::optional<Interpolation> interpolation;
   try {
     interpolation.emplace(reference, a.options);
-  } catch(const CGAL::Isometric_shape_interpolation_error& e) {
+  } catch(const CGAL::Isometric_interpolation::Invalid_input& e) {
     throw Usage_error(plan.key_frames[0] + ": " + e.what());
   }
   for(std::size_t i = 0; i < K; ++i) {
     try {
       interpolation->add_key_frame(key_frames[i]);
-    } catch(const CGAL::Isometric_shape_interpolation_error& e) {
+    } catch(const CGAL::Isometric_interpolation::Invalid_input& e) {
       std::string message = plan.key_frames[i] + ": " + e.what();
       if(i > 0 && message.find("connectivity") != std::string::npos)
         message += " (the reference mesh is the first key-frame, " + plan.key_frames[0] + ")";
@@ -319,10 +343,13 @@ int run(const Arguments& a, const Plan& plan, const std::vector<Mesh>& key_frame
   const bool wants_preview = !plan.preview.empty();
   const std::vector<std::size_t> selection = preview_selection(plan.shapes.size());
   std::vector<std::vector<std::array<double, 3>>> method_points, lerp_points;
-  const bool shows_progress = plan.is_sequence && !a.is_quiet && ::isatty(STDERR_FILENO);
-  if(!plan.output_directory.empty()) make_output_directory(plan.output_directory);
+  const bool shows_progress = plan.is_sequence && !a.is_quiet && is_stderr_a_terminal();
+  output_directory.make();
 
   Mesh shape(reference), lerp(reference);
+  // Edge indices are those of the reference in every copy: one map serves both shapes.
+  const Target_map target = shape.add_property_map<Mesh::Edge_index, CGAL::Isometric_interpolation::Edge_coordinates>(
+                                    "e:isi_blended_coordinates").first;
   for(std::size_t k = 0; k < plan.shapes.size(); ++k) {
     const Plan::Shape& entry = plan.shapes[k];
     Shape_record s;
@@ -331,14 +358,7 @@ int run(const Arguments& a, const Plan& plan, const std::vector<Mesh>& key_frame
     if(shows_progress) std::cerr << "\rshape " << (k + 1) << "/" << plan.shapes.size() << std::flush;
 
     clock = Clock::now();
-    const CGAL::Isometric_shape_interpolation_report report = interpolation->blend(s.weights, shape);
-    s.number_of_clamped_faces = report.number_of_clamped_faces;
-    s.frame_solver_iterations = report.frame_solver_iterations;
-    s.used_direct_frame_solver_fallback = report.used_direct_frame_solver_fallback;
-    s.polish_iterations = report.polish_iterations;
-    s.polish_factorizations = report.polish_factorizations;
-    s.polish_initial_energy = report.polish_initial_energy;
-    s.polish_final_energy = report.polish_final_energy;
+    s.blend = interpolation->blend(s.weights, shape);
     s.blend_seconds = seconds_since(clock);
 
     clock = Clock::now();
@@ -349,7 +369,7 @@ int run(const Arguments& a, const Plan& plan, const std::vector<Mesh>& key_frame
       lerp.point(v) = CGAL::ORIGIN + p;
       ++index;
     }
-    const CGAL::Isometry_invariant_coordinates target = interpolation->blended_coordinates(s.weights);
+    interpolation->blended_coordinates(s.weights, target);
     s.method = measure(shape, target);
     s.lerp = measure(lerp, target);
     s.measure_seconds = seconds_since(clock);
@@ -366,8 +386,8 @@ int run(const Arguments& a, const Plan& plan, const std::vector<Mesh>& key_frame
       method_points.push_back(points_of(shape));
       lerp_points.push_back(points_of(lerp));
     }
-    if(s.number_of_clamped_faces > 0 && !a.is_quiet)
-      std::cerr << (shows_progress ? "\n" : "") << "warning: " << parameter_label(s) << ": " << s.number_of_clamped_faces
+    if(s.blend.number_of_clamped_faces > 0 && !a.is_quiet)
+      std::cerr << (shows_progress ? "\n" : "") << "warning: " << parameter_label(s) << ": " << s.blend.number_of_clamped_faces
                 << " faces had blended lengths violating the triangle inequality and were clamped\n";
     record.shapes.push_back(std::move(s));
   }
@@ -451,16 +471,17 @@ inline int main_with_exit_codes(int argc, char* argv[])
     record.placement = placement_name(a.options.placement);
     record.solver = a.solver;
     record.refinement_iterations = a.options.refinement_iterations;
-    record.frame_solver = a.options.frame_solver == CGAL::Frame_solver::DIRECT ? "direct" : "cg";
+    record.frame_solver = frame_solver_name(a.options.frame_solver);
     record.polish = a.options.polish;
     record.polish_iterations = a.options.polish_iterations;
     record.bending_weight = a.options.bending_weight;
 
     Clock::time_point clock = Clock::now();
+    Output_directory output_directory(plan.output_directory); // made when first needed
     std::vector<Mesh> key_frames(plan.key_frames.size());
     if(plan.is_demo) {
       const std::vector<ISI_support::Triangle_soup> soups = Demo::key_frames();
-      make_output_directory(plan.output_directory);
+      output_directory.make();
       for(std::size_t i = 0; i < soups.size(); ++i) {
         key_frames[i] = ISI_support::to_mesh<Mesh>(soups[i]);
         write_atomically(plan.key_frames[i], [&](const std::string& temporary) {
@@ -468,7 +489,7 @@ inline int main_with_exit_codes(int argc, char* argv[])
         });
       }
     } else {
-      for(std::size_t i = 0; i < key_frames.size(); ++i) CGAL::IO::read_key_frame(plan.key_frames[i], key_frames[i]);
+      for(std::size_t i = 0; i < key_frames.size(); ++i) read_key_frame(plan.key_frames[i], key_frames[i]);
     }
     record.read_seconds = seconds_since(clock);
     record.number_of_vertices = num_vertices(key_frames[0]);
@@ -476,24 +497,20 @@ inline int main_with_exit_codes(int argc, char* argv[])
     record.number_of_edges = num_edges(key_frames[0]);
 
     const int status = with_solver(a.solver, [&](auto tag) {
-      return run<typename decltype(tag)::type>(a, plan, key_frames, record, start);
+      return run<typename decltype(tag)::type>(a, plan, key_frames, output_directory, record, start);
     });
+    output_directory.keep();
     // The demo's summary is its main output; elsewhere stdout is kept for `--report -`.
     if(!a.is_quiet) print_summary(plan, record, plan.is_demo && plan.report != "-" ? std::cout : std::cerr);
     return status;
-  } catch(const Usage_error& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 2;
-  } catch(const CGAL::Isometric_shape_interpolation_error& e) {
-    // Bad input: the reader's messages start with the file name.
-    std::cerr << "error: " << e.what() << "\n";
-    return 2;
-  } catch(const Write_error& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 1;
   } catch(const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
-    return 1;
+    // 2 for bad usage or bad input: the tool's checks, a refused key-frame file (its message
+    // starts with the file name), what the library refuses; 1 for anything else (Write_error).
+    const bool is_bad_input = dynamic_cast<const Usage_error*>(&e) != nullptr ||
+                              dynamic_cast<const Key_frame_file_error*>(&e) != nullptr ||
+                              dynamic_cast<const CGAL::Isometric_interpolation::Invalid_input*>(&e) != nullptr;
+    return is_bad_input ? 2 : 1;
   }
 }
 

@@ -49,6 +49,17 @@ expect_only() {
   done
   [ -z "$extra" ] || fail "files left behind:$extra: $last"
 }
+# same_shape A.off B.off TOLERANCE: both files have the same words, the numbers equal up to TOLERANCE.
+same_shape() {
+  python3 - "$@" <<'EOF'
+import sys
+a = open(sys.argv[1]).read().split()
+b = open(sys.argv[2]).read().split()
+assert len(a) == len(b)
+d = max((abs(float(x) - float(y)) for x, y in zip(a[1:], b[1:])), default=0)
+assert d < float(sys.argv[3]), d
+EOF
+}
 # json_check FILE EXPRESSION...: every Python EXPRESSION on the parsed JSON `r` is true (one run).
 json_check() {
   local file=$1
@@ -401,14 +412,7 @@ solvers)
     expect_status 0
   done
   for s in $solvers; do
-    python3 - "ldlt.off" "$s.off" <<'EOF' || fail "--solver $s differs from ldlt"
-import sys
-a = open(sys.argv[1]).read().split()
-b = open(sys.argv[2]).read().split()
-assert len(a) == len(b)
-d = max((abs(float(x) - float(y)) for x, y in zip(a[1:], b[1:])), default=0)
-assert d < 1e-8, d
-EOF
+    same_shape ldlt.off "$s.off" 1e-8 || fail "--solver $s differs from ldlt"
   done
   run --refine 2 --placement anchor --phi blended -o options.off "$k0" "$k1"
   expect_status 0
@@ -419,14 +423,7 @@ frame_solvers)
   expect_status 0
   run --frame-solver direct -o direct.off --report direct.json "$k0" "$k1"
   expect_status 0
-  python3 - cg.off direct.off <<'EOF' || fail "--frame-solver direct differs from cg"
-import sys
-a = open(sys.argv[1]).read().split()
-b = open(sys.argv[2]).read().split()
-assert len(a) == len(b)
-d = max((abs(float(x) - float(y)) for x, y in zip(a[1:], b[1:])), default=0)
-assert d < 1e-6, d
-EOF
+  same_shape cg.off direct.off 1e-6 || fail "--frame-solver direct differs from cg"
   python3 -c "import json; r=json.load(open('direct.json')); assert r['options']['frame_solver']=='direct'; assert r['shapes'][0]['frame_solver_iterations']==0" \
     || fail "the report of --frame-solver direct is wrong"
   run --frame-solver gauss "$k0" "$k1" -o x.off
@@ -463,6 +460,30 @@ demo_options)
   expect_error -t
   run -o no_such_directory/demo
   expect_error no_such_directory
+  ;;
+demo_next_step)
+  # The last line of the demo's summary, typed as shown in a fresh directory with the demo's
+  # key-frames as A.off and B.off: -o DIR makes DIR, and the preview goes into it.
+  cp "$k0" A.off
+  cp "$k1" B.off
+  line=$(sed -n 's/^Your own key-frames: //p' "$work/demo/out.txt")
+  read -r -a words <<<"$line"
+  [ "${words[0]:-}" = isometric_interpolation ] || fail "the demo does not end with a command line: '$line'"
+  run "${words[@]:1}"
+  expect_status 0
+  for i in 0 1 2 3 4 5 6; do [ -s "DIR/frame_000$i.off" ] || fail "DIR/frame_000$i.off missing: $last"; done
+  [ -s DIR/preview.svg ] || fail "DIR/preview.svg missing: $last"
+  # The same with the report in the new directory too.
+  run "${words[@]:1}" --report DIR2/report.json -o DIR2
+  expect_status 0
+  [ -s DIR2/report.json ] && [ -s DIR2/frame_0006.off ] || fail "DIR2/report.json or the frames missing: $last"
+  ls DIR DIR2 | grep -q partial && fail "temporary files left behind: $last"
+  # A run that fails (a bad key-frame) leaves no directory behind.
+  printf 'OFF\n3 1 0\n0 0 0\n1 0 0\nnan 1 0\n3 0 1 2\n' >bad.off
+  run -n 7 -o DIR3 --preview DIR3/preview.svg --report DIR3/report.json A.off bad.off
+  expect_error bad.off
+  [ -e DIR3 ] && fail "a failed run left the directory DIR3: $last"
+  expect_only A.off B.off bad.off DIR DIR2
   ;;
 *)
   fail "unknown case"

@@ -40,7 +40,7 @@ auto with_solver(const std::string& name, Function&& f)
   if(name == "ldlt") return f(Solver_tag<Ldlt>());
   if(name == "sparselu") return f(Solver_tag<Sparse_lu>());
 #ifdef CGAL_ISI_HAS_CHOLMOD
-  if(name == "cholmod") return f(Solver_tag<CGAL::Cholmod_supernodal_solver_traits>());
+  if(name == "cholmod") return f(Solver_tag<CGAL::Isometric_interpolation::Cholmod_supernodal_solver_traits>());
 #endif
   throw Usage_error("--solver: '" + name + "' is not in this build");
 }

@@ -59,7 +59,7 @@ struct Arguments
   std::string report;                 // empty: none; "-": standard output
   std::string preview;                // empty: none
   std::string solver = "ldlt";
-  CGAL::Isometric_shape_interpolation_options options;
+  CGAL::Isometric_interpolation::Options options;
   bool is_quiet = false;
   bool wants_help = false;
   bool wants_version = false;
@@ -136,14 +136,14 @@ struct Option_spec
   std::function<void(Arguments&, const std::string& option, const std::string& value)> apply;
 };
 
-/// The options, in the order of the help text. Reserved for later issues, one line each:
-/// `--frame-solver direct|cg` (issue 7) and the `--polish...` options (issue 6).
+/// The options, in the order of the help text: the library's options (`--curve` to
+/// `--bending-weight`, the manual's section isi_options) and the tool's own.
 inline const std::vector<Option_spec>& option_table()
 {
   namespace in = command_line_internal;
-  typedef CGAL::Time_curve TC;
-  typedef CGAL::In_plane_angle_mode PM;
-  typedef CGAL::Placement_mode PL;
+  typedef CGAL::Isometric_interpolation::Time_curve TC;
+  typedef CGAL::Isometric_interpolation::In_plane_angle PM;
+  typedef CGAL::Isometric_interpolation::Placement PL;
   static const std::vector<Option_spec> table = {
     {"-t", "--time", "T", "one in-between at T along the key-frame sequence (default 0.5 for two key-frames, "
                           "the middle of the sequence otherwise); T outside [0, K-1] extrapolates",
@@ -180,11 +180,13 @@ inline const std::vector<Option_spec>& option_table()
      [](Arguments& a, const std::string& o, const std::string& v) {
        a.options.refinement_iterations = static_cast<unsigned int>(in::parse_count(o, v, 0));
      }},
-    {nullptr, "--frame-solver", "cg|direct", "frame solve: conjugate gradients with a constant factorization "
-                                             "(default) or a factorization per in-between (the paper's)",
+    {nullptr, "--frame-solver", "auto|cg|direct", "frame solve: the cheaper of the two for each in-between (default), "
+                                                  "conjugate gradients with a constant factorization, or a "
+                                                  "factorization per in-between (the paper's)",
      [](Arguments& a, const std::string& o, const std::string& v) {
-       a.options.frame_solver = in::parse_choice<CGAL::Frame_solver>(
-         o, v, {{"cg", CGAL::Frame_solver::CONJUGATE_GRADIENT}, {"direct", CGAL::Frame_solver::DIRECT}});
+       typedef CGAL::Isometric_interpolation::Frame_solver FS;
+       a.options.frame_solver =
+         in::parse_choice<FS>(o, v, {{"auto", FS::AUTOMATIC}, {"cg", FS::CONJUGATE_GRADIENT}, {"direct", FS::DIRECT}});
      }},
     {nullptr, "--polish", nullptr, "polish each in-between by nonlinear least squares (lengths and bending)",
      [](Arguments& a, const std::string&, const std::string&) { a.options.polish = true; }},
