@@ -22,19 +22,29 @@ namespace CGAL {
 namespace Isometric_interpolation {
 namespace internal {
 
-/// The coordinates of `tm` as arrays in the order of `edges(tm)`, and its topology.
+/// A mesh read into the package's arrays: its topology, its descriptors in iteration order and
+/// its coordinates in the order of `edges(tm)`.
+template <typename TriangleMesh>
+struct Mesh_with_coordinates
+{
+  Mesh_topology topology;
+  Mesh_descriptors<TriangleMesh> descriptors;
+  Coordinate_arrays coordinates;
+};
+
 template <typename TriangleMesh, typename NamedParameters>
-void compute_coordinate_arrays(const TriangleMesh& tm, const NamedParameters& np, Mesh_topology& topo,
-                               Mesh_descriptors<TriangleMesh>& descriptors, Coordinate_arrays& x)
+Mesh_with_coordinates<TriangleMesh> compute_coordinate_arrays(const TriangleMesh& tm, const NamedParameters& np)
 {
   using parameters::choose_parameter;
   using parameters::get_parameter;
   const auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point), get_const_property_map(vertex_point, tm));
-  build_topology(tm, np, topo, descriptors);
+  Mesh_with_coordinates<TriangleMesh> m;
+  build_topology(tm, np, m.topology, m.descriptors);
   Positions P;
-  read_positions(descriptors.vertices, vpm, P);
-  check_geometry(topo, P, "mesh");
-  compute_coordinates(topo, P, x);
+  read_positions(m.descriptors.vertices, vpm, P);
+  check_geometry(m.topology, P, "mesh");
+  compute_coordinates(m.topology, P, m.coordinates);
+  return m;
 }
 
 } // namespace internal
@@ -81,11 +91,8 @@ template <typename TriangleMesh, typename EdgeCoordinateMap,
 void compute_isometry_invariant_coordinates(const TriangleMesh& tm, EdgeCoordinateMap ecm,
                                             const NamedParameters& np = parameters::default_values())
 {
-  internal::Mesh_topology topo;
-  internal::Mesh_descriptors<TriangleMesh> descriptors;
-  internal::Coordinate_arrays x;
-  internal::compute_coordinate_arrays(tm, np, topo, descriptors, x);
-  internal::write_coordinates(x, descriptors.edges, ecm);
+  const internal::Mesh_with_coordinates<TriangleMesh> m = internal::compute_coordinate_arrays(tm, np);
+  internal::write_coordinates(m.coordinates, m.descriptors.edges, ecm);
 }
 
 } // namespace Isometric_interpolation

@@ -59,14 +59,13 @@ template <typename TriangleMesh, typename EdgeCoordinateMap,
 Distortion measure_distortion(const TriangleMesh& tm, EdgeCoordinateMap target,
                               const NamedParameters& np = parameters::default_values())
 {
-  internal::Mesh_topology topo;
-  internal::Mesh_descriptors<TriangleMesh> descriptors;
-  internal::Coordinate_arrays x;
-  internal::compute_coordinate_arrays(tm, np, topo, descriptors, x);
+  const internal::Mesh_with_coordinates<TriangleMesh> m = internal::compute_coordinate_arrays(tm, np);
+  const internal::Mesh_topology& topo = m.topology;
+  const internal::Coordinate_arrays& x = m.coordinates;
   Distortion distortion;
   double sum2 = 0.;
   std::size_t k = 0, interior = 0;
-  for(auto e : descriptors.edges) {
+  for(auto e : m.descriptors.edges) {
     const Edge_coordinates& t = get(target, e);
     if(!(t.length > 0.) || !std::isfinite(t.length) || !std::isfinite(t.dihedral_angle)) {
       std::ostringstream out;
