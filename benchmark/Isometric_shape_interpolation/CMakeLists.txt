@@ -1,4 +1,4 @@
-# Benchmarks (issue 4): `quality` (the methods against the blended target coordinates) and
+# Benchmarks: `quality` (the methods against the blended target coordinates) and
 # `speed` (the speed ladder, Google Benchmark). Run them with run_quality.sh and run_speed.sh;
 # ctest runs a quick mode of both so that they cannot rot. See README.md.
 

@@ -11,17 +11,13 @@
 // `interpolation_methods()`: both programs pick it up.
 
 #include "baselines/Deformation_gradient_interpolation.h"
+#include "baselines/Mesh_arrays.h"
 #include "baselines/Vertex_lerp.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 
 #include <CGAL/Isometric_shape_interpolation.h>
-#include <CGAL/Isometric_shape_interpolation/internal/Mesh_io_bridge.h>
-#include <CGAL/Isometric_shape_interpolation/internal/Mesh_topology.h>
-
-#include <CGAL/Isometric_shape_interpolation/internal/Coordinates.h>
-#include <CGAL/Isometric_shape_interpolation/internal/Nonlinear_polish.h>
 
 #include <functional>
 #include <limits>
@@ -33,22 +29,15 @@ namespace ISI_bench {
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel Kernel;
 typedef CGAL::Surface_mesh<Kernel::Point_3> Mesh;
-typedef boost::graph_traits<Mesh>::vertex_descriptor vertex_descriptor;
 /// Key-frames with one connectivity; the first is the reference mesh. They must outlive every
 /// method object set up on them.
 typedef std::vector<Mesh> Key_frames;
 
-/// What an in-between reports besides the shape (zeros for methods without such figures).
-struct Blend_info
-{
-  std::size_t clamped_faces = 0;           // faces whose blended lengths had to be clamped
-  std::size_t frame_solver_iterations = 0; // ours with the conjugate-gradient frame solver
-  bool used_direct_fallback = false;       // ours: the conjugate gradient did not converge
-  // The nonlinear polish (ISI-polish, GN-key0).
-  std::size_t polish_iterations = 0;
-  double polish_initial_energy = 0., polish_final_energy = 0.;
-  std::vector<double> polish_energy_after_iteration; // GN-key0 only
-};
+namespace ISI = CGAL::Isometric_interpolation;
+/// What an in-between reports besides the shape: the library's own report (a default one, all
+/// zeros, for the baselines).
+using ISI::Report;
+using ISI::Options;
 
 /// One method set up on one set of key-frames.
 class Interpolation_method
@@ -57,7 +46,7 @@ public:
   virtual ~Interpolation_method() = default;
   /// The in-between of blend weights `weights` (one per key-frame, summing to one), written
   /// into the points of `out`, a copy of the reference mesh.
-  virtual Blend_info blend(const std::vector<double>& weights, Mesh& out) = 0;
+  virtual Report blend(const std::vector<double>& weights, Mesh& out) = 0;
 };
 
 enum Method_use { IN_QUALITY = 1, IN_SPEED = 2 };
@@ -74,19 +63,32 @@ struct Method
 /// Options of our method with the direct frame solve (per in-between numerical refactorization
 /// of the frame system, symbolic analysis reused), the paper's way; the default is the
 /// gauge-preconditioned conjugate gradient.
-inline CGAL::Isometric_shape_interpolation_options direct_frame_solve_options()
+inline Options direct_frame_solve_options()
 {
-  CGAL::Isometric_shape_interpolation_options options;
-  options.frame_solver = CGAL::Frame_solver::DIRECT;
+  Options options;
+  options.frame_solver = ISI::Frame_solver::DIRECT;
   return options;
 }
 
 /// The paper-literal variant: in-plane angles blended, anchor placement, direct frame solve.
-inline CGAL::Isometric_shape_interpolation_options paper_literal_options()
+inline Options paper_literal_options()
 {
-  CGAL::Isometric_shape_interpolation_options options = direct_frame_solve_options();
-  options.in_plane_angle = CGAL::In_plane_angle_mode::BLENDED;
-  options.placement = CGAL::Placement_mode::ANCHOR;
+  Options options = direct_frame_solve_options();
+  options.in_plane_angle = ISI::In_plane_angle::BLENDED;
+  options.placement = ISI::Placement::ANCHOR;
+  return options;
+}
+
+/// The nonlinear polish (manual section isi_polish) started from key-frame 0 instead of the
+/// linear in-between, as nonlinear shape-space methods (Froehlich and Botsch 2011; Sassen et
+/// al. 2020) are usually run, with the stopping rule `iterations`, `tolerance`.
+inline Options key_frame_0_polish_options(unsigned int iterations, double tolerance)
+{
+  Options options;
+  options.polish = true;
+  options.polish_start = ISI::Polish_start::KEY_FRAME_0;
+  options.polish_iterations = iterations;
+  options.polish_tolerance = tolerance;
   return options;
 }
 
@@ -94,77 +96,42 @@ inline CGAL::Isometric_shape_interpolation_options paper_literal_options()
 class Isometric_method : public Interpolation_method
 {
 public:
-  Isometric_method(const Key_frames& keys, const CGAL::Isometric_shape_interpolation_options& options)
+  Isometric_method(const Key_frames& keys, const Options& options)
     : m_interpolation(keys.front(), options)
   {
     for(const Mesh& key : keys) m_interpolation.add_key_frame(key);
   }
 
-  Blend_info blend(const std::vector<double>& weights, Mesh& out) override
+  Report blend(const std::vector<double>& weights, Mesh& out) override
   {
-    const CGAL::Isometric_shape_interpolation_report report = m_interpolation.blend(weights, get(CGAL::vertex_point, out));
-    Blend_info info;
-    info.clamped_faces = report.number_of_clamped_faces;
-    info.frame_solver_iterations = report.frame_solver_iterations;
-    info.used_direct_fallback = report.used_direct_frame_solver_fallback;
-    info.polish_iterations = report.polish_iterations;
-    info.polish_initial_energy = report.polish_initial_energy;
-    info.polish_final_energy = report.polish_final_energy;
-    return info;
+    return m_interpolation.blend(weights, get(CGAL::vertex_point, out));
   }
 
 private:
   CGAL::Isometric_shape_interpolation<Mesh> m_interpolation;
 };
 
-/// What the baselines need of the key-frames: index arrays and positions (read once, at set-up).
-struct Key_frame_arrays
+/// The key-frames' positions, read once at set-up, in the order of `vertices()`.
+inline std::vector<Positions> key_frame_positions(const Key_frames& keys)
 {
-  CGAL::Isometric_interpolation::internal::Mesh_topology topology;
-  std::vector<vertex_descriptor> vertex_order;
   std::vector<Positions> positions;
-
-  explicit Key_frame_arrays(const Key_frames& keys)
-  {
-    namespace internal = CGAL::Isometric_interpolation::internal;
-    internal::build_topology(keys.front(), topology, vertex_order);
-    internal::find_components(topology, {});
-    positions.resize(keys.size());
-    for(std::size_t i = 0; i < keys.size(); ++i)
-      internal::read_positions(vertices(keys[i]), get(CGAL::vertex_point, keys[i]), positions[i]);
-  }
-
-  void write(const Positions& P, Mesh& out) const
-  {
-    CGAL::Isometric_interpolation::internal::write_positions(P, vertex_order, get(CGAL::vertex_point, out));
-  }
-};
+  for(const Mesh& key : keys) positions.push_back(read_positions(key, get(CGAL::vertex_point, key)));
+  return positions;
+}
 
 class Lerp_method : public Interpolation_method
 {
 public:
-  explicit Lerp_method(const Key_frames& keys)
-    : m_vertex_order(vertices(keys.front()).begin(), vertices(keys.front()).end()), m_lerp(read_keys(keys))
-  {}
+  explicit Lerp_method(const Key_frames& keys) : m_lerp(key_frame_positions(keys)) {}
 
-  Blend_info blend(const std::vector<double>& weights, Mesh& out) override
+  Report blend(const std::vector<double>& weights, Mesh& out) override
   {
     m_lerp.blend(weights, m_P);
-    CGAL::Isometric_interpolation::internal::write_positions(m_P, m_vertex_order, get(CGAL::vertex_point, out));
-    return Blend_info();
+    write_positions(m_P, out, get(CGAL::vertex_point, out));
+    return Report();
   }
 
 private:
-  static std::vector<Positions> read_keys(const Key_frames& keys)
-  {
-    std::vector<Positions> positions(keys.size());
-    for(std::size_t i = 0; i < keys.size(); ++i)
-      CGAL::Isometric_interpolation::internal::read_positions(vertices(keys[i]), get(CGAL::vertex_point, keys[i]),
-                                                              positions[i]);
-    return positions;
-  }
-
-  std::vector<vertex_descriptor> m_vertex_order;
   Vertex_lerp m_lerp;
   Positions m_P;
 };
@@ -173,67 +140,21 @@ class Deformation_gradient_method : public Interpolation_method
 {
 public:
   explicit Deformation_gradient_method(const Key_frames& keys)
-    : m_arrays(keys), m_dg(m_arrays.topology, m_arrays.positions)
+    : m_arrays(read_mesh_arrays(keys.front())), m_dg(m_arrays, key_frame_positions(keys))
   {}
 
-  Blend_info blend(const std::vector<double>& weights, Mesh& out) override
+  Report blend(const std::vector<double>& weights, Mesh& out) override
   {
     m_dg.blend(weights, m_P);
-    m_arrays.write(m_P, out);
-    return Blend_info();
+    write_positions(m_P, out, get(CGAL::vertex_point, out));
+    return Report();
   }
 
   Deformation_gradient_interpolation& baseline() { return m_dg; }
 
 private:
-  Key_frame_arrays m_arrays; // before m_dg: it refers to the topology
+  Mesh_arrays m_arrays; // before m_dg: it refers to it
   Deformation_gradient_interpolation m_dg;
-  Positions m_P;
-};
-
-/// The nonlinear polish alone, started from key-frame 0 instead of our linear in-between: how
-/// the nonlinear shape-space methods (Froehlich and Botsch 2011; Sassen et al. 2020) are usually
-/// run. The same energy, weights (default mu), damping and solver as ISI-polish, towards the
-/// same blended coordinates; set-up = ours plus the polish's pattern analysis.
-class Polish_from_key_frame_method : public Interpolation_method
-{
-public:
-  Polish_from_key_frame_method(const Key_frames& keys, unsigned int maximum_iterations, double tolerance)
-    : maximum_iterations(maximum_iterations), tolerance(tolerance), m_interpolation(keys.front()), m_arrays(keys)
-  {
-    for(const Mesh& key : keys) m_interpolation.add_key_frame(key);
-    m_clamping_length = CGAL::Isometric_interpolation::internal::clamping_length(m_interpolation.key_frame_coordinates(0).lengths);
-    m_polish.set_up(m_arrays.topology);
-  }
-
-  Blend_info blend(const std::vector<double>& weights, Mesh& out) override
-  {
-    namespace internal = CGAL::Isometric_interpolation::internal;
-    const CGAL::Isometry_invariant_coordinates x = m_interpolation.blended_coordinates(weights);
-    Blend_info info;
-    info.clamped_faces = internal::lay_out_triangles(m_arrays.topology, x.lengths, m_clamping_length, m_triangles);
-    m_P = m_arrays.positions.front();
-    const internal::Polish_statistics stats =
-      m_polish.polish(x, m_triangles, CGAL::Isometric_shape_interpolation_options().bending_weight, maximum_iterations,
-                      tolerance, m_P);
-    m_arrays.write(m_P, out);
-    info.polish_iterations = stats.iterations;
-    info.polish_initial_energy = stats.initial_energy;
-    info.polish_final_energy = stats.final_energy;
-    info.polish_energy_after_iteration = stats.energy_after_iteration;
-    return info;
-  }
-
-  /// The stopping rule of the next blend() calls.
-  unsigned int maximum_iterations;
-  double tolerance;
-
-private:
-  CGAL::Isometric_shape_interpolation<Mesh> m_interpolation; // for the blended coordinates
-  Key_frame_arrays m_arrays;
-  double m_clamping_length = 0.;
-  CGAL::Isometric_interpolation::internal::Nonlinear_polish<CGAL::Isometric_shape_interpolation<Mesh>::Solver_traits> m_polish;
-  std::vector<CGAL::Isometric_interpolation::internal::Local_triangle> m_triangles;
   Positions m_P;
 };
 
@@ -245,11 +166,12 @@ constexpr double GN_KEY0_TOLERANCE = 1e-4;
 inline std::vector<Method> interpolation_methods()
 {
   std::vector<Method> methods;
-  methods.push_back({"ISI", "our method, default options (conjugate-gradient frame solve)", IN_QUALITY | IN_SPEED,
+  methods.push_back({"ISI", "our method, default options", IN_QUALITY | IN_SPEED,
                      [](const Key_frames& k) -> std::unique_ptr<Interpolation_method> {
-                       return std::make_unique<Isometric_method>(k, CGAL::Isometric_shape_interpolation_options());
+                       return std::make_unique<Isometric_method>(k, Options());
                      }});
-  // The ratio of its in-between time to that of "ISI" is a target of issue 7.
+  // The speed ladder gives the ratio of its in-between time to that of "ISI" (manual section
+  // isi_frame_solve: why conjugate gradients are the default).
   methods.push_back({"ISI-direct", "our method, default options but the direct frame solve (per in-between refactorization)",
                      IN_QUALITY | IN_SPEED,
                      [](const Key_frames& k) -> std::unique_ptr<Interpolation_method> {
@@ -269,13 +191,14 @@ inline std::vector<Method> interpolation_methods()
                      [](const Key_frames& k) -> std::unique_ptr<Interpolation_method> {
                        return std::make_unique<Lerp_method>(k);
                      }});
-  // Issue 6: the nonlinear polish started from "ISI" (default polish options), and the same
-  // Gauss-Newton started from key-frame 0. The speed ladder runs them up to 10k faces: a sparse
-  // factorization of the 3V x 3V Gauss-Newton matrix per iteration does not scale like ours.
+  // The nonlinear polish (manual section isi_polish) started from "ISI" (default polish
+  // options), and the same Levenberg-Marquardt iterations started from key-frame 0. The speed
+  // ladder runs them up to 10k faces: a sparse factorization of the 3V x 3V Gauss-Newton matrix
+  // per iteration does not scale like ours.
   methods.push_back({"ISI-polish", "our method, default options plus the nonlinear polish (mu = 1e-3)",
                      IN_QUALITY | IN_SPEED,
                      [](const Key_frames& k) -> std::unique_ptr<Interpolation_method> {
-                       CGAL::Isometric_shape_interpolation_options options;
+                       Options options;
                        options.polish = true;
                        return std::make_unique<Isometric_method>(k, options);
                      },
@@ -285,7 +208,8 @@ inline std::vector<Method> interpolation_methods()
                      "falls below 1e-4 or 100 iterations (how nonlinear shape-space methods are run)",
                      IN_QUALITY | IN_SPEED,
                      [](const Key_frames& k) -> std::unique_ptr<Interpolation_method> {
-                       return std::make_unique<Polish_from_key_frame_method>(k, GN_KEY0_ITERATIONS, GN_KEY0_TOLERANCE);
+                       return std::make_unique<Isometric_method>(
+                         k, key_frame_0_polish_options(GN_KEY0_ITERATIONS, GN_KEY0_TOLERANCE));
                      },
                      10000});
   return methods;

@@ -9,7 +9,7 @@
 //   quality [--quick] [--check] [--data DIR] [--out DIR] [--repeat N] [--case SUBSTRING] [--s LIST]
 //
 // Every method is judged against the same target: the blended coordinates of our method with
-// the default options (`blended_coordinates()`), measured by `CGAL::measure_interpolation_errors()`.
+// the default options (`blended_coordinates()`), measured by `measure_distortion()`.
 // Writes quality.csv and quality.md into the output directory (default: the current one).
 // --quick keeps the small cases only (ctest); --check asserts the known answers and exits 1
 // when one fails. --s 0.1,0.2,... evaluates other parameters (the summaries are at s = 0.5).
@@ -19,7 +19,6 @@
 #include "support/generated_key_frames.h"
 
 #include "read_key_frame.h" // the command-line tool's strict readers (demo/Isometric_shape_interpolation/)
-#include <CGAL/Isometric_shape_interpolation/measure_interpolation_errors.h>
 
 #include <algorithm>
 #include <cmath>
@@ -57,10 +56,9 @@ struct Row
   std::string case_name, group, method;
   std::size_t faces = 0, vertices = 0, keys = 0;
   double s = 0., t = 0.;
-  CGAL::Isometric_interpolation_errors errors;
+  ISI::Distortion distortion;
   std::string status = "ok"; // or the reason of a failure
-  std::size_t clamped = 0, frame_iterations = 0;
-  bool fallback = false;
+  Report report;             // of the timed in-between
   double time_ms = NaN, setup_ms = NaN;
   double first_ms = NaN; // the first in-between after set-up (ours also analyses the frame pattern there)
 
@@ -76,14 +74,14 @@ double cpu_seconds()
   return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
 }
 
-/// The shortest CPU time of `repeat` blends (ms); `info` receives the report of the last one.
+/// The shortest CPU time of `repeat` blends (ms); `report` receives the report of the last one.
 double best_blend_ms(Interpolation_method& method, const std::vector<double>& weights, Mesh& out, int repeat,
-                     Blend_info& info)
+                     Report& report)
 {
   double best = std::numeric_limits<double>::infinity();
   for(int r = 0; r < repeat; ++r) {
     const double t0 = cpu_seconds();
-    info = method.blend(weights, out);
+    report = method.blend(weights, out);
     best = (std::min)(best, cpu_seconds() - t0);
   }
   return 1e3 * best;
@@ -186,15 +184,22 @@ bool all_points_finite(const Mesh& m)
 std::vector<Row> evaluate(const Case& c, const std::vector<Method>& methods, int repeat)
 {
   std::vector<Row> rows;
-  // The judge: our method with the default options gives every method the same target.
+  // The judge: our method with the default options gives every method the same target. The
+  // target coordinates are edge properties of a copy of the reference mesh, which every output
+  // (a copy too) shares its edge indices with.
   CGAL::Isometric_shape_interpolation<Mesh> judge(c.keys.front());
   for(const Mesh& key : c.keys) judge.add_key_frame(key);
   const double K = double(c.keys.size());
   std::vector<std::vector<double>> weights;
-  std::vector<CGAL::Isometry_invariant_coordinates> targets;
+  Mesh target_mesh = c.keys.front();
+  std::vector<Mesh::Property_map<Mesh::Edge_index, ISI::Edge_coordinates>> targets;
   for(double s : SEQUENCE_PARAMETERS) {
     weights.push_back(judge.time_weights(s * (K - 1.)));
-    targets.push_back(judge.blended_coordinates(weights.back()));
+    targets.push_back(target_mesh
+                        .add_property_map<Mesh::Edge_index, ISI::Edge_coordinates>("e:target" +
+                                                                                  std::to_string(targets.size()))
+                        .first);
+    judge.blended_coordinates(weights.back(), targets.back());
   }
   for(const Method& method : methods) {
     Row proto;
@@ -235,18 +240,14 @@ std::vector<Row> evaluate(const Case& c, const std::vector<Method>& methods, int
         continue;
       }
       try {
-        Blend_info info;
-        row.time_ms = best_blend_ms(*m, weights[k], out, repeat, info);
-        row.clamped = info.clamped_faces;
-        row.frame_iterations = info.frame_solver_iterations;
-        row.fallback = info.used_direct_fallback;
+        row.time_ms = best_blend_ms(*m, weights[k], out, repeat, row.report);
         if(!all_points_finite(out)) throw std::runtime_error("non-finite output");
       } catch(const std::exception& e) {
         row.status = std::string("failed: ") + e.what();
       }
       if(row.ok()) {
         try {
-          row.errors = CGAL::measure_interpolation_errors(out, targets[k]);
+          row.distortion = ISI::measure_distortion(out, targets[k]);
         } catch(const std::exception& e) {
           // A valid outcome of a method, not a failure of the benchmark: e.g. LERP collapses faces.
           row.status = std::string("degenerate output: ") + e.what();
@@ -291,10 +292,11 @@ void write_csv(const std::vector<Row>& rows, const std::string& name)
   for(const Row& r : rows) {
     const bool ok = r.ok();
     out << r.case_name << ',' << r.group << ',' << r.faces << ',' << r.vertices << ',' << r.keys << ','
-        << r.method << ',' << r.s << ',' << r.t << ',' << (ok ? r.errors.edge_length_mean : NaN) << ','
-        << (ok ? r.errors.edge_length_rms : NaN) << ',' << (ok ? r.errors.edge_length_max : NaN) << ','
-        << (ok ? r.errors.dihedral_mean : NaN) << ',' << (ok ? r.errors.dihedral_max : NaN) << ',' << r.clamped
-        << ',' << r.frame_iterations << ',' << (r.fallback ? 1 : 0) << ',' << r.time_ms << ',' << r.setup_ms << ',' << r.first_ms << ',' << csv_escape(r.status) << '\n';
+        << r.method << ',' << r.s << ',' << r.t << ',' << (ok ? r.distortion.edge_length_mean : NaN) << ','
+        << (ok ? r.distortion.edge_length_rms : NaN) << ',' << (ok ? r.distortion.edge_length_max : NaN) << ','
+        << (ok ? r.distortion.dihedral_mean : NaN) << ',' << (ok ? r.distortion.dihedral_max : NaN) << ','
+        << r.report.number_of_clamped_faces << ',' << r.report.frame_solver_iterations << ','
+        << (r.report.used_direct_frame_solver_fallback ? 1 : 0) << ',' << r.time_ms << ',' << r.setup_ms << ',' << r.first_ms << ',' << csv_escape(r.status) << '\n';
   }
 }
 
@@ -312,7 +314,7 @@ std::string beaten_by(const std::vector<Row>& rows, const std::vector<Method>& m
 {
   const Row* ours = find_row(rows, c, "ISI", s);
   if(ours == nullptr || !ours->ok()) return "n/a";
-  auto value = [&](const Row& r) { return dihedral ? r.errors.dihedral_mean : r.errors.edge_length_rms; };
+  auto value = [&](const Row& r) { return dihedral ? r.distortion.dihedral_mean : r.distortion.edge_length_rms; };
   std::string list;
   for(const Method& m : methods) {
     if(m.name == "ISI") continue;
@@ -333,7 +335,7 @@ void write_markdown(const std::vector<Row>& rows, const std::vector<Case>& cases
       << "Made by `" << command << "`.\n\n"
       << "Target of every method: the blended coordinates of our method with the default options "
          "(`blended_coordinates()` of `CGAL::Isometric_shape_interpolation`, consistent in-plane angles), "
-         "measured by `CGAL::measure_interpolation_errors()`: relative edge-length error "
+         "measured by `CGAL::Isometric_interpolation::measure_distortion()`: relative edge-length error "
          "|l - l*| / l* over all edges, dihedral error |wrap(theta - theta*)| over interior edges. "
          "For K key-frames the in-between is at t = s (K - 1).\n\n";
   out << "Methods:\n\n";
@@ -356,7 +358,7 @@ void write_markdown(const std::vector<Row>& rows, const std::vector<Case>& cases
         const Row* r = find_row(rows, c.name, m.name, s_half);
         out << ' '
             << (r == nullptr ? std::string("n/a") : !r->ok() ? short_status(*r)
-                                         : fmt(dihedral ? r->errors.dihedral_mean : 100. * r->errors.edge_length_rms))
+                                         : fmt(dihedral ? r->distortion.dihedral_mean : 100. * r->distortion.edge_length_rms))
             << " |";
       }
       out << ' ' << beaten_by(rows, methods, c.name, s_half, dihedral) << " |\n";
@@ -390,17 +392,20 @@ void write_markdown(const std::vector<Row>& rows, const std::vector<Case>& cases
   for(const Row& r : rows) {
     out << "| " << r.case_name << " | " << r.method << " | " << r.s << " | " << fmt(r.t, "%.4g") << " | ";
     if(r.ok())
-      out << fmt(100. * r.errors.edge_length_mean) << " | " << fmt(100. * r.errors.edge_length_rms) << " | "
-          << fmt(100. * r.errors.edge_length_max) << " | " << fmt(r.errors.dihedral_mean) << " | "
-          << fmt(r.errors.dihedral_max) << " | " << r.clamped << " | " << r.frame_iterations
-          << (r.fallback ? " (fell back to direct)" : "") << " | " << fmt(r.time_ms) << " |\n";
+      out << fmt(100. * r.distortion.edge_length_mean) << " | " << fmt(100. * r.distortion.edge_length_rms) << " | "
+          << fmt(100. * r.distortion.edge_length_max) << " | " << fmt(r.distortion.dihedral_mean) << " | "
+          << fmt(r.distortion.dihedral_max) << " | " << r.report.number_of_clamped_faces << " | "
+          << r.report.frame_solver_iterations
+          << (r.report.used_direct_frame_solver_fallback ? " (fell back to direct)" : "") << " | " << fmt(r.time_ms)
+          << " |\n";
     else
       out << r.status << " | | | | | | | |\n";
   }
 }
 
-/// Issue 6: how long the Gauss-Newton polish needs, from our linear in-between (ISI-polish) and
-/// from key-frame 0 (as the nonlinear methods run), to reach the energy ISI-polish ends with.
+/// How long the Levenberg-Marquardt polish (manual section isi_polish) needs, from our linear
+/// in-between (ISI-polish) and from key-frame 0 (GN-key0, as the nonlinear methods run), to
+/// reach the energy ISI-polish ends with.
 struct Energy_race
 {
   std::string case_name;
@@ -428,17 +433,17 @@ Energy_race race(const Case& c, int repeat)
     for(const Mesh& key : c.keys) judge.add_key_frame(key);
     const std::vector<double> w = judge.time_weights(0.5 * (double(c.keys.size()) - 1.));
     Mesh out = c.keys.front();
-    CGAL::Isometric_shape_interpolation_options options;
+    Options options;
     options.polish = true;
     Isometric_method ours(c.keys, options);
-    Blend_info info = ours.blend(w, out); // the first in-between is timed in the main tables
-    r.ours_energy = info.polish_final_energy;
-    r.ours_iterations = info.polish_iterations;
-    Polish_from_key_frame_method key0(c.keys, RACE_ITERATIONS, 0.);
-    Blend_info all;
+    Report report = ours.blend(w, out); // the first in-between is timed in the main tables
+    r.ours_energy = report.polish_final_energy;
+    r.ours_iterations = report.polish_iterations;
+    Isometric_method key0(c.keys, key_frame_0_polish_options(RACE_ITERATIONS, 0.));
+    Report all;
     const double all_ms = best_blend_ms(key0, w, out, 1, all);
     r.key0_final_energy = all.polish_final_energy;
-    const std::vector<double>& history = all.polish_energy_after_iteration;
+    const std::vector<double>& history = all.polish_energies;
     std::cout << "\n  GN-key0 energy after each iteration:";
     for(double e : history) std::cout << ' ' << e;
     std::cout << "\n  ISI-polish: " << r.ours_iterations << " iterations to E = " << r.ours_energy << "\n";
@@ -452,16 +457,18 @@ Energy_race race(const Case& c, int repeat)
     }
     if(!r.reached) {
       r.key0_ms = all_ms;
-      r.ours_ms = best_blend_ms(ours, w, out, repeat, info);
+      r.ours_ms = best_blend_ms(ours, w, out, repeat, report);
     } else {
-      // The two are timed in alternation, best of RACE_ROUNDS each: the ratio is the target, and
-      // on a shared machine the speed drifts between runs (the cactus ratio was 0.62 in one run
-      // and 0.95 in another when each side was timed once).
-      key0.maximum_iterations = static_cast<unsigned int>(r.key0_iterations);
+      // The two are timed in alternation, best of RACE_ROUNDS each: the ratio is what is
+      // measured, and on a shared machine the speed drifts between runs (the cactus ratio was
+      // 0.62 in one run and 0.95 in another when each side was timed once). GN-key0 is set up
+      // again to stop after exactly the iterations it needs; the rounds after the first are warm.
+      Isometric_method key0_to_E(c.keys,
+                                 key_frame_0_polish_options(static_cast<unsigned int>(r.key0_iterations), 0.));
       r.ours_ms = r.key0_ms = std::numeric_limits<double>::infinity();
       for(int round = 0; round < (std::max)(repeat, RACE_ROUNDS); ++round) {
-        r.ours_ms = (std::min)(r.ours_ms, best_blend_ms(ours, w, out, 1, info));
-        r.key0_ms = (std::min)(r.key0_ms, best_blend_ms(key0, w, out, 1, info));
+        r.ours_ms = (std::min)(r.ours_ms, best_blend_ms(ours, w, out, 1, report));
+        r.key0_ms = (std::min)(r.key0_ms, best_blend_ms(key0_to_E, w, out, 1, report));
       }
     }
   } catch(const std::exception& e) {
@@ -472,15 +479,15 @@ Energy_race race(const Case& c, int repeat)
 
 void write_race_markdown(const std::vector<Energy_race>& races, std::ostream& out)
 {
-  out << "\n## Issue 6: CPU time to the same energy at s = 0.5\n\n"
+  out << "\n## Nonlinear polish: CPU time to the same energy at s = 0.5\n\n"
          "E = the energy ISI-polish ends with (default mu = 1e-3, its stopping rule). ISI-polish: one steady "
          "in-between (linear reconstruction + polish). GN-key0: the same Levenberg-Marquardt iterations started "
          "from key-frame 0, timed for exactly the iterations it needs to reach E (or all "
       << RACE_ITERATIONS
       << " it is allowed, when it does not); both include the blend of the coordinates and are timed in "
          "alternation, the best of "
-      << RACE_ROUNDS << " rounds each. Target of issue 6: "
-         "ISI-polish at most 1/4 of GN-key0.\n\n"
+      << RACE_ROUNDS << " rounds each. The last-but-one column is the figure of interest: how much "
+         "of the nonlinear method's time the linear start saves (manual section isi_polish).\n\n"
          "| case | faces | E | ISI-polish iterations | ISI-polish ms | GN-key0 iterations to E | GN-key0 ms | "
          "ISI-polish / GN-key0 | GN-key0 energy after "
       << RACE_ITERATIONS << " iterations |\n|---|---|---|---|---|---|---|---|---|\n";
@@ -514,7 +521,7 @@ bool check(const std::vector<Row>& rows)
       if(is_ours || r.status.rfind("degenerate", 0) != 0) fail(where + ": " + r.status);
       continue;
     }
-    const CGAL::Isometric_interpolation_errors& e = r.errors;
+    const ISI::Distortion& e = r.distortion;
     if(!std::isfinite(e.edge_length_rms) || !std::isfinite(e.edge_length_max) || !std::isfinite(e.dihedral_max))
       fail(where + ": non-finite errors");
     if(r.case_name == "strip_roll" && r.method == "ISI") {

@@ -205,8 +205,11 @@ def speed(directory):
             out.append("\nISI vs ISI-direct at t = 0.5, max |p - q| / bounding-box diagonal: " +
                        "; ".join("%s: %s" % (k, fmt(v)) for k, v in agreement.items()) + ".\n")
 
-    # The figures issue 7 targets, from this run.
-    out.append("## Issue 7 targets, as measured in this run (CPU, wall in parentheses)\n")
+    # The speed targets of the package (the default frame solve against the direct one, the cost
+    # of an in-between in back-substitutions, the 1M rung), from this run.
+    out.append("## Speed targets, as measured in this run (CPU, wall in parentheses)\n")
+    out.append("The back-substitution is Eigen's SimplicialLDLT::solve() of the vertex Laplacian with three "
+               "columns (see floor/backsub3 in README.md).\n")
     out.append("| figure | measured | target |")
     out.append("|---|---|---|")
     def near(n):
@@ -236,10 +239,10 @@ def speed(directory):
                    % (f, fmt(probe[0]["peak_MB"], 4) if probe else "n/a"))
     if agreement:
         out.append("| ISI vs ISI-direct positions / diagonal (worst size) | %s | <= 1e-6 |" % fmt(max(agreement.values())))
-    # Issue 6: the polish from our linear in-between against the same Gauss-Newton from key-frame 0.
+    # The polish from our linear in-between against the same Levenberg-Marquardt from key-frame 0.
     polish_sizes = [f for f in sizes if "inbetween/ISI-polish" in cpu[f] and "inbetween/GN-key0" in cpu[f]]
     if polish_sizes:
-        out.append("\n## Issue 6: nonlinear polish, from our in-between (ISI-polish) and from key-frame 0 (GN-key0)\n")
+        out.append("\n## Nonlinear polish, from our in-between (ISI-polish) and from key-frame 0 (GN-key0)\n")
         out.append("In-between times of this run (ms, CPU (wall)); energies and iterations from the probes at t = 0.5. "
                    "GN-key0 stops at a relative energy decrease below 1e-4 or after 100 iterations.\n")
         out.append("| faces | ISI in-between | ISI-polish in-between | GN-key0 in-between | ISI-polish / GN-key0 "

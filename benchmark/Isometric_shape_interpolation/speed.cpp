@@ -6,10 +6,10 @@
 // to 270 degrees, at about 1k, 10k, 100k, 400k (and 1M) faces. Per size:
 //   setup/<method>      the one-time work for two key-frames (construction + add_key_frame for ours)
 //   inbetween/<method>  one in-between, t cycling through 0.25, 0.5, 0.75
-//   floor/backsub3      one back-substitution of the vertex Laplacian with three right-hand sides
-//                       (Eigen SimplicialLDLT, the library's default solver, through the library's
-//                       row-wise multi-right-hand-side kernel): what every global linear method
-//                       pays per in-between at least
+//   floor/backsub3      one back-substitution of the factored vertex Laplacian with three
+//                       right-hand sides: Eigen's SimplicialLDLT::solve() on a matrix of three
+//                       columns (the DG baseline's own solve, baselines/Edge_vector_poisson_solver.h),
+//                       what a global linear method built on Eigen pays per in-between at least
 // Google Benchmark reports wall-clock and process CPU time (all threads). On a shared machine
 // the CPU time is the robust figure; compare figures of one run only.
 //
@@ -195,13 +195,10 @@ void register_benchmarks(const std::vector<Size>& sizes, const std::vector<Metho
           auto& dg = dynamic_cast<Deformation_gradient_method&>(cache.set_up(size, m));
           Edge_vector_poisson_solver& solver = dg.baseline().poisson_solver();
           // The cost of a back-substitution does not depend on the values of the right-hand side.
-          // It solves in place, so each iteration copies the right-hand sides first (a copy of
-          // 3 doubles per vertex, negligible against the two passes over the factor).
-          const Edge_vector_poisson_solver::Row_matrix B = Eigen::MatrixXd::Random(solver.size(), 3);
-          Edge_vector_poisson_solver::Row_matrix X;
+          const Eigen::MatrixXd B = Eigen::MatrixXd::Random(solver.size(), 3);
+          Eigen::MatrixXd X;
           for(auto _ : state) {
-            X = B;
-            solver.back_substitute(X);
+            solver.back_substitute(B, X);
             benchmark::DoNotOptimize(X.data());
           }
           set_counters(state, size);
@@ -251,7 +248,7 @@ int run_probe(const std::string& spec, const std::string& positions_file, const 
   const long hwm_setup = status_kb("VmHWM:");
   start = std::chrono::steady_clock::now();
   cpu_start = cpu_seconds();
-  const Blend_info info = object->blend(weights_at(0.5), out);
+  const Report report = object->blend(weights_at(0.5), out);
   const double inbetween_s = seconds_since(start), inbetween_cpu_s = cpu_seconds() - cpu_start;
   const long hwm = status_kb("VmHWM:");
   bool finite = true;
@@ -267,8 +264,9 @@ int run_probe(const std::string& spec, const std::string& positions_file, const 
               "setup_cpu_s=%.6g inbetween_cpu_s=%.6g frame_iterations=%zu fallback=%d finite=%d polish_iterations=%zu "
               "polish_energy=%.9g\n",
               std::size_t(num_faces(keys.front())), std::size_t(num_vertices(keys.front())), rss_mesh, hwm_setup, hwm,
-              setup_s, inbetween_s, setup_cpu_s, inbetween_cpu_s, info.frame_solver_iterations,
-              info.used_direct_fallback ? 1 : 0, finite ? 1 : 0, info.polish_iterations, info.polish_final_energy);
+              setup_s, inbetween_s, setup_cpu_s, inbetween_cpu_s, report.frame_solver_iterations,
+              report.used_direct_frame_solver_fallback ? 1 : 0, finite ? 1 : 0, report.polish_iterations,
+              report.polish_final_energy);
   return 0;
 }
 

@@ -7,7 +7,7 @@
 
 // Baseline: linear interpolation of the vertex positions, p = sum_i w_i p_i.
 
-#include <CGAL/Isometric_shape_interpolation/internal/Geometry.h>
+#include "Mesh_arrays.h"
 
 #include <stdexcept>
 #include <vector>
@@ -17,8 +17,6 @@ namespace ISI_bench {
 class Vertex_lerp
 {
 public:
-  typedef CGAL::Isometric_interpolation::internal::Positions Positions;
-
   explicit Vertex_lerp(std::vector<Positions> keys) : m_keys(std::move(keys))
   {
     if(m_keys.empty()) throw std::invalid_argument("vertex LERP: no key-frame");
