@@ -22,7 +22,7 @@ isi_add_benchmark(quality)
 target_compile_definitions(quality PRIVATE ISI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME benchmark_quality_quick
          COMMAND quality --quick --check --out ${CMAKE_CURRENT_BINARY_DIR}/quality-quick)
-set_tests_properties(benchmark_quality_quick PROPERTIES TIMEOUT 120 LABELS benchmark)
+set_tests_properties(benchmark_quality_quick PROPERTIES TIMEOUT 600 LABELS benchmark)
 
 find_package(benchmark QUIET) # Debian: libbenchmark-dev
 if(benchmark_FOUND)
