@@ -54,6 +54,7 @@ public:
   double direct_solve_in_iterations() const
   {
     const double n = double(m_unknowns->size);
+    if(n == 0.) return 0.; // nothing to solve: every face is an anchor
     double nonzeros = 0., factor_flops = 0.;
     if(!m_dual_solver.factor_statistics(nonzeros, factor_flops)) {
       nonzeros = 12. * n * std::log2(n + 2.);

@@ -160,7 +160,8 @@ public:
     } else {
       solver.compute(A);
     }
-    return solver.info() == Eigen::Success;
+    m_is_factored = solver.info() == Eigen::Success;
+    return m_is_factored;
   }
 
   bool solve(const Dense_matrix& B, Dense_matrix& X)
@@ -191,9 +192,9 @@ public:
   bool factor_statistics(double& nonzeros, double& factor_flops) const
   {
     if constexpr(Is_simplicial_ldlt<EigenSolver>::value) {
+      if(!m_is_factored) return false; // Eigen asserts on info() before any factorization
       // CGAL's traits only give the solver through a non-const member.
       const EigenSolver& solver = const_cast<CGAL::Eigen_solver_traits<EigenSolver>&>(m_traits).solver();
-      if(solver.info() != Eigen::Success) return false;
       const auto& L = solver.matrixL().nestedExpression();
       nonzeros = double(L.nonZeros());
       factor_flops = 0.;
@@ -213,7 +214,7 @@ private:
   CGAL::Eigen_solver_traits<EigenSolver> m_traits;
   Row_matrix m_work;
   Dense_matrix m_columns, m_solution;
-  bool m_is_analyzed = false;
+  bool m_is_analyzed = false, m_is_factored = false;
   Eigen::Index m_rows = 0, m_non_zeros = 0;
 };
 
