@@ -6,7 +6,7 @@
 // validation behind them. The first byte picks the format; the rest is the file. A file that is
 // accepted becomes both key-frames of an interpolation (so the topology checks, the solves and
 // the placement run on it too). The only acceptable outcomes are success,
-// ISI_tool::Key_frame_file_error or Isometric_shape_interpolation_error: any crash, sanitizer
+// ISI_tool::Key_frame_file_error or CGAL::Isometric_interpolation::Invalid_input: any crash, sanitizer
 // report, other exception or non-finite output is a finding.
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -46,7 +46,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
   } catch(const ISI_tool::Key_frame_file_error&) {
     // a refusal of the file with a message: the expected outcome for bad input
-  } catch(const CGAL::Isometric_shape_interpolation_error&) {
+  } catch(const CGAL::Isometric_interpolation::Invalid_input&) {
     // a refusal of the mesh by the library, with a message: expected too
   }
   return 0;
