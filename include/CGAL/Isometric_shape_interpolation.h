@@ -7,16 +7,20 @@
 
 /// \file Isometric_shape_interpolation.h
 /// The public facade of the package: the class `CGAL::Isometric_shape_interpolation` and the
-/// one-call function `CGAL::Isometric_interpolation::interpolate_isometrically()`.
+/// one-call function `CGAL::Isometric_interpolation::interpolate_isometrically()`; it includes
+/// every other public header but `Cholmod_solver_traits.h`.
 
 #include <CGAL/Isometric_shape_interpolation/Edge_coordinates.h>
 #include <CGAL/Isometric_shape_interpolation/Options.h>
 #include <CGAL/Isometric_shape_interpolation/Report.h>
 #include <CGAL/Isometric_shape_interpolation/compute_isometry_invariant_coordinates.h>
+#include <CGAL/Isometric_shape_interpolation/count_flipped_faces.h>
+#include <CGAL/Isometric_shape_interpolation/count_self_intersecting_face_pairs.h>
 #include <CGAL/Isometric_shape_interpolation/measure_distortion.h>
 #include <CGAL/Isometric_shape_interpolation/internal/Interpolator.h>
 #include <CGAL/Isometric_shape_interpolation/internal/Mesh_io_bridge.h>
 #include <CGAL/Isometric_shape_interpolation/internal/Mesh_topology.h>
+#include <CGAL/Isometric_shape_interpolation/internal/Position_point_map.h>
 #include <CGAL/Isometric_shape_interpolation/internal/Validation.h>
 
 #include <CGAL/Default.h>
@@ -279,6 +283,7 @@ public:
   Report blend(const std::vector<double>& weights, OutputVertexPointMap output_vpm)
   {
     Report report = engine().blend(weights);
+    count_self_intersections(report);
     Isometric_interpolation::internal::write_positions(engine().positions(), m_descriptors.vertices, output_vpm);
     return report;
   }
@@ -293,6 +298,7 @@ public:
     using parameters::get_parameter;
     Isometric_interpolation::internal::check_same_connectivity(output, np, engine().topology(), "the output mesh");
     Report report = engine().blend(weights);
+    count_self_intersections(report);
     Isometric_interpolation::internal::write_positions(
       engine().positions(), vertices(output),
       choose_parameter(get_parameter(np, internal_np::vertex_point), get_property_map(CGAL::vertex_point, output)));
@@ -330,6 +336,7 @@ public:
     Isometric_interpolation::internal::Coordinate_arrays x;
     Isometric_interpolation::internal::read_coordinates(m_descriptors.edges, ecm, x);
     Report report = engine().reconstruct(x);
+    count_self_intersections(report);
     Isometric_interpolation::internal::write_positions(engine().positions(), m_descriptors.vertices, output_vpm);
     return report;
   }
@@ -369,6 +376,19 @@ private:
       anchor_positions.push_back(std::size_t(it - m_descriptors.faces.begin()));
     }
     m_engine.reset(new Engine(std::move(topology), anchor_positions, options));
+    if(options.count_self_intersections)
+      m_vertex_columns = Isometric_interpolation::internal::vertex_columns(m_descriptors.vertices);
+  }
+
+  /// With `Options::count_self_intersections`, counts the self-intersections of the last
+  /// reconstruction on the reference mesh, through a point map over the engine's positions.
+  void count_self_intersections(Report& report) const
+  {
+    if(!options().count_self_intersections) return;
+    const Isometric_interpolation::internal::Position_point_map<vertex_descriptor> vpm(engine().positions(),
+                                                                                      m_vertex_columns);
+    report.number_of_self_intersecting_face_pairs =
+      Isometric_interpolation::count_self_intersecting_face_pairs<ConcurrencyTag>(*m_tm, parameters::vertex_point_map(vpm));
   }
 
   Engine& engine()
@@ -384,6 +404,8 @@ private:
 
   const TriangleMesh* m_tm;
   Isometric_interpolation::internal::Mesh_descriptors<TriangleMesh> m_descriptors;
+  // The column of every vertex in the engine's positions; only with Options::count_self_intersections.
+  Isometric_interpolation::internal::Vertex_columns<vertex_descriptor> m_vertex_columns;
   std::unique_ptr<Engine> m_engine; // on the heap: its parts point to each other, moves keep it
 };
 

@@ -1053,3 +1053,142 @@ TEST(Options, Three_key_frames_with_blend_weights)
   report_figure("three_key_blend_rms_edge_error_lerp_percent", 100. * lerp_rms);
   EXPECT_LT(rms, lerp_rms);
 }
+
+// =============================================================================================
+// Quality certificate: flipped faces and self-intersections of every in-between
+
+namespace {
+
+/// A strip of three unit-square panels (each 4 x 1 quads, width along y) folded about two lines
+/// across it, both by `fold` radians the same way: the panels go in the directions 0, `fold`
+/// and 2 `fold` of the x-z plane. Exactly isometric for every `fold`. Up to 120 degrees the
+/// third panel stays clear of the first; beyond, it passes through it. At 130 degrees the
+/// third panel crosses the first along the line x = 0.222, inside one quad of each panel and
+/// away from their diagonals' crossings (at y = 0.89 and 0.11): three pairs of triangles
+/// intersect (both lower, both upper, and the third's upper with the first's lower), none of
+/// them only by touching, so rounding cannot change the count.
+Triangle_soup folded_strip(double fold)
+{
+  const std::size_t along = 4, across = 1, n = 3 * along + 1;
+  std::vector<std::array<double, 2>> polyline(1, {0., 0.});
+  for(std::size_t i = 1; i < n; ++i) {
+    const double direction = fold * double((i - 1) / along);
+    polyline.push_back({polyline.back()[0] + std::cos(direction) / double(along),
+                        polyline.back()[1] + std::sin(direction) / double(along)});
+  }
+  Triangle_soup s;
+  for(std::size_t j = 0; j <= across; ++j)
+    for(const auto& p : polyline) s.points.push_back({p[0], double(j) / double(across), p[1]});
+  for(std::size_t j = 0; j < across; ++j)
+    for(std::size_t i = 0; i + 1 < n; ++i) {
+      const std::size_t a = j * n + i, b = a + 1, c = a + n + 1, d = a + n;
+      s.triangles.push_back({a, b, c});
+      s.triangles.push_back({a, c, d});
+    }
+  return s;
+}
+
+/// Faces per panel of `folded_strip()`.
+constexpr std::size_t FOLDED_STRIP_PANEL_FACES = 8;
+
+Options counting_self_intersections()
+{
+  Options options;
+  options.count_self_intersections = true;
+  return options;
+}
+
+} // namespace
+
+TEST(Certificate, Key_frames_have_no_flipped_faces_and_no_self_intersections)
+{
+  const Mesh k0 = mesh(folded_strip(0.)), k1 = mesh(folded_strip(0.7));
+  Interpolation interpolation(k0, counting_self_intersections());
+  interpolation.add_key_frame(k0);
+  interpolation.add_key_frame(k1);
+  for(double t : {0., 1.}) {
+    Mesh out(k0);
+    const Report report = interpolation.interpolate(t, out);
+    EXPECT_EQ(report.number_of_flipped_faces, 0u) << "t = " << t;
+    EXPECT_EQ(report.number_of_self_intersecting_face_pairs, 0u) << "t = " << t;
+  }
+  // The public functions agree on the key-frames themselves.
+  EXPECT_EQ(ISI::count_flipped_faces(k1, k0), 0u);
+  EXPECT_EQ(ISI::count_self_intersecting_face_pairs(k1), 0u);
+  // A closed tube and its 270-degree bend: no self-intersection, and the faces of the far end,
+  // turned by more than 90 degrees, count as flipped against key-frame 0 in key-frame 1 itself.
+  const Mesh straight = mesh(closed_tube(0., 0.)), bent = mesh(closed_tube(1.5 * PI, 0.));
+  EXPECT_EQ(ISI::count_self_intersecting_face_pairs(bent), 0u);
+  EXPECT_GT(ISI::count_flipped_faces(bent, straight), num_faces(bent) / 4);
+  EXPECT_EQ(ISI::count_flipped_faces(straight, straight), 0u);
+}
+
+TEST(Certificate, Extrapolated_fold_through_itself_is_counted)
+{
+  // Key-frames folded by 0 and 40 degrees; the weights (-2.25, 3.25) extrapolate to 130
+  // degrees, where the third panel passes through the first. The blend is exactly isometric,
+  // so the in-between is the strip folded by 130 degrees, up to a rigid motion.
+  const Mesh k0 = mesh(folded_strip(0.)), k1 = mesh(folded_strip(40. * PI / 180.));
+  const Mesh folded = mesh(folded_strip(130. * PI / 180.));
+  const std::size_t expected_pairs = ISI::count_self_intersecting_face_pairs(folded);
+  ASSERT_EQ(expected_pairs, 3u);
+  report_figure("folded_strip_self_intersecting_face_pairs", double(expected_pairs));
+
+  Interpolation interpolation(k0, counting_self_intersections());
+  interpolation.add_key_frame(k0);
+  interpolation.add_key_frame(k1);
+  const std::vector<double> w = {-2.25, 3.25};
+  Mesh out(k0);
+  const Report report = interpolation.blend(w, out);
+  EXPECT_LE(rigid_distance(positions(out), positions(folded)), 1e-9);
+  EXPECT_EQ(report.number_of_self_intersecting_face_pairs, expected_pairs);
+  // The second panel turned by 130 degrees, the third by 260: both flipped, the first not.
+  EXPECT_EQ(report.number_of_flipped_faces, 2 * FOLDED_STRIP_PANEL_FACES);
+  // The public functions on the written in-between say the same.
+  EXPECT_EQ(ISI::count_flipped_faces(out, k0), report.number_of_flipped_faces);
+  EXPECT_EQ(ISI::count_self_intersecting_face_pairs(out), report.number_of_self_intersecting_face_pairs);
+
+  // reconstruct() of the folded shape's coordinates: the same shape, placed like key-frame 0.
+  Mesh rebuilt(k0);
+  const Report rebuilt_report = reconstruct(interpolation, k0, coordinates_of(folded), get(CGAL::vertex_point, rebuilt));
+  EXPECT_EQ(rebuilt_report.number_of_self_intersecting_face_pairs, expected_pairs);
+  EXPECT_EQ(rebuilt_report.number_of_flipped_faces, ISI::count_flipped_faces(rebuilt, k0));
+
+  // Vertex LERP at the same weights shears the strip instead: the same functions measure it.
+  const Mesh lerped = with_positions(k0, w[0] * positions(k0) + w[1] * positions(k1));
+  report_figure("folded_strip_lerp_flipped_faces", double(ISI::count_flipped_faces(lerped, k0)));
+  report_figure("folded_strip_lerp_self_intersecting_face_pairs", double(ISI::count_self_intersecting_face_pairs(lerped)));
+}
+
+TEST(Certificate, Self_intersections_are_counted_only_with_the_option)
+{
+  const Mesh k0 = mesh(folded_strip(0.)), k1 = mesh(folded_strip(40. * PI / 180.));
+  const std::vector<double> w = {-2.25, 3.25};
+  Interpolation by_default(k0);
+  by_default.add_key_frame(k0);
+  by_default.add_key_frame(k1);
+  EXPECT_FALSE(by_default.options().count_self_intersections);
+  Mesh out(k0);
+  const Report off = by_default.blend(w, out);
+  EXPECT_EQ(off.number_of_self_intersecting_face_pairs, 0u);
+  EXPECT_EQ(off.number_of_flipped_faces, 2 * FOLDED_STRIP_PANEL_FACES); // the flip count is always on
+
+  Interpolation counting(k0, counting_self_intersections());
+  counting.add_key_frame(k0);
+  counting.add_key_frame(k1);
+  const Report on = counting.blend(w, out);
+  EXPECT_GT(on.number_of_self_intersecting_face_pairs, 0u);
+  // Through an output point map, after a move of the object, and by the one-call function.
+  Interpolation moved_object(std::move(counting));
+  Mesh other(k0);
+  EXPECT_EQ(moved_object.blend(w, get(CGAL::vertex_point, other)).number_of_self_intersecting_face_pairs,
+            on.number_of_self_intersecting_face_pairs);
+  const Report one_call = ISI::interpolate_isometrically(k0, k1, 3.25, other, counting_self_intersections());
+  EXPECT_EQ(one_call.number_of_self_intersecting_face_pairs, on.number_of_self_intersecting_face_pairs);
+  // Without key-frames there is nothing to flip against.
+  Interpolation no_key_frames(k0, counting_self_intersections());
+  const Report alone = reconstruct(no_key_frames, k0, coordinates_of(mesh(folded_strip(130. * PI / 180.))),
+                                   get(CGAL::vertex_point, other));
+  EXPECT_EQ(alone.number_of_flipped_faces, 0u);
+  EXPECT_EQ(alone.number_of_self_intersecting_face_pairs, on.number_of_self_intersecting_face_pairs);
+}

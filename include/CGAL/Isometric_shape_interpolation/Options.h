@@ -129,6 +129,13 @@ struct Options
   /// be in (0, 1). Smaller values cost a few more iterations. What the default gives in
   /// positions is measured in the manual's section \ref isi_frame_solve. Default: 1e-10.
   double frame_solver_tolerance = 1e-10;
+  /// Whether every reconstruction counts the pairs of faces of the in-between that intersect
+  /// (`Report::number_of_self_intersecting_face_pairs`, by
+  /// `CGAL::Polygon_mesh_processing::self_intersections()` on the in-between's positions on the
+  /// reference mesh). It costs a box intersection of the faces and exact triangle tests, about
+  /// as much as the in-between itself on large meshes (manual section \ref isi_usage_certificate).
+  /// Default: `false`.
+  bool count_self_intersections = false;
 };
 
 /// \ingroup PkgIsometricShapeInterpolationRef

@@ -45,6 +45,22 @@ struct Report
   double polish_final_energy = 0.;
   /// Polish energy after each accepted iteration (empty when the polish is off).
   std::vector<double> polish_energies;
+  /// Number of faces whose orientation flipped against key-frame 0: the normal of the face in
+  /// the in-between, after its placement, makes an angle of more than 90 degrees with the
+  /// normal of the same face in key-frame 0 (each connected component compared where the
+  /// placement put it). 0 without key-frames, and never counted for faces of zero area. It
+  /// measures turning against key-frame 0, not only inversion: where the key-frames themselves
+  /// turn a part by more than 90 degrees (a limb bent beyond a right angle), its faces count
+  /// in good in-betweens and in the key-frames too; compare with the count of the key-frames
+  /// (`count_flipped_faces()`) and of vertex interpolation. One pass over the faces (manual
+  /// section \ref isi_usage_certificate).
+  std::size_t number_of_flipped_faces = 0;
+  /// Number of pairs of faces of the in-between that intersect other than along their common
+  /// edge or vertex, as `CGAL::Polygon_mesh_processing::self_intersections()` finds them (a
+  /// face of zero area counts as a pair of the face with itself); see
+  /// `count_self_intersecting_face_pairs()`. Counted only with
+  /// `Options::count_self_intersections`, 0 otherwise.
+  std::size_t number_of_self_intersecting_face_pairs = 0;
 };
 
 } // namespace Isometric_interpolation
