@@ -377,7 +377,7 @@ private:
     }
     m_engine.reset(new Engine(std::move(topology), anchor_positions, options));
     if(options.count_self_intersections)
-      m_vertex_columns = Isometric_interpolation::internal::vertex_columns(m_descriptors.vertices);
+      m_vertex_columns = Isometric_interpolation::internal::Vertex_columns<vertex_descriptor>(m_descriptors.vertices);
   }
 
   /// With `Options::count_self_intersections`, counts the self-intersections of the last
