@@ -47,6 +47,15 @@ inline const std::vector<std::string>& output_formats()
   return formats;
 }
 
+/// The library's options as the tool sets them before the command line: its report counts
+/// self-intersections unless --no-self-intersections.
+inline CGAL::Isometric_interpolation::Options tool_options()
+{
+  CGAL::Isometric_interpolation::Options options;
+  options.count_self_intersections = true;
+  return options;
+}
+
 /// Everything the command line says.
 struct Arguments
 {
@@ -59,7 +68,7 @@ struct Arguments
   std::string report;                 // empty: none; "-": standard output
   std::string preview;                // empty: none
   std::string solver = "ldlt";
-  CGAL::Isometric_interpolation::Options options;
+  CGAL::Isometric_interpolation::Options options = tool_options();
   bool is_quiet = false;
   bool wants_help = false;
   bool wants_version = false;
@@ -207,9 +216,13 @@ inline const std::vector<Option_spec>& option_table()
 #endif
      , [](Arguments& a, const std::string& o, const std::string& v) { a.solver = in::parse_solver(o, v); }},
     {nullptr, "--report", "FILE|-", "JSON report: per shape its parameter or weights, edge-length and dihedral "
-                                    "errors against the blended coordinates, the same for vertex LERP, the "
-                                    "polish's iterations, factorizations and energies, timings",
+                                    "errors against the blended coordinates, flipped faces and self-intersecting "
+                                    "face pairs, the same for vertex LERP, the polish's iterations, "
+                                    "factorizations and energies, timings",
      [](Arguments& a, const std::string&, const std::string& v) { a.report = v; }},
+    {nullptr, "--no-self-intersections", nullptr, "do not look for self-intersections (faster on large meshes; "
+                                                  "the report then gives null for them)",
+     [](Arguments& a, const std::string&, const std::string&) { a.options.count_self_intersections = false; }},
     {nullptr, "--preview", "FILE.svg", "a picture of the key-frames, the shapes produced and their vertex LERP",
      [](Arguments& a, const std::string&, const std::string& v) { a.preview = v; }},
     {"-q", "--quiet", nullptr, "no progress and no summary on stderr (errors are still printed)",

@@ -21,6 +21,8 @@
 
 #include <CGAL/Isometric_shape_interpolation.h>
 #include <CGAL/Isometric_shape_interpolation/compute_isometry_invariant_coordinates.h>
+#include <CGAL/Isometric_shape_interpolation/count_flipped_faces.h>
+#include <CGAL/Isometric_shape_interpolation/count_self_intersecting_face_pairs.h>
 #include <CGAL/Isometric_shape_interpolation/measure_distortion.h>
 
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
@@ -208,6 +210,14 @@ inline std::string percent(const Measured_errors& m)
   return out.str();
 }
 
+/// The preview's warning under a shape that self-intersects ("" if it does not, or was not checked).
+inline std::string self_intersection_warning(const Measured_errors& m)
+{
+  if(!m.self_intersecting_face_pairs || *m.self_intersecting_face_pairs == 0) return "";
+  const std::size_t n = *m.self_intersecting_face_pairs;
+  return "self-intersects: " + std::to_string(n) + (n == 1 ? " face pair" : " face pairs");
+}
+
 inline std::string parameter_label(const Shape_record& s)
 {
   std::ostringstream out;
@@ -272,10 +282,12 @@ inline Preview make_preview(const Plan& plan, const Mesh& reference, const std::
     m.label = parameter_label(s);
     m.sublabel = "edge rms " + percent(s.method);
     m.style = Preview_panel::METHOD;
+    m.warning = self_intersection_warning(s.method);
     l.points = lerp_points[k];
     l.label = "LERP " + parameter_label(s);
     l.sublabel = "edge rms " + percent(s.lerp);
     l.style = Preview_panel::LERP;
+    l.warning = self_intersection_warning(s.lerp);
     if(is_key_frame_time(s.time, K)) {
       // The shape is the key-frame itself (both methods reproduce it): show it once.
       m.style = Preview_panel::KEY_FRAME;
@@ -372,6 +384,13 @@ int run(const Arguments& a, const Plan& plan, const std::vector<Mesh>& key_frame
     interpolation->blended_coordinates(s.weights, target);
     s.method = measure(shape, target);
     s.lerp = measure(lerp, target);
+    // The certificate: the blend's report for the method, the library's functions for LERP.
+    s.method.flipped_faces = s.blend.number_of_flipped_faces;
+    s.lerp.flipped_faces = CGAL::Isometric_interpolation::count_flipped_faces(lerp, reference);
+    if(a.options.count_self_intersections) {
+      s.method.self_intersecting_face_pairs = s.blend.number_of_self_intersecting_face_pairs;
+      s.lerp.self_intersecting_face_pairs = CGAL::Isometric_interpolation::count_self_intersecting_face_pairs(lerp);
+    }
     s.measure_seconds = seconds_since(clock);
 
     if(!entry.file.empty()) {
@@ -475,6 +494,7 @@ inline int main_with_exit_codes(int argc, char* argv[])
     record.polish = a.options.polish;
     record.polish_iterations = a.options.polish_iterations;
     record.bending_weight = a.options.bending_weight;
+    record.self_intersections = a.options.count_self_intersections;
 
     Clock::time_point clock = Clock::now();
     Output_directory output_directory(plan.output_directory); // made when first needed

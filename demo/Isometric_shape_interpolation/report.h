@@ -8,7 +8,8 @@
 // What a run of the tool measured, and its JSON form (`--report`). Errors are relative edge
 // lengths (fractions, not percent) and dihedral angles in radians, measured against the
 // blended coordinates of each shape, for the method and for vertex LERP, as
-// `CGAL::Isometric_interpolation::measure_distortion()` computes them (the manual's section isi_usage_class).
+// `CGAL::Isometric_interpolation::measure_distortion()` computes them (the manual's section
+// isi_usage_class); with them the quality certificate of each (section isi_usage_certificate).
 
 #include <CGAL/Isometric_shape_interpolation.h>
 #include <CGAL/Isometric_shape_interpolation/measure_distortion.h>
@@ -22,12 +23,16 @@
 
 namespace ISI_tool {
 
-/// The errors of one shape; empty when the shape could not be measured (a degenerate face,
-/// which vertex LERP produces easily), `problem` then says why.
+/// What was measured of one shape: its errors, empty when the shape could not be measured (a
+/// degenerate face, which vertex LERP produces easily; `problem` then says why), and its
+/// quality certificate: faces flipped against key-frame 0 and self-intersecting face pairs
+/// (empty with --no-self-intersections).
 struct Measured_errors
 {
   std::optional<CGAL::Isometric_interpolation::Distortion> errors;
   std::string problem;
+  std::size_t flipped_faces = 0;
+  std::optional<std::size_t> self_intersecting_face_pairs;
 };
 
 struct Shape_record
@@ -55,6 +60,7 @@ struct Run_record
   bool polish = false;
   unsigned int polish_iterations = 0;
   double bending_weight = 0.;
+  bool self_intersections = true;
   double read_seconds = 0., set_up_seconds = 0., total_seconds = 0.;
   std::vector<Shape_record> shapes;
 };
@@ -82,11 +88,15 @@ inline std::string string(const std::string& s)
 
 inline std::string errors(const Measured_errors& m)
 {
-  if(!m.errors) return "{\"edge_length\": null, \"dihedral\": null, \"problem\": " + string(m.problem) + "}";
+  const std::string certificate =
+    ", \"flipped_faces\": " + std::to_string(m.flipped_faces) + ", \"self_intersecting_face_pairs\": " +
+    (m.self_intersecting_face_pairs ? std::to_string(*m.self_intersecting_face_pairs) : std::string("null"));
+  if(!m.errors)
+    return "{\"edge_length\": null, \"dihedral\": null, \"problem\": " + string(m.problem) + certificate + "}";
   const CGAL::Isometric_interpolation::Distortion& e = *m.errors;
   return "{\"edge_length\": {\"mean\": " + number(e.edge_length_mean) + ", \"rms\": " + number(e.edge_length_rms) +
          ", \"max\": " + number(e.edge_length_max) + "}, \"dihedral\": {\"mean\": " + number(e.dihedral_mean) +
-         ", \"max\": " + number(e.dihedral_max) + "}}";
+         ", \"max\": " + number(e.dihedral_max) + "}" + certificate + "}";
 }
 
 } // namespace report_internal
@@ -106,7 +116,8 @@ inline std::string to_json(const Run_record& run)
       << ", \"placement\": " << in::string(run.placement) << ", \"refine\": " << run.refinement_iterations
       << ", \"solver\": " << in::string(run.solver) << ", \"frame_solver\": " << in::string(run.frame_solver)
       << ", \"polish\": " << (run.polish ? "true" : "false") << ", \"polish_iterations\": " << run.polish_iterations
-      << ", \"bending_weight\": " << in::number(run.bending_weight) << "},\n"
+      << ", \"bending_weight\": " << in::number(run.bending_weight)
+      << ", \"self_intersections\": " << (run.self_intersections ? "true" : "false") << "},\n"
       << "  \"timings\": {\"read\": " << in::number(run.read_seconds) << ", \"set_up\": " << in::number(run.set_up_seconds)
       << ", \"total\": " << in::number(run.total_seconds) << "},\n  \"shapes\": [";
   for(std::size_t i = 0; i < run.shapes.size(); ++i) {

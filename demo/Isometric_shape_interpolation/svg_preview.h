@@ -6,9 +6,10 @@
 #define CGAL_ISOMETRIC_SHAPE_INTERPOLATION_TOOL_SVG_PREVIEW_H
 
 // A small, dependency-free SVG picture of several shapes with one connectivity, in a grid of
-// labelled panels: orthographic projection along one view direction for all panels, flat
-// shading with a Lambert light, faces drawn back to front (painter's algorithm). Back faces
-// are culled on closed meshes and drawn darker on open ones (their inside is visible).
+// labelled panels (a red line under a shape that self-intersects): orthographic projection
+// along one view direction for all panels, flat shading with a Lambert light, faces drawn back
+// to front (painter's algorithm). Back faces are culled on closed meshes and drawn darker on
+// open ones (their inside is visible).
 
 #include <Eigen/Dense>
 
@@ -30,6 +31,7 @@ struct Preview_panel
   std::vector<std::array<double, 3>> points;
   std::string label;    // first line under the shape, e.g. "t = 0.50"
   std::string sublabel; // second line, e.g. "edge rms 0.9 %"
+  std::string warning;  // third line in red, e.g. "self-intersects: 12 face pairs"; "" for none
   Style style = METHOD;
 };
 
@@ -147,7 +149,10 @@ inline std::string render_svg(const Preview& preview)
       }
       extent = (std::max)({extent, hi[0] - lo[0], hi[1] - lo[1]});
     }
-  const double size = preview.panel_size, margin_left = 70., margin_top = 44., label_height = 34.;
+  bool has_warnings = false;
+  for(const auto& row : preview.rows)
+    for(const auto& panel : row) has_warnings = has_warnings || (panel && !panel->warning.empty());
+  const double size = preview.panel_size, margin_left = 70., margin_top = 44., label_height = has_warnings ? 48. : 34.;
   const double scale = extent > 0. ? 0.86 * size / extent : 1.;
   std::size_t columns = 0;
   for(const auto& row : preview.rows) columns = (std::max)(columns, row.size());
@@ -214,6 +219,9 @@ inline std::string render_svg(const Preview& preview)
       if(!panel->sublabel.empty())
         svg << "<text x=\"" << left + 0.5 * size << "\" y=\"" << top + size + 27. << "\" text-anchor=\"middle\" font-size=\"11\" fill=\"#555\">"
             << in::escape(panel->sublabel) << "</text>\n";
+      if(!panel->warning.empty())
+        svg << "<text x=\"" << left + 0.5 * size << "\" y=\"" << top + size + 41. << "\" text-anchor=\"middle\" font-size=\"11\" fill=\"#c00000\">"
+            << in::escape(panel->warning) << "</text>\n";
     }
   }
   svg << "</svg>\n";

@@ -397,7 +397,7 @@ version_and_help)
   run --help
   expect_status 0
   for word in usage: --time --weights --frames --output --curve --phi --placement --refine --solver --report \
-              --preview --quiet --format; do
+              --no-self-intersections --preview --quiet --format; do
     grep -qF -- "$word" out.txt || fail "--help does not mention $word"
   done
   run -h
@@ -484,6 +484,33 @@ demo_next_step)
   expect_error bad.off
   [ -e DIR3 ] && fail "a failed run left the directory DIR3: $last"
   expect_only A.off B.off bad.off DIR DIR2
+  ;;
+certificate)
+  # Per shape, for the method and for vertex LERP: flipped faces and self-intersecting face
+  # pairs. The demo's LERP folds the tube through itself at t = 0.5; the method never does.
+  run -n 7 --report r.json --preview p.svg "$k0" "$k1"
+  expect_status 0
+  json_check r.json "r['options']['self_intersections'] is True" \
+    "all(type(s[m]['flipped_faces']) is int and type(s[m]['self_intersecting_face_pairs']) is int for s in r['shapes'] for m in ('method', 'lerp'))" \
+    "all(s['method']['self_intersecting_face_pairs'] == 0 for s in r['shapes'])" \
+    "r['shapes'][0]['method']['flipped_faces'] == 0 and r['shapes'][0]['lerp']['flipped_faces'] == 0" \
+    "r['shapes'][3]['time'] == 0.5 and r['shapes'][3]['lerp']['self_intersecting_face_pairs'] > 0"
+  pairs=$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['shapes'][3]['lerp']['self_intersecting_face_pairs'])" r.json)
+  grep -q ">self-intersects: $pairs face pairs<" p.svg || fail "the preview does not mark the LERP at t = 0.5 ($pairs face pairs)"
+  # --no-self-intersections: the fields stay, with null; the flip counts do not change.
+  run -n 7 --no-self-intersections --report r_off.json --preview p_off.svg "$k0" "$k1"
+  expect_status 0
+  python3 - >py_err.txt 2>&1 <<'EOF' || fail "--no-self-intersections: wrong report: $(cat py_err.txt)"
+import json
+on, off = json.load(open('r.json')), json.load(open('r_off.json'))
+assert off['options']['self_intersections'] is False
+for a, b in zip(on['shapes'], off['shapes']):
+    for m in ('method', 'lerp'):
+        assert b[m]['self_intersecting_face_pairs'] is None, b[m]
+        assert b[m]['flipped_faces'] == a[m]['flipped_faces'], (a[m], b[m])
+EOF
+  rm -f py_err.txt
+  grep -q 'self-intersects' p_off.svg && fail "the preview marks self-intersections it did not look for"
   ;;
 *)
   fail "unknown case"
