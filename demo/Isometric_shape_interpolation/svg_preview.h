@@ -7,9 +7,9 @@
 
 // A small, dependency-free SVG picture of several shapes with one connectivity, in a grid of
 // labelled panels (a red line under a shape that self-intersects): orthographic projection
-// along one view direction for all panels, flat shading with a Lambert light, faces drawn back
-// to front (painter's algorithm). Back faces are culled on closed meshes and drawn darker on
-// open ones (their inside is visible).
+// along one view direction for all panels, chosen from key-frame 0's principal axes, flat
+// shading with a Lambert light, faces drawn back to front (painter's algorithm). Back faces
+// are culled on closed meshes and drawn darker on open ones (their inside is visible).
 
 #include <Eigen/Dense>
 
@@ -41,8 +41,9 @@ struct Preview
   std::vector<std::array<std::size_t, 3>> triangles;      // shared by all panels
   std::vector<std::string> row_titles;                    // one per row
   std::vector<std::vector<std::optional<Preview_panel>>> rows; // the grid; empty cells allowed
-  /// The shapes that choose the view direction (e.g. the key-frames, so that every preview of
-  /// the same key-frames has the same view); empty: all panels.
+  /// The shapes that choose the view (the key-frames, key-frame 0 first, so that every preview
+  /// of the same key-frames has the same view): the first gives the axes, all of them settle
+  /// the axes the first leaves undecided. Empty: the panels.
   std::vector<std::vector<std::array<double, 3>>> view_shapes;
   double panel_size = 170.;
 };
@@ -53,33 +54,81 @@ typedef Eigen::Vector3d Vector3;
 
 inline Vector3 to_vector(const std::array<double, 3>& p) { return Vector3(p[0], p[1], p[2]); }
 
-/// The view: screen right, screen up and the direction towards the viewer, fixed for every
-/// panel. From the principal axes of all shapes (each centred): up along the largest one,
-/// looking along the smallest, then turned a little to show depth.
-inline std::array<Vector3, 3> view_basis(const Preview& preview)
+/// The scatter of the points about their centroid (a covariance matrix without the division).
+inline Eigen::Matrix3d scatter(const std::vector<std::array<double, 3>>& points)
 {
   Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
-  auto add = [&C](const std::vector<std::array<double, 3>>& points) {
-    if(points.empty()) return;
-    Vector3 c = Vector3::Zero();
-    for(const auto& p : points) c += to_vector(p);
-    c /= double(points.size());
-    for(const auto& p : points) { const Vector3 d = to_vector(p) - c; C += d * d.transpose(); }
-  };
-  for(const auto& shape : preview.view_shapes) add(shape);
-  if(preview.view_shapes.empty())
+  if(points.empty()) return C;
+  Vector3 c = Vector3::Zero();
+  for(const auto& p : points) c += to_vector(p);
+  c /= double(points.size());
+  for(const auto& p : points) { const Vector3 d = to_vector(p) - c; C += d * d.transpose(); }
+  return C;
+}
+
+/// `v` or `-v`: the one whose first clearly non-zero coordinate in the order `axes` is positive.
+inline Vector3 signed_towards(const Vector3& v, const std::array<int, 3>& axes)
+{
+  for(int a : axes)
+    if(std::abs(v[a]) > 1e-3) return v[a] < 0. ? Vector3(-v) : v;
+  return v;
+}
+
+/// The view: screen right, screen up and the direction towards the viewer, fixed for every
+/// panel. From the principal axes of the first view shape (key-frame 0): the viewer looks
+/// along the axis of least extent, so that limbs and bends spread in the picture. Of the two
+/// other axes the one nearer to +y is up, +y being the usual up axis of mesh files, when +y is
+/// in the picture (more than 60 degrees from the view direction); otherwise the second largest
+/// axis is up. Up points towards +y (+z, then +x, where it is perpendicular to +y), right
+/// towards +x (+z, then +y), unless that puts the viewer behind an open surface. Two axes of nearly equal extent (a straight tube's cross-section)
+/// are settled by the scatter of all view shapes in their plane: the least extent of the whole
+/// motion is the view direction. Then the view is turned a little to show depth.
+inline std::array<Vector3, 3> view_basis(const Preview& preview)
+{
+  std::vector<const std::vector<std::array<double, 3>>*> shapes;
+  for(const auto& shape : preview.view_shapes)
+    if(!shape.empty()) shapes.push_back(&shape);
+  if(shapes.empty())
     for(const auto& row : preview.rows)
       for(const auto& panel : row)
-        if(panel) add(panel->points);
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(C);
-  Vector3 up = eigen.eigenvectors().col(2), right = eigen.eigenvectors().col(1);
-  // Deterministic signs: the largest component positive.
-  auto orient = [](Vector3 v) { Eigen::Index i; v.cwiseAbs().maxCoeff(&i); return v[i] < 0 ? Vector3(-v) : v; };
-  up = orient(up);
-  right = orient(right);
-  Vector3 towards_viewer = right.cross(up);
-  // A three-quarter view: 25 degrees about the up axis, then 20 degrees down from above.
-  const Eigen::Matrix3d turn = (Eigen::AngleAxisd(0.35, right) * Eigen::AngleAxisd(0.45, up)).toRotationMatrix();
+        if(panel && !panel->points.empty()) shapes.push_back(&panel->points);
+  if(shapes.empty()) return {Vector3::UnitX(), Vector3::UnitY(), Vector3::UnitZ()};
+  Eigen::Matrix3d all = Eigen::Matrix3d::Zero();
+  for(const auto* shape : shapes) all += scatter(*shape);
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> first(scatter(*shapes.front()));
+  Eigen::Matrix3d axes = first.eigenvectors(); // columns by increasing extent
+  const Vector3 extents = first.eigenvalues();
+  for(int i = 0; i < 2; ++i) {
+    if(extents[i + 1] - extents[i] > 0.1 * extents[i + 1]) continue;
+    Eigen::Matrix<double, 3, 2> plane;
+    plane << axes.col(i), axes.col(i + 1);
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> settled(plane.transpose() * all * plane);
+    const Eigen::Matrix<double, 3, 2> turned = plane * settled.eigenvectors();
+    axes.col(i) = turned.col(0);
+    axes.col(i + 1) = turned.col(1);
+  }
+  const Vector3 view = axes.col(0);
+  Vector3 up = axes.col(1), right = axes.col(2);
+  if(std::abs(view.y()) < 0.5 && std::abs(right.y()) > std::abs(up.y())) std::swap(up, right);
+  up = signed_towards(up, {1, 2, 0});
+  right = signed_towards(right, {0, 2, 1});
+  // An open surface (a face scan, a leaf) is seen from the side its faces look to, where its
+  // normals, summed with their areas, point clearly (on closed surfaces they cancel).
+  Vector3 area_vector = Vector3::Zero();
+  double area = 0.;
+  for(const auto& t : preview.triangles) {
+    const auto& p = *shapes.front();
+    if((std::max)({t[0], t[1], t[2]}) >= p.size()) continue;
+    const Vector3 n = (to_vector(p[t[1]]) - to_vector(p[t[0]])).cross(to_vector(p[t[2]]) - to_vector(p[t[0]]));
+    area_vector += n;
+    area += n.norm();
+  }
+  if(area_vector.dot(right.cross(up)) < -0.1 * area) right = -right;
+  const Vector3 towards_viewer = right.cross(up);
+  // A three-quarter view: the viewer moves 20 degrees to the right about the up axis, then 15
+  // degrees up about the right axis, looking down on the shape (a positive angle about the
+  // right axis would move the viewer below it).
+  const Eigen::Matrix3d turn = (Eigen::AngleAxisd(-0.26, right) * Eigen::AngleAxisd(0.35, up)).toRotationMatrix();
   return {turn * right, turn * up, turn * towards_viewer};
 }
 
