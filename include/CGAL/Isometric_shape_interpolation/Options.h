@@ -133,7 +133,7 @@ struct Options
   /// (`Report::number_of_self_intersecting_face_pairs`, by
   /// `CGAL::Polygon_mesh_processing::self_intersections()` on the in-between's positions on the
   /// reference mesh). It costs a box intersection of the faces and exact triangle tests, about
-  /// as much as the in-between itself on large meshes (manual section \ref isi_usage_certificate).
+  /// half of an in-between on large meshes (manual section \ref isi_usage_certificate).
   /// Default: `false`.
   bool count_self_intersections = false;
 };
