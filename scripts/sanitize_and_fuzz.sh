@@ -29,10 +29,17 @@ if ! $fuzz_only; then
       -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
       -DISI_BUILD_BENCHMARKS=OFF -DISI_BUILD_DOC=OFF
   fi
-  # Only the GoogleTest executables (label "unit") and the example they run: the rest adds
-  # build time and no coverage the sanitizers need.
-  cmake --build build-sanitize --parallel "$jobs" \
-    --target test_core test_bad_input test_real_data test_numerics interpolate_two_meshes
+  # Only the library's GoogleTest executables (label "unit") and the example they run: the rest
+  # adds build time and no coverage the sanitizers need (the key-frame readers are the fuzzer's,
+  # below, under the same sanitizers; the real-data tests only when the data is there).
+  targets=(test_core test_bad_input test_numerics interpolate_two_meshes)
+  data_dir=${ISI_DATA_DIR:-$root/../shared/data}
+  if [ -d "$data_dir" ]; then
+    targets+=(test_real_data)
+  else
+    echo "   $data_dir not found: the real-data tests are not built under the sanitizers"
+  fi
+  cmake --build build-sanitize --parallel "$jobs" --target "${targets[@]}"
   (cd build-sanitize &&
    ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
    ctest -L unit --output-on-failure --parallel "$jobs" --timeout 1500)

@@ -21,7 +21,6 @@
 
 #include <CGAL/Isometric_shape_interpolation.h>
 #include <CGAL/Isometric_shape_interpolation/compute_isometry_invariant_coordinates.h>
-#include <CGAL/Isometric_shape_interpolation/count_flipped_faces.h>
 #include <CGAL/Isometric_shape_interpolation/count_self_intersecting_face_pairs.h>
 #include <CGAL/Isometric_shape_interpolation/measure_distortion.h>
 
@@ -384,9 +383,7 @@ int run(const Arguments& a, const Plan& plan, const std::vector<Mesh>& key_frame
     interpolation->blended_coordinates(s.weights, target);
     s.method = measure(shape, target);
     s.lerp = measure(lerp, target);
-    // The certificate: the blend's report for the method, the library's functions for LERP.
-    s.method.flipped_faces = s.blend.number_of_flipped_faces;
-    s.lerp.flipped_faces = CGAL::Isometric_interpolation::count_flipped_faces(lerp, reference);
+    // The self-intersections: the blend's report for the method, the library's function for LERP.
     if(a.options.count_self_intersections) {
       s.method.self_intersecting_face_pairs = s.blend.number_of_self_intersecting_face_pairs;
       s.lerp.self_intersecting_face_pairs = CGAL::Isometric_interpolation::count_self_intersecting_face_pairs(lerp);

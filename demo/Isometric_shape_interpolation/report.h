@@ -24,14 +24,12 @@
 namespace ISI_tool {
 
 /// What was measured of one shape: its errors, empty when the shape could not be measured (a
-/// degenerate face, which vertex LERP produces easily; `problem` then says why), and its
-/// quality certificate: faces flipped against key-frame 0 and self-intersecting face pairs
-/// (empty with --no-self-intersections).
+/// degenerate face, which vertex LERP produces easily; `problem` then says why), with the faces
+/// on a fold among them, and the self-intersecting face pairs (empty with --no-self-intersections).
 struct Measured_errors
 {
   std::optional<CGAL::Isometric_interpolation::Distortion> errors;
   std::string problem;
-  std::size_t flipped_faces = 0;
   std::optional<std::size_t> self_intersecting_face_pairs;
 };
 
@@ -89,7 +87,8 @@ inline std::string string(const std::string& s)
 inline std::string errors(const Measured_errors& m)
 {
   const std::string certificate =
-    ", \"flipped_faces\": " + std::to_string(m.flipped_faces) + ", \"self_intersecting_face_pairs\": " +
+    ", \"flipped_faces\": " + (m.errors ? std::to_string(m.errors->number_of_flipped_faces) : std::string("null")) +
+    ", \"self_intersecting_face_pairs\": " +
     (m.self_intersecting_face_pairs ? std::to_string(*m.self_intersecting_face_pairs) : std::string("null"));
   if(!m.errors)
     return "{\"edge_length\": null, \"dihedral\": null, \"problem\": " + string(m.problem) + certificate + "}";

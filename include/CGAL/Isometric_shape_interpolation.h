@@ -14,7 +14,6 @@
 #include <CGAL/Isometric_shape_interpolation/Options.h>
 #include <CGAL/Isometric_shape_interpolation/Report.h>
 #include <CGAL/Isometric_shape_interpolation/compute_isometry_invariant_coordinates.h>
-#include <CGAL/Isometric_shape_interpolation/count_flipped_faces.h>
 #include <CGAL/Isometric_shape_interpolation/count_self_intersecting_face_pairs.h>
 #include <CGAL/Isometric_shape_interpolation/measure_distortion.h>
 #include <CGAL/Isometric_shape_interpolation/internal/Interpolator.h>
@@ -205,18 +204,8 @@ public:
   template <typename NamedParameters = parameters::Default_named_parameters>
   void add_key_frame(const TriangleMesh& key_frame, const NamedParameters& np = parameters::default_values())
   {
-    using parameters::choose_parameter;
-    using parameters::get_parameter;
-    const auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point),
-                                      get_const_property_map(CGAL::vertex_point, key_frame));
     Isometric_interpolation::internal::Positions P;
-    if(&key_frame == m_tm) {
-      Isometric_interpolation::internal::read_positions(m_descriptors.vertices, vpm, P);
-    } else {
-      Isometric_interpolation::internal::check_same_connectivity(
-        key_frame, np, engine().topology(), Engine::key_frame_name(number_of_key_frames()));
-      Isometric_interpolation::internal::read_positions(vertices(key_frame), vpm, P);
-    }
+    read_shape(key_frame, np, Engine::key_frame_name(number_of_key_frames()), P);
     engine().add_key_frame(std::move(P));
   }
 
@@ -378,6 +367,24 @@ private:
     m_engine.reset(new Engine(std::move(topology), anchor_positions, options));
     if(options.count_self_intersections)
       m_vertex_columns = Isometric_interpolation::internal::Vertex_columns<vertex_descriptor>(m_descriptors.vertices);
+  }
+
+  /// The points of `shape`, in the vertex order of the reference mesh, after checking that
+  /// `shape` (named `name` in errors) has its connectivity.
+  template <typename NamedParameters>
+  void read_shape(const TriangleMesh& shape, const NamedParameters& np, const std::string& name,
+                  Isometric_interpolation::internal::Positions& P) const
+  {
+    using parameters::choose_parameter;
+    using parameters::get_parameter;
+    const auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point),
+                                      get_const_property_map(CGAL::vertex_point, shape));
+    if(&shape == m_tm) {
+      Isometric_interpolation::internal::read_positions(m_descriptors.vertices, vpm, P);
+    } else {
+      Isometric_interpolation::internal::check_same_connectivity(shape, np, engine().topology(), name);
+      Isometric_interpolation::internal::read_positions(vertices(shape), vpm, P);
+    }
   }
 
   /// With `Options::count_self_intersections`, counts the self-intersections of the last

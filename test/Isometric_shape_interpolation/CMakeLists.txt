@@ -24,15 +24,19 @@ if(TARGET Isometric_shape_interpolation_CHOLMOD)
   target_link_libraries(test_core PRIVATE Isometric_shape_interpolation_CHOLMOD)
 endif()
 
-# The library's refusals (test_bad_input.cpp) and the command-line tool's key-frame readers
-# (test_key_frame_files.cpp, on demo/Isometric_shape_interpolation/read_key_frame.h).
-isi_add_test(test_bad_input test_bad_input.cpp test_key_frame_files.cpp)
-target_include_directories(test_bad_input PRIVATE ${PROJECT_SOURCE_DIR}/demo/Isometric_shape_interpolation)
+# The library's refusals.
+isi_add_test(test_bad_input)
 # The example program is tested through its built file, found by a generator expression.
 if(TARGET interpolate_two_meshes)
   target_compile_definitions(test_bad_input PRIVATE "ISI_INTERPOLATE_TWO_MESHES=\"$<TARGET_FILE:interpolate_two_meshes>\"")
   add_dependencies(test_bad_input interpolate_two_meshes)
 endif()
+
+# The command-line tool's key-frame readers (demo/Isometric_shape_interpolation/read_key_frame.h),
+# apart from the library's tests: the sanitizer build leaves them to the fuzzer, which runs
+# them under the same sanitizers.
+isi_add_test(test_key_frame_files)
+target_include_directories(test_key_frame_files PRIVATE ${PROJECT_SOURCE_DIR}/demo/Isometric_shape_interpolation)
 
 isi_add_test(test_real_data)
 target_include_directories(test_real_data PRIVATE ${PROJECT_SOURCE_DIR}/demo/Isometric_shape_interpolation) # its readers

@@ -5,7 +5,7 @@
 // Bad input: every case raises CGAL::Isometric_interpolation::Invalid_input with a message naming
 // the problem and where it is; the example program interpolate_two_meshes exits with status 2
 // on bad input and writes nothing. The key-frame files of the command-line tool are tested in
-// test_key_frame_files.cpp, compiled into this executable (the suites Bad_file, Good_file and
+// test_key_frame_files.cpp, an executable of its own (the suites Bad_file, Good_file and
 // Robust_file).
 //
 // The bad inputs and their tests (here, in test_key_frame_files.cpp for Bad_file.*, Good_file.*

@@ -23,6 +23,7 @@
 
 #include <array>
 #include <numeric>
+#include <set>
 
 using namespace ISI_test;
 
@@ -1088,9 +1089,6 @@ Triangle_soup folded_strip(double fold)
   return s;
 }
 
-/// Faces per panel of `folded_strip()`.
-constexpr std::size_t FOLDED_STRIP_PANEL_FACES = 8;
-
 Options counting_self_intersections()
 {
   Options options;
@@ -1112,22 +1110,63 @@ TEST(Certificate, Key_frames_have_no_flipped_faces_and_no_self_intersections)
     EXPECT_EQ(report.number_of_flipped_faces, 0u) << "t = " << t;
     EXPECT_EQ(report.number_of_self_intersecting_face_pairs, 0u) << "t = " << t;
   }
-  // The public functions agree on the key-frames themselves.
-  EXPECT_EQ(ISI::count_flipped_faces(k1, k0), 0u);
+  EXPECT_EQ(distortion(k1, coordinates_of(k1)).number_of_flipped_faces, 0u);
   EXPECT_EQ(ISI::count_self_intersecting_face_pairs(k1), 0u);
-  // A closed tube and its 270-degree bend: no self-intersection, and the faces of the far end,
-  // turned by more than 90 degrees, count as flipped against key-frame 0 in key-frame 1 itself.
+}
+
+TEST(Certificate, Faces_on_a_fold_against_the_target_are_counted)
+{
+  // The strip folded by 130 degrees measured against the coordinates of the strip folded by
+  // -130 degrees: its dihedral error is 260 degrees, or 100 modulo a turn, at the edges of the
+  // two fold lines and 0 elsewhere. The faces on a fold are the faces of the edges whose
+  // dihedral error, computed here from both shapes' coordinates, exceeds 90 degrees.
+  const Mesh up = mesh(folded_strip(130. * PI / 180.)), down = mesh(folded_strip(-130. * PI / 180.));
+  const Coordinates x_up = coordinates_of(up), x_down = coordinates_of(down);
+  std::set<Mesh::Face_index> expected;
+  std::size_t k = 0;
+  for(Mesh::Edge_index e : edges(up)) {
+    if(!x_up.is_border[k] && std::abs(std::remainder(x_up.dihedral_angles[k] - x_down.dihedral_angles[k], 2 * PI)) > PI / 2) {
+      expected.insert(face(halfedge(e, up), up));
+      expected.insert(face(opposite(halfedge(e, up), up), up));
+    }
+    ++k;
+  }
+  ASSERT_GE(expected.size(), 4u); // both fold lines, at least one edge each
+  EXPECT_EQ(distortion(up, x_down).number_of_flipped_faces, expected.size());
+  EXPECT_EQ(distortion(up, x_up).number_of_flipped_faces, 0u);
+  // Folded by 80 degrees against 0: a dihedral error of 80 degrees is not a fold.
+  EXPECT_EQ(distortion(mesh(folded_strip(80. * PI / 180.)), coordinates_of(mesh(folded_strip(0.)))).number_of_flipped_faces, 0u);
+}
+
+TEST(Certificate, Parts_turned_beyond_a_right_angle_are_not_flips)
+{
+  // A closed tube and its 270-degree bend: the far end turns by 270 degrees between the
+  // key-frames, and vertex interpolation folds the middle of the bend; the isometric
+  // in-betweens follow the bend without a fold.
   const Mesh straight = mesh(closed_tube(0., 0.)), bent = mesh(closed_tube(1.5 * PI, 0.));
-  EXPECT_EQ(ISI::count_self_intersecting_face_pairs(bent), 0u);
-  EXPECT_GT(ISI::count_flipped_faces(bent, straight), num_faces(bent) / 4);
-  EXPECT_EQ(ISI::count_flipped_faces(straight, straight), 0u);
+  Interpolation interpolation(straight);
+  interpolation.add_key_frame(straight);
+  interpolation.add_key_frame(bent);
+  for(double t : {0., 0.25, 0.5, 0.75, 1.}) {
+    Mesh out(straight);
+    const Report report = interpolation.interpolate(t, out);
+    EXPECT_EQ(report.number_of_flipped_faces, 0u) << "t = " << t;
+    EXPECT_EQ(distortion(out, blended_coordinates(interpolation, straight, {1. - t, t})).number_of_flipped_faces,
+              report.number_of_flipped_faces) << "t = " << t;
+  }
+  const Mesh lerped = with_positions(straight, 0.5 * positions(straight) + 0.5 * positions(bent));
+  const std::size_t lerp_flips =
+    distortion(lerped, blended_coordinates(interpolation, straight, {0.5, 0.5})).number_of_flipped_faces;
+  report_figure("bent_tube_lerp_flipped_faces", double(lerp_flips));
+  EXPECT_GT(lerp_flips, 0u);
 }
 
 TEST(Certificate, Extrapolated_fold_through_itself_is_counted)
 {
   // Key-frames folded by 0 and 40 degrees; the weights (-2.25, 3.25) extrapolate to 130
   // degrees, where the third panel passes through the first. The blend is exactly isometric,
-  // so the in-between is the strip folded by 130 degrees, up to a rigid motion.
+  // so the in-between is the strip folded by 130 degrees, up to a rigid motion: what the
+  // weights ask for, so no face is on a fold, but it passes through itself.
   const Mesh k0 = mesh(folded_strip(0.)), k1 = mesh(folded_strip(40. * PI / 180.));
   const Mesh folded = mesh(folded_strip(130. * PI / 180.));
   const std::size_t expected_pairs = ISI::count_self_intersecting_face_pairs(folded);
@@ -1142,22 +1181,41 @@ TEST(Certificate, Extrapolated_fold_through_itself_is_counted)
   const Report report = interpolation.blend(w, out);
   EXPECT_LE(rigid_distance(positions(out), positions(folded)), 1e-9);
   EXPECT_EQ(report.number_of_self_intersecting_face_pairs, expected_pairs);
-  // The second panel turned by 130 degrees, the third by 260: both flipped, the first not.
-  EXPECT_EQ(report.number_of_flipped_faces, 2 * FOLDED_STRIP_PANEL_FACES);
-  // The public functions on the written in-between say the same.
-  EXPECT_EQ(ISI::count_flipped_faces(out, k0), report.number_of_flipped_faces);
+  EXPECT_EQ(report.number_of_flipped_faces, 0u);
   EXPECT_EQ(ISI::count_self_intersecting_face_pairs(out), report.number_of_self_intersecting_face_pairs);
 
   // reconstruct() of the folded shape's coordinates: the same shape, placed like key-frame 0.
   Mesh rebuilt(k0);
   const Report rebuilt_report = reconstruct(interpolation, k0, coordinates_of(folded), get(CGAL::vertex_point, rebuilt));
   EXPECT_EQ(rebuilt_report.number_of_self_intersecting_face_pairs, expected_pairs);
-  EXPECT_EQ(rebuilt_report.number_of_flipped_faces, ISI::count_flipped_faces(rebuilt, k0));
+  EXPECT_EQ(rebuilt_report.number_of_flipped_faces, 0u);
 
   // Vertex LERP at the same weights shears the strip instead: the same functions measure it.
   const Mesh lerped = with_positions(k0, w[0] * positions(k0) + w[1] * positions(k1));
-  report_figure("folded_strip_lerp_flipped_faces", double(ISI::count_flipped_faces(lerped, k0)));
+  report_figure("folded_strip_lerp_flipped_faces",
+                double(distortion(lerped, blended_coordinates(interpolation, k0, w)).number_of_flipped_faces));
   report_figure("folded_strip_lerp_self_intersecting_face_pairs", double(ISI::count_self_intersecting_face_pairs(lerped)));
+}
+
+TEST(Certificate, Coordinates_the_shape_cannot_follow_give_flipped_faces)
+{
+  // The closed tube's coordinates with the dihedral angle of every n-th edge turned by 180
+  // degrees: no shape has them (the faces around a vertex no longer close up), the solves give
+  // in, and the report counts the faces on a fold exactly as measure_distortion() does against
+  // those coordinates.
+  const Mesh tube = mesh(closed_tube());
+  std::size_t most_flips = 0;
+  for(std::size_t n : {2, 3, 7}) {
+    Coordinates x = coordinates_of(tube);
+    for(std::size_t k = 0; k < x.number_of_edges(); k += n) x.dihedral_angles[k] += PI;
+    Interpolation interpolation(tube);
+    Mesh out(tube);
+    const Report report = reconstruct(interpolation, tube, x, get(CGAL::vertex_point, out));
+    report_figure("tube_every_" + std::to_string(n) + "th_edge_reversed_flipped_faces", double(report.number_of_flipped_faces));
+    EXPECT_EQ(distortion(out, x).number_of_flipped_faces, report.number_of_flipped_faces) << "n = " << n;
+    most_flips = (std::max)(most_flips, report.number_of_flipped_faces);
+  }
+  EXPECT_GT(most_flips, 0u);
 }
 
 TEST(Certificate, Self_intersections_are_counted_only_with_the_option)
@@ -1171,7 +1229,7 @@ TEST(Certificate, Self_intersections_are_counted_only_with_the_option)
   Mesh out(k0);
   const Report off = by_default.blend(w, out);
   EXPECT_EQ(off.number_of_self_intersecting_face_pairs, 0u);
-  EXPECT_EQ(off.number_of_flipped_faces, 2 * FOLDED_STRIP_PANEL_FACES); // the flip count is always on
+  EXPECT_EQ(off.number_of_flipped_faces, 0u); // counted always, but the blend is isometric
 
   Interpolation counting(k0, counting_self_intersections());
   counting.add_key_frame(k0);

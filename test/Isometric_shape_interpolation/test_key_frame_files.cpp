@@ -6,8 +6,8 @@
 // (demo/Isometric_shape_interpolation/read_key_frame.h) on small files written here. Every
 // refused file throws ISI_tool::Key_frame_file_error with a message that starts with the file
 // name and names the problem, and leaves the mesh unchanged; what a good file holds is read
-// whole, isolated vertices included. Compiled into the executable test_bad_input, whose
-// test_bad_input.cpp lists every bad input and its tests. What the readers guard against in
+// whole, isolated vertices included. The executable test_key_frame_files; test_bad_input.cpp
+// lists every bad input and its tests. What the readers guard against in
 // CGAL 5.5's own readers, with the fuzz seeds (fuzz/corpus) and the tests here that show it:
 // demo/Isometric_shape_interpolation/READER_NOTES.md.
 

@@ -487,13 +487,13 @@ demo_next_step)
   ;;
 certificate)
   # Per shape, for the method and for vertex LERP: flipped faces and self-intersecting face
-  # pairs. The demo's LERP folds the tube through itself at t = 0.5; the method never does.
+  # pairs. The demo's LERP folds the tube, and through itself, at t = 0.5; the method never does.
   run -n 7 --report r.json --preview p.svg "$k0" "$k1"
   expect_status 0
   json_check r.json "r['options']['self_intersections'] is True" \
     "all(type(s[m]['flipped_faces']) is int and type(s[m]['self_intersecting_face_pairs']) is int for s in r['shapes'] for m in ('method', 'lerp'))" \
     "all(s['method']['self_intersecting_face_pairs'] == 0 for s in r['shapes'])" \
-    "r['shapes'][0]['method']['flipped_faces'] == 0 and r['shapes'][0]['lerp']['flipped_faces'] == 0" \
+    "all(s['method']['flipped_faces'] == 0 for s in r['shapes']) and r['shapes'][3]['lerp']['flipped_faces'] > 0" \
     "r['shapes'][3]['time'] == 0.5 and r['shapes'][3]['lerp']['self_intersecting_face_pairs'] > 0"
   pairs=$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['shapes'][3]['lerp']['self_intersecting_face_pairs'])" r.json)
   grep -q ">self-intersects: $pairs face pairs<" p.svg || fail "the preview does not mark the LERP at t = 0.5 ($pairs face pairs)"

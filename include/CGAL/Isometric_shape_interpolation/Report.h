@@ -45,15 +45,13 @@ struct Report
   double polish_final_energy = 0.;
   /// Polish energy after each accepted iteration (empty when the polish is off).
   std::vector<double> polish_energies;
-  /// Number of faces whose orientation flipped against key-frame 0: the normal of the face in
-  /// the in-between, after its placement, makes an angle of more than 90 degrees with the
-  /// normal of the same face in key-frame 0 (each connected component compared where the
-  /// placement put it). 0 without key-frames, and never counted for faces of zero area. It
-  /// measures turning against key-frame 0, not only inversion: where the key-frames themselves
-  /// turn a part by more than 90 degrees (a limb bent beyond a right angle), its faces count
-  /// in good in-betweens and in the key-frames too; compare with the count of the key-frames
-  /// (`count_flipped_faces()`) and of vertex interpolation. One pass over the faces (manual
-  /// section \ref isi_usage_certificate).
+  /// Number of faces on a fold of the in-between: faces with an interior edge where the
+  /// in-between bends by more than 90 degrees away from the dihedral angle it was rebuilt from
+  /// (the blended one), that is, turned against their neighbour relative to what the blend
+  /// says. Parts that turn rigidly, however far, count nothing; a key-frame reproduced has
+  /// none. Faces of zero area have no orientation and are not counted. Two passes over the
+  /// faces and one over the edges; `measure_distortion()` counts it for any shape, e.g. vertex
+  /// interpolation (manual section \ref isi_usage_certificate).
   std::size_t number_of_flipped_faces = 0;
   /// Number of pairs of faces of the in-between that intersect other than along their common
   /// edge or vertex, as `CGAL::Polygon_mesh_processing::self_intersections()` finds them (a

@@ -11,10 +11,12 @@
 #include <CGAL/Isometric_shape_interpolation/Edge_coordinates.h>
 #include <CGAL/Isometric_shape_interpolation/compute_isometry_invariant_coordinates.h>
 #include <CGAL/Isometric_shape_interpolation/internal/Geometry.h>
+#include <CGAL/Isometric_shape_interpolation/internal/Quality_certificate.h>
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <vector>
 
 namespace CGAL {
 namespace Isometric_interpolation {
@@ -22,7 +24,8 @@ namespace Isometric_interpolation {
 /// \ingroup PkgIsometricShapeInterpolationRef
 /// How far a shape is from target coordinates, as `measure_distortion()` computes it: the
 /// relative edge-length errors \f$|l_k - l^*_k| / l^*_k\f$ over all edges and the dihedral
-/// errors \f$|\mathrm{wrap}(\theta_k - \theta^*_k)|\f$ (in radians) over interior edges.
+/// errors \f$|\mathrm{wrap}(\theta_k - \theta^*_k)|\f$ (in radians) over interior edges, and
+/// the faces on a fold (a dihedral error above 90 degrees).
 struct Distortion
 {
   /// Mean of the relative edge-length errors.
@@ -35,6 +38,11 @@ struct Distortion
   double dihedral_mean = 0.;
   /// Maximum of the dihedral errors, in radians.
   double dihedral_max = 0.;
+  /// Number of faces on a fold: faces with an interior edge whose dihedral error exceeds 90
+  /// degrees, where the shape bends the other way or much further than the target says. It is
+  /// `Report::number_of_flipped_faces` for any shape, e.g. the vertex interpolation of the
+  /// key-frames against the blended coordinates (manual section \ref isi_usage_certificate).
+  std::size_t number_of_flipped_faces = 0;
 };
 
 /// \ingroup PkgIsometricShapeInterpolationRef
@@ -63,6 +71,7 @@ Distortion measure_distortion(const TriangleMesh& tm, EdgeCoordinateMap target,
   const internal::Mesh_topology& topo = m.topology;
   const internal::Coordinate_arrays& x = m.coordinates;
   Distortion distortion;
+  std::vector<double> target_dihedral_angles(x.dihedral_angles.size(), 0.);
   double sum2 = 0.;
   std::size_t k = 0, interior = 0;
   for(auto e : m.descriptors.edges) {
@@ -77,6 +86,7 @@ Distortion measure_distortion(const TriangleMesh& tm, EdgeCoordinateMap target,
     sum2 += error * error;
     distortion.edge_length_max = (std::max)(distortion.edge_length_max, error);
     if(!topo.is_border_edge(k)) {
+      target_dihedral_angles[k] = t.dihedral_angle;
       const double d = std::abs(internal::wrap_angle(x.dihedral_angles[k] - t.dihedral_angle));
       distortion.dihedral_mean += d;
       distortion.dihedral_max = (std::max)(distortion.dihedral_max, d);
@@ -89,6 +99,7 @@ Distortion measure_distortion(const TriangleMesh& tm, EdgeCoordinateMap target,
     distortion.edge_length_rms = std::sqrt(sum2 / double(k));
   }
   if(interior > 0) distortion.dihedral_mean /= double(interior);
+  distortion.number_of_flipped_faces = internal::count_flipped_faces(topo, x.dihedral_angles, target_dihedral_angles);
   return distortion;
 }
 

@@ -40,6 +40,14 @@ struct Coordinate_arrays
 /// Polar angle of a vector of the local (a, b) plane.
 inline double polar_angle(const Vector3& d) { return std::atan2(d.y(), d.x()); }
 
+/// The dihedral angle at an interior edge of unit direction e between its left and right
+/// faces of unit normals nL and nR: atan2 of sine and cosine, well conditioned near 0 and pi,
+/// unlike acos of a dot product.
+inline double dihedral_angle(const Vector3& e, const Vector3& nL, const Vector3& nR)
+{
+  return std::atan2(e.dot(nR.cross(nL)), nR.dot(nL));
+}
+
 /// The coordinates of the shape P (which must have finite coordinates and no degenerate face).
 template <typename ConcurrencyTag = CGAL::Sequential_tag>
 void compute_coordinates(const Mesh_topology& topo, const Positions& P, Coordinate_arrays& x)
@@ -58,8 +66,7 @@ void compute_coordinates(const Mesh_topology& topo, const Positions& P, Coordina
     const Vector3 e = edge_vector / x.lengths[k];
     const Matrix3& L = frames[topo.edge_left[k]];
     const Matrix3& R = frames[topo.edge_right[k]];
-    // atan2 of sine and cosine: well conditioned near 0 and pi, unlike acos of a dot product.
-    x.dihedral_angles[k] = std::atan2(e.dot(R.col(2).cross(L.col(2))), R.col(2).dot(L.col(2)));
+    x.dihedral_angles[k] = dihedral_angle(e, L.col(2), R.col(2));
     const double beta_L = std::atan2(e.dot(L.col(1)), e.dot(L.col(0)));
     const double beta_R = std::atan2(e.dot(R.col(1)), e.dot(R.col(0)));
     x.in_plane_angles[k] = wrap_angle_positive(beta_R - beta_L);

@@ -7,7 +7,7 @@
 
 // The whole method on index arrays, independent of the mesh data structure: key-frame
 // coordinates and poses, blending, reconstruction, polish and placement of every in-between,
-// and its flip count against key-frame 0.
+// and its flip count against the coordinates it rebuilt.
 // The public class translates descriptors and property maps to and from these arrays.
 //
 // Its parts point to each other (the solvers to the topology and to the frame unknowns), so
@@ -72,10 +72,7 @@ public:
     Key_frame_pose pose;
     pose.positions = std::move(P);
     compute_pose(m_topology, pose);
-    if(m_key_coordinates.empty()) {
-      m_clamping_length = clamping_length(x.lengths);
-      compute_face_normals<ConcurrencyTag>(m_topology, pose.positions, m_reference_normals);
-    }
+    if(m_key_coordinates.empty()) m_clamping_length = clamping_length(x.lengths);
     m_key_coordinates.push_back(std::move(x));
     m_key_poses.push_back(std::move(pose));
   }
@@ -134,7 +131,7 @@ private:
   }
 
   /// Reconstruction, polish and placement of x, laid out in m_triangles; `weights` (empty
-  /// without key-frames) drive the placement. Counts the faces flipped against key-frame 0.
+  /// without key-frames) drive the placement.
   void reconstruct_positions(const Coordinate_arrays& x, const std::vector<double>& weights, Report& report)
   {
     const Mesh_topology& topo = m_topology;
@@ -155,10 +152,10 @@ private:
     if(has_key_frames) {
       if(m_options.placement == Placement::KEY_FRAME_ALIGNMENT) align_to_key_frames(topo, m_key_poses, weights, m_positions);
       place_isolated_vertices(topo, m_key_poses, weights, m_positions);
-      report.number_of_flipped_faces = count_flipped_faces<ConcurrencyTag>(topo, m_positions, m_reference_normals);
     } else {
       for(std::size_t v : topo.isolated_vertices) m_positions.col(v).setZero();
     }
+    report.number_of_flipped_faces = count_flipped_faces<ConcurrencyTag>(topo, m_positions, x.dihedral_angles);
     CGAL_postcondition(m_positions.allFinite());
   }
 
@@ -169,7 +166,6 @@ private:
   std::vector<Coordinate_arrays> m_key_coordinates;
   std::vector<Key_frame_pose> m_key_poses;
   double m_clamping_length = 0.;
-  Face_normals m_reference_normals; // of key-frame 0, for the flip count
   // Per in-between work arrays.
   Coordinate_arrays m_blended;
   std::vector<Local_triangle> m_triangles;

@@ -6,15 +6,18 @@
 #define CGAL_ISOMETRIC_SHAPE_INTERPOLATION_INTERNAL_QUALITY_CERTIFICATE_H
 
 // The flip count of the quality certificate (manual section isi_usage_certificate) on the
-// index arrays: faces whose normal turned by more than 90 degrees from a reference normal.
-// The engine counts it for every reconstruction, `count_flipped_faces()` for any shape.
+// index arrays: the faces on a fold, where the shape bends at an interior edge by more than
+// 90 degrees away from the edge's target dihedral angle. The engine counts it for every
+// reconstruction against the coordinates it rebuilt, measure_distortion() for any shape.
 
+#include <CGAL/Isometric_shape_interpolation/internal/Coordinates.h>
 #include <CGAL/Isometric_shape_interpolation/internal/Geometry.h>
 #include <CGAL/Isometric_shape_interpolation/internal/Mesh_topology.h>
 #include <CGAL/Isometric_shape_interpolation/internal/Parallel.h>
 
 #include <CGAL/tags.h>
 
+#include <cmath>
 #include <cstddef>
 #include <vector>
 
@@ -22,37 +25,50 @@ namespace CGAL {
 namespace Isometric_interpolation {
 namespace internal {
 
-/// One normal per face, one column per face, not normalised: (p1 - p0) x (p2 - p0).
-typedef Eigen::Matrix<double, 3, Eigen::Dynamic> Face_normals;
+/// Whether the dihedral angle `angle` of an edge is more than 90 degrees from `target`, in
+/// either direction (angles modulo 2 pi). False when either is not finite.
+inline bool is_folded(double angle, double target) { return std::abs(wrap_angle(angle - target)) > 0.5 * CGAL_PI; }
 
-inline Vector3 face_normal(const Mesh_topology& topo, const Positions& P, std::size_t f)
-{
-  const auto& fv = topo.face_vertices[f];
-  return (P.col(fv[1]) - P.col(fv[0])).cross(P.col(fv[2]) - P.col(fv[0]));
-}
-
+/// The number of faces with a folded interior edge (is_folded() of its dihedral angle in
+/// `dihedral_angles` against `target_dihedral_angles`, both indexed by edge). O(faces).
 template <typename ConcurrencyTag = CGAL::Sequential_tag>
-void compute_face_normals(const Mesh_topology& topo, const Positions& P, Face_normals& N)
-{
-  N.resize(3, Eigen::Index(topo.number_of_faces()));
-  parallel_for<ConcurrencyTag>(topo.number_of_faces(),
-                               [&](std::size_t f) { N.col(Eigen::Index(f)) = face_normal(topo, P, f); });
-}
-
-/// The number of faces of P whose normal makes an angle of more than 90 degrees with the
-/// face's column of `reference` (a negative dot product). A face of zero area, in P or in the
-/// reference, has no orientation and is not counted. O(faces).
-template <typename ConcurrencyTag = CGAL::Sequential_tag>
-std::size_t count_flipped_faces(const Mesh_topology& topo, const Positions& P, const Face_normals& reference)
+std::size_t count_flipped_faces(const Mesh_topology& topo, const std::vector<double>& dihedral_angles,
+                                const std::vector<double>& target_dihedral_angles)
 {
   const std::size_t nf = topo.number_of_faces();
   std::vector<unsigned char> is_flipped(nf, 0);
   parallel_for<ConcurrencyTag>(nf, [&](std::size_t f) {
-    is_flipped[f] = face_normal(topo, P, f).dot(reference.col(Eigen::Index(f))) < 0.;
+    for(std::size_t k : topo.face_edges[f])
+      if(!topo.is_border_edge(k) && is_folded(dihedral_angles[k], target_dihedral_angles[k])) is_flipped[f] = 1;
   });
   std::size_t flipped = 0;
   for(unsigned char c : is_flipped) flipped += c;
   return flipped;
+}
+
+/// The same for the shape P, whose dihedral angles it computes. A face of zero area has no
+/// normal; its edges are not counted as folded.
+template <typename ConcurrencyTag = CGAL::Sequential_tag>
+std::size_t count_flipped_faces(const Mesh_topology& topo, const Positions& P,
+                                const std::vector<double>& target_dihedral_angles)
+{
+  const std::size_t nf = topo.number_of_faces(), ne = topo.number_of_edges();
+  std::vector<Vector3> normals(nf);
+  parallel_for<ConcurrencyTag>(nf, [&](std::size_t f) {
+    const auto& fv = topo.face_vertices[f];
+    normals[f] = (P.col(fv[1]) - P.col(fv[0])).cross(P.col(fv[2]) - P.col(fv[0])).normalized();
+  });
+  std::vector<double> dihedral_angles(ne, 0.);
+  parallel_for<ConcurrencyTag>(ne, [&](std::size_t k) {
+    if(topo.is_border_edge(k)) return;
+    const Vector3 e = (P.col(topo.edge_vertices[k][1]) - P.col(topo.edge_vertices[k][0])).normalized();
+    const Vector3& nL = normals[topo.edge_left[k]];
+    const Vector3& nR = normals[topo.edge_right[k]];
+    dihedral_angles[k] = (nL.squaredNorm() > 0. && nR.squaredNorm() > 0.)
+                           ? dihedral_angle(e, nL, nR)
+                           : target_dihedral_angles[k]; // no orientation: not folded
+  });
+  return count_flipped_faces<ConcurrencyTag>(topo, dihedral_angles, target_dihedral_angles);
 }
 
 } // namespace internal
