@@ -1,8 +1,12 @@
 #!/usr/bin/env bash
 # Robustness checks called by scripts/test.sh:
-#  1. the test suite built with AddressSanitizer and UndefinedBehaviorSanitizer (g++), run by
-#     ctest with every report fatal, in build-sanitize/;
-#  2. a bounded libFuzzer run (clang) over the key-frame readers and validation, in build-fuzz/.
+#  1. the library's unit tests built with AddressSanitizer (memory errors and leaks; g++), run
+#     by ctest with every report fatal, in build-sanitize/;
+#  2. a bounded libFuzzer run (clang, AddressSanitizer and UndefinedBehaviorSanitizer) over the
+#     key-frame readers, the library's validation and a solve of every accepted input, in build-fuzz/.
+# UndefinedBehaviorSanitizer is the fuzzer's alone: on the unit tests it doubled the compile time
+# (test_core.cpp at -O1: 386 s of CPU with both sanitizers, 195 s with AddressSanitizer alone,
+# 147 s for the plain -O3 build), more than the CI budget allows.
 # FUZZ_SECONDS (default 60) bounds the fuzz run; run it longer by hand, e.g.
 #   FUZZ_SECONDS=3600 scripts/sanitize_and_fuzz.sh --fuzz-only
 # (--fuzz-only, as the first argument, skips part 1). Builds and ctest use $(nproc) jobs; GNU nproc
@@ -21,17 +25,17 @@ fuzz_only=false
 [ "${1:-}" = "--fuzz-only" ] && fuzz_only=true
 
 if ! $fuzz_only; then
-  echo "== tests under AddressSanitizer + UndefinedBehaviorSanitizer (build-sanitize/)"
+  echo "== unit tests under AddressSanitizer (build-sanitize/)"
   if [ ! -f build-sanitize/CMakeCache.txt ]; then
     # -O1, assertions on, no debug information: the sanitizers need no more, and CGAL compiles faster.
     cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1" \
-      -DCMAKE_CXX_FLAGS="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer" \
-      -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
+      -DCMAKE_CXX_FLAGS="-fsanitize=address -fno-omit-frame-pointer" \
+      -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address" \
       -DISI_BUILD_BENCHMARKS=OFF -DISI_BUILD_DOC=OFF
   fi
   # Only the library's GoogleTest executables (label "unit") and the example they run: the rest
   # adds build time and no coverage the sanitizers need (the key-frame readers are the fuzzer's,
-  # below, under the same sanitizers; the real-data tests only when the data is there).
+  # below; the real-data tests only when the data is there).
   targets=(test_core test_bad_input test_numerics interpolate_two_meshes)
   data_dir=${ISI_DATA_DIR:-$root/../shared/data}
   if [ -d "$data_dir" ]; then
@@ -41,7 +45,7 @@ if ! $fuzz_only; then
   fi
   cmake --build build-sanitize --parallel "$jobs" --target "${targets[@]}"
   (cd build-sanitize &&
-   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
    ctest -L unit --output-on-failure --parallel "$jobs" --timeout 1500)
 fi
 

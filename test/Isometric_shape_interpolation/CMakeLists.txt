@@ -34,7 +34,7 @@ endif()
 
 # The command-line tool's key-frame readers (demo/Isometric_shape_interpolation/read_key_frame.h),
 # apart from the library's tests: the sanitizer build leaves them to the fuzzer, which runs
-# them under the same sanitizers.
+# them under AddressSanitizer and UndefinedBehaviorSanitizer.
 isi_add_test(test_key_frame_files)
 target_include_directories(test_key_frame_files PRIVATE ${PROJECT_SOURCE_DIR}/demo/Isometric_shape_interpolation)
 
