@@ -60,15 +60,18 @@ struct Method
   std::size_t speed_max_faces = std::numeric_limits<std::size_t>::max(); // larger rungs of the ladder skip it
 };
 
-/// Options of our method with the direct frame solve (per in-between numerical refactorization
-/// of the frame system, symbolic analysis reused), the paper's way; the default is the
-/// gauge-preconditioned conjugate gradient.
-inline Options direct_frame_solve_options()
+/// Default options but the frame solver: `Frame_solver::CONJUGATE_GRADIENT` (the
+/// gauge-preconditioned conjugate gradients), `Frame_solver::DIRECT` (per in-between numerical
+/// refactorization of the frame system, symbolic analysis reused: the paper's way); the default
+/// `Frame_solver::AUTOMATIC` picks one of the two per in-between.
+inline Options frame_solver_options(ISI::Frame_solver solver)
 {
   Options options;
-  options.frame_solver = ISI::Frame_solver::DIRECT;
+  options.frame_solver = solver;
   return options;
 }
+
+inline Options direct_frame_solve_options() { return frame_solver_options(ISI::Frame_solver::DIRECT); }
 
 /// The paper-literal variant: in-plane angles blended, anchor placement, direct frame solve.
 inline Options paper_literal_options()
@@ -166,12 +169,18 @@ constexpr double GN_KEY0_TOLERANCE = 1e-4;
 inline std::vector<Method> interpolation_methods()
 {
   std::vector<Method> methods;
-  methods.push_back({"ISI", "our method, default options", IN_QUALITY | IN_SPEED,
+  methods.push_back({"ISI", "our method, default options (frame solver AUTOMATIC)", IN_QUALITY | IN_SPEED,
                      [](const Key_frames& k) -> std::unique_ptr<Interpolation_method> {
                        return std::make_unique<Isometric_method>(k, Options());
                      }});
-  // The speed ladder gives the ratio of its in-between time to that of "ISI" (manual section
-  // isi_frame_solve: why conjugate gradients are the default).
+  // The two frame solvers the default chooses from, forced (manual section isi_frame_solve);
+  // both benchmarks also time the three in interleaved rounds (frame_solver_comparison.h).
+  methods.push_back({"ISI-CG", "our method, default options but conjugate gradients forced for the frame solve",
+                     IN_QUALITY | IN_SPEED,
+                     [](const Key_frames& k) -> std::unique_ptr<Interpolation_method> {
+                       return std::make_unique<Isometric_method>(
+                         k, frame_solver_options(ISI::Frame_solver::CONJUGATE_GRADIENT));
+                     }});
   methods.push_back({"ISI-direct", "our method, default options but the direct frame solve (per in-between refactorization)",
                      IN_QUALITY | IN_SPEED,
                      [](const Key_frames& k) -> std::unique_ptr<Interpolation_method> {

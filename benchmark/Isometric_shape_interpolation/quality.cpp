@@ -7,13 +7,19 @@
 // key-frame sequence (t = s (K - 1) for K key-frames).
 //
 //   quality [--quick] [--check] [--data DIR] [--out DIR] [--repeat N] [--case SUBSTRING] [--s LIST]
+//           [--proportioned LIST]
 //
 // Every method is judged against the same target: the blended coordinates of our method with
 // the default options (`blended_coordinates()`), measured by `measure_distortion()`.
-// Writes quality.csv and quality.md into the output directory (default: the current one).
-// --quick keeps the small cases only (ctest); --check asserts the known answers and exits 1
-// when one fails. --s 0.1,0.2,... evaluates other parameters (the summaries are at s = 0.5).
+// Writes quality.csv, frame_solvers.csv and quality.md into the output directory (default: the
+// current one). --quick keeps the small cases only (ctest); --check asserts the known answers
+// and exits 1 when one fails. --s 0.1,0.2,... evaluates other parameters (the summaries are at
+// s = 0.5). --proportioned 10k,100k (the default; "" for none, 400k also possible) gives the
+// sizes of the large non-isometric cases (key_frame_families.h), left out by --quick.
+// Every case also gets the frame-solver comparison (frame_solver_comparison.h).
 
+#include "frame_solver_comparison.h"
+#include "key_frame_families.h"
 #include "methods.h"
 
 #include "support/generated_key_frames.h"
@@ -49,6 +55,11 @@ struct Case
 {
   std::string name, group, description;
   Key_frames keys;
+  std::vector<std::string> methods; // the methods run on it; empty: all
+  bool runs(const std::string& method) const
+  {
+    return methods.empty() || std::find(methods.begin(), methods.end(), method) != methods.end();
+  }
 };
 
 struct Row
@@ -64,15 +75,6 @@ struct Row
 
   bool ok() const { return status == "ok"; }
 };
-
-/// CPU time of the process (all threads), in seconds: on a shared machine wall-clock times
-/// measure the other users as much as the method.
-double cpu_seconds()
-{
-  timespec ts;
-  ::clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
-}
 
 /// The shortest CPU time of `repeat` blends (ms); `report` receives the report of the last one.
 double best_blend_ms(Interpolation_method& method, const std::vector<double>& weights, Mesh& out, int repeat,
@@ -93,12 +95,30 @@ bool file_exists(const std::string& name)
   return ::stat(name.c_str(), &st) == 0;
 }
 
+/// The large non-isometric cases: the proportioned tube of the speed ladder at the named sizes.
+/// Only our method (the frame-solver comparison times it with both solvers forced), DG and LERP:
+/// the direct and nonlinear columns would take minutes per in-between at 100k faces.
+std::vector<Case> proportioned_cases(const std::vector<std::string>& sizes)
+{
+  std::vector<Case> cases;
+  for(const std::string& label : sizes) {
+    const std::size_t n = named_size_n(label);
+    if(n == 0) throw std::invalid_argument("--proportioned: unknown size '" + label + "' (10k, 100k, 400k, ...)");
+    cases.push_back({"proportioned_" + label, "generated",
+                     "tube " + std::to_string(n) + "x" + std::to_string(2 * n) +
+                       " (r 1, L 4 pi), straight to a pose of other proportions bent by 3 radians (far from isometric)",
+                     family_key_frames("proportioned", n),
+                     {"ISI", "DG", "LERP"}});
+  }
+  return cases;
+}
+
 std::vector<Case> generated_cases()
 {
   using namespace ISI_support;
   std::vector<Case> cases;
   auto add = [&](const std::string& name, const std::string& description, const std::vector<Triangle_soup>& soups) {
-    Case c{name, "generated", description, {}};
+    Case c{name, "generated", description, {}, {}};
     for(const Triangle_soup& s : soups) c.keys.push_back(to_mesh<Mesh>(s));
     cases.push_back(std::move(c));
   };
@@ -154,7 +174,7 @@ std::vector<Case> data_cases(const std::string& data_dir, bool quick)
   }
   for(const Data_case& d : table) {
     if(quick && !d.is_small) continue;
-    Case c{d.name, "data", d.description, {}};
+    Case c{d.name, "data", d.description, {}, {}};
     try {
       for(const std::string& f : d.files) {
         const std::string path = data_dir + "/" + f;
@@ -181,7 +201,21 @@ bool all_points_finite(const Mesh& m)
   return true;
 }
 
-std::vector<Row> evaluate(const Case& c, const std::vector<Method>& methods, int repeat)
+/// The frame-solver comparison of one case, at the parameters of the report.
+struct Solver_row
+{
+  std::string case_name;
+  std::size_t faces = 0;
+  std::string status = "ok";
+  Frame_solver_comparison comparison;
+};
+
+/// The rounds of the quality report: at least 3, more while they take less than a second
+/// (at most 15); one on the cases where a round takes more than a minute. --quick (ctest) stops
+/// after 3 rounds once they took a quarter of a second.
+Round_budget solver_rounds = {3, 15, 1., 60.};
+
+std::vector<Row> evaluate(const Case& c, const std::vector<Method>& methods, int repeat, Solver_row& solvers)
 {
   std::vector<Row> rows;
   // The judge: our method with the default options gives every method the same target. The
@@ -201,7 +235,18 @@ std::vector<Row> evaluate(const Case& c, const std::vector<Method>& methods, int
                         .first);
     judge.blended_coordinates(weights.back(), targets.back());
   }
+  solvers.case_name = c.name;
+  solvers.faces = num_faces(c.keys.front());
+  const double comparison_start = cpu_seconds();
+  try {
+    solvers.comparison = compare_frame_solvers(c.keys, weights, solver_rounds);
+  } catch(const std::exception& e) {
+    solvers.status = std::string("failed: ") + e.what();
+  }
+  std::cout << "  " << c.name << " / frame solvers done (" << solvers.comparison.rounds << " rounds, "
+            << (cpu_seconds() - comparison_start) << " s CPU)\n" << std::flush;
   for(const Method& method : methods) {
+    if(!c.runs(method.name)) continue;
     Row proto;
     proto.case_name = c.name;
     proto.group = c.group;
@@ -286,8 +331,8 @@ void write_csv(const std::vector<Row>& rows, const std::string& name)
 {
   std::ofstream out(name);
   out << "case,group,faces,vertices,keys,method,s,t,edge_length_mean,edge_length_rms,edge_length_max,"
-         "dihedral_mean,dihedral_max,clamped_faces,frame_solver_iterations,direct_fallback,time_ms,setup_ms,"
-         "first_inbetween_ms,status\n";
+         "dihedral_mean,dihedral_max,clamped_faces,frame_solver_iterations,frame_solver_used,direct_fallback,time_ms,"
+         "setup_ms,first_inbetween_ms,status\n";
   out.precision(6);
   for(const Row& r : rows) {
     const bool ok = r.ok();
@@ -296,6 +341,7 @@ void write_csv(const std::vector<Row>& rows, const std::string& name)
         << (ok ? r.distortion.edge_length_rms : NaN) << ',' << (ok ? r.distortion.edge_length_max : NaN) << ','
         << (ok ? r.distortion.dihedral_mean : NaN) << ',' << (ok ? r.distortion.dihedral_max : NaN) << ','
         << r.report.number_of_clamped_faces << ',' << r.report.frame_solver_iterations << ','
+        << (r.method.rfind("ISI", 0) == 0 ? frame_solver_name(r.report.frame_solver_used) : "") << ','
         << (r.report.used_direct_frame_solver_fallback ? 1 : 0) << ',' << r.time_ms << ',' << r.setup_ms << ',' << r.first_ms << ',' << csv_escape(r.status) << '\n';
   }
 }
@@ -400,6 +446,56 @@ void write_markdown(const std::vector<Row>& rows, const std::vector<Case>& cases
           << " |\n";
     else
       out << r.status << " | | | | | | | |\n";
+  }
+}
+
+/// The target of the default frame solver: at most this much slower than the faster of the two.
+constexpr double SOLVER_RATIO_TARGET = 1.2;
+/// The documented accuracy of the default against the direct solve (manual section isi_frame_solve).
+constexpr double SOLVER_DEVIATION_TARGET = 1e-7;
+
+void write_solver_csv(const std::vector<Solver_row>& rows, const std::string& name)
+{
+  std::ofstream out(name);
+  out << "case,faces,automatic_ms,cg_ms,direct_ms,ratio,automatic_used,automatic_iterations,deviation,rounds,"
+         "automatic_choice,status\n";
+  out.precision(6);
+  for(const Solver_row& r : rows) {
+    const Frame_solver_comparison& c = r.comparison;
+    std::string choices;
+    for(const Report& report : c.automatic_reports)
+      choices += (choices.empty() ? "" : " | ") + report.frame_solver_choice;
+    out << r.case_name << ',' << r.faces << ',' << c.ms[c.AUTOMATIC] << ',' << c.ms[c.CG] << ',' << c.ms[c.DIRECT]
+        << ',' << c.ratio() << ',' << csv_escape(c.automatic_used()) << ',' << c.automatic_iterations() << ','
+        << c.deviation << ',' << c.rounds << ',' << csv_escape(choices) << ',' << csv_escape(r.status) << '\n';
+  }
+}
+
+void write_solver_markdown(const std::vector<Solver_row>& rows, std::ostream& out)
+{
+  out << "\n## Frame solvers: CPU time per in-between (ms), default against both forced\n\n"
+         "Our method with the default options (`Frame_solver::AUTOMATIC`), with conjugate gradients forced "
+         "(`CONJUGATE_GRADIENT`) and with the direct solve forced (`DIRECT`), set up on the same key-frames; "
+         "each makes one untimed in-between per s, then rounds time one in-between per s of each, in an order "
+         "rotating from round to round; the figures are the medians over the rounds (at least 3, more while they take "
+         "less than a second, one where a round takes more than a minute). Ratio target <= "
+      << SOLVER_RATIO_TARGET
+      << "; deviation = max over s of max |p_default - p_direct| / bounding-box diagonal, target <= "
+      << SOLVER_DEVIATION_TARGET << ". Bold: misses its target.\n\n"
+         "| case | faces | default ms | CG ms | direct ms | default / min(CG, direct) | default chose | CG "
+         "iterations of the default (per s) | deviation from direct | rounds |\n|---|---|---|---|---|---|---|---|---|---|\n";
+  for(const Solver_row& r : rows) {
+    out << "| " << r.case_name << " | " << r.faces << " | ";
+    if(r.status != "ok") {
+      out << r.status << " | | | | | | | |\n";
+      continue;
+    }
+    const Frame_solver_comparison& c = r.comparison;
+    auto flagged = [](double x, bool bad) { return bad ? "**" + fmt(x) + "**" : fmt(x); };
+    out << fmt(c.ms[c.AUTOMATIC]) << " | " << fmt(c.ms[c.CG]) << " | " << fmt(c.ms[c.DIRECT]) << " | "
+        << flagged(c.ratio(), !(c.ratio() <= SOLVER_RATIO_TARGET)) << " | " << c.automatic_used() << " | "
+        << c.automatic_iterations() << " | " << flagged(c.deviation, !(c.deviation <= SOLVER_DEVIATION_TARGET))
+        << " | " << c.rounds << " |\n";
   }
 }
 
@@ -556,6 +652,7 @@ int main(int argc, char* argv[])
   int repeat = 1;
   std::string data_dir = std::string(ISI_SOURCE_DIR) + "/../shared/data", out_dir = ".", only;
   std::string command = "quality";
+  std::string proportioned_sizes = "10k,100k";
   for(int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     command += " " + a;
@@ -567,12 +664,16 @@ int main(int argc, char* argv[])
       command += std::string(" ") + argv[i + 1];
       return argv[++i];
     };
-    if(a == "--quick") quick = true;
+    if(a == "--quick") {
+      quick = true;
+      solver_rounds.target_seconds = 0.25;
+    }
     else if(a == "--check") do_check = true;
     else if(a == "--data") data_dir = value();
     else if(a == "--out") out_dir = value();
     else if(a == "--repeat") repeat = (std::max)(1, std::atoi(value().c_str()));
     else if(a == "--case") only = value();
+    else if(a == "--proportioned") proportioned_sizes = value();
     else if(a == "--s") {
       SEQUENCE_PARAMETERS.clear();
       std::stringstream in(value());
@@ -584,7 +685,9 @@ int main(int argc, char* argv[])
       }
     }
     else {
-      std::cerr << "usage: " << argv[0] << " [--quick] [--check] [--data DIR] [--out DIR] [--repeat N] [--case SUBSTRING] [--s LIST]\n";
+      std::cerr << "usage: " << argv[0]
+                << " [--quick] [--check] [--data DIR] [--out DIR] [--repeat N] [--case SUBSTRING] [--s LIST]"
+                   " [--proportioned LIST]\n";
       return 2;
     }
   }
@@ -596,16 +699,27 @@ int main(int argc, char* argv[])
 
   std::vector<Case> cases = generated_cases();
   for(Case& c : data_cases(data_dir, quick)) cases.push_back(std::move(c));
+  if(!quick) {
+    try {
+      for(Case& c : proportioned_cases(split_list(proportioned_sizes))) cases.push_back(std::move(c));
+    } catch(const std::exception& e) {
+      std::cerr << "error: " << e.what() << "\n";
+      return 2;
+    }
+  }
   if(!only.empty())
     cases.erase(std::remove_if(cases.begin(), cases.end(),
                                [&](const Case& c) { return c.name.find(only) == std::string::npos; }),
                 cases.end());
 
   std::vector<Row> rows;
+  std::vector<Solver_row> solver_rows;
   for(const Case& c : cases) {
     std::cout << c.name << " (" << num_faces(c.keys.front()) << " faces, " << c.keys.size() << " key-frames)\n";
     try {
-      for(const Row& r : evaluate(c, methods, repeat)) rows.push_back(r);
+      Solver_row solvers;
+      for(const Row& r : evaluate(c, methods, repeat, solvers)) rows.push_back(r);
+      solver_rows.push_back(solvers);
     } catch(const std::exception& e) {
       // The judge itself failed (invalid key-frames): the case cannot be scored.
       std::cout << "  case " << c.name << " skipped: " << e.what() << "\n";
@@ -614,19 +728,22 @@ int main(int argc, char* argv[])
 
   std::vector<Energy_race> races;
   for(const Case& c : cases)
-    if(num_faces(c.keys.front()) <= RACE_MAX_FACES) {
+    if(num_faces(c.keys.front()) <= RACE_MAX_FACES && c.runs("ISI-polish") && c.runs("GN-key0")) {
       std::cout << "energy race " << c.name << " ..." << std::flush;
       races.push_back(race(c, repeat));
       std::cout << " " << races.back().status << "\n";
     }
 
   write_csv(rows, out_dir + "/quality.csv");
+  write_solver_csv(solver_rows, out_dir + "/frame_solvers.csv");
   write_markdown(rows, cases, methods, command, out_dir + "/quality.md");
   {
     std::ofstream md(out_dir + "/quality.md", std::ios::app);
+    write_solver_markdown(solver_rows, md);
     write_race_markdown(races, md);
   }
-  std::cout << "wrote " << out_dir << "/quality.csv and " << out_dir << "/quality.md\n";
+  std::cout << "wrote " << out_dir << "/quality.csv, " << out_dir << "/frame_solvers.csv and " << out_dir
+            << "/quality.md\n";
   if(do_check && !check(rows)) return 1;
   return 0;
 }

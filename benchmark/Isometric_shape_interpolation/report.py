@@ -3,13 +3,18 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Tables and plots of the benchmarks (run by run_quality.sh and run_speed.sh).
 
-  report.py quality DIR   reads DIR/quality.csv, writes DIR/quality_edge_rms.png,
-                          DIR/quality_dihedral.png and DIR/quality_along_t.png
-  report.py speed DIR     reads DIR/speed.json (Google Benchmark) and DIR/speed_memory.json,
+  report.py quality DIR [--fig FIGDIR]
+                          reads DIR/quality.csv and DIR/frame_solvers.csv, writes
+                          DIR/quality_edge_rms.png, DIR/quality_dihedral.png,
+                          DIR/quality_along_t.png and DIR/quality_frame_solvers.png
+  report.py speed DIR [--fig FIGDIR]
+                          reads DIR/speed.json (Google Benchmark) and DIR/speed_memory.json,
                           writes DIR/speed.md and DIR/speed.png
 
-The tables need only the standard library; the plots need matplotlib (Debian: python3-matplotlib)
-and are skipped, saying so, without it.
+With --fig, every plot is also written into FIGDIR at a lower resolution (the small PNGs that
+README.md shows, in benchmark/Isometric_shape_interpolation/fig/). The tables need only the
+standard library; the plots need matplotlib (Debian: python3-matplotlib) and are skipped,
+saying so, without it.
 """
 
 import csv
@@ -29,6 +34,21 @@ def load_pyplot():
     except ImportError:
         print("matplotlib is missing (Debian: apt-get install python3-matplotlib): no plots", file=sys.stderr)
         return None
+
+
+FIG_DIR = None  # --fig
+FIG_DPI = 72
+
+
+def save(fig, plt, directory, name, dpi):
+    """Writes the figure into directory (and at FIG_DPI into FIG_DIR) and closes it."""
+    fig.savefig(os.path.join(directory, name), dpi=dpi)
+    print("wrote", os.path.join(directory, name))
+    if FIG_DIR is not None:
+        os.makedirs(FIG_DIR, exist_ok=True)
+        fig.savefig(os.path.join(FIG_DIR, name), dpi=FIG_DPI)
+        print("wrote", os.path.join(FIG_DIR, name))
+    plt.close(fig)
 
 
 # ---------------------------------------------------------------- quality
@@ -76,9 +96,7 @@ def quality(directory):
         ax.legend(fontsize=8)
         ax.grid(axis="y", which="major", alpha=0.3)
         fig.tight_layout()
-        fig.savefig(os.path.join(directory, name), dpi=120)
-        plt.close(fig)
-        print("wrote", os.path.join(directory, name))
+        save(fig, plt, directory, name, 120)
 
     bars("edge_length_rms", 100., "rms edge-length error (%)", "quality_edge_rms.png",
          "RMS edge-length error at s = 0.5 against the blended target")
@@ -106,9 +124,34 @@ def quality(directory):
         axes[k // cols][k % cols].axis("off")
     axes[0][0].legend(fontsize=7)
     fig.tight_layout()
-    fig.savefig(os.path.join(directory, "quality_along_t.png"), dpi=110)
-    plt.close(fig)
-    print("wrote", os.path.join(directory, "quality_along_t.png"))
+    save(fig, plt, directory, "quality_along_t.png", 110)
+
+    # The frame solvers: CPU time per in-between of the default and of both forced solvers.
+    solvers_name = os.path.join(directory, "frame_solvers.csv")
+    if not os.path.exists(solvers_name):
+        return
+    solvers = [r for r in csv.DictReader(open(solvers_name)) if r["status"] == "ok"]
+    if not solvers:
+        return
+    fig, ax = plt.subplots(figsize=(max(8, 0.7 * len(solvers) + 2), 4.8))
+    width = 0.27
+    for j, (key, label) in enumerate((("automatic_ms", "default (AUTOMATIC)"), ("cg_ms", "CG forced"),
+                                      ("direct_ms", "direct forced"))):
+        ax.bar([i + (j - 1) * width for i in range(len(solvers))], [value(r, key) for r in solvers], width,
+               label=label)
+    for i, r in enumerate(solvers):
+        ratio = value(r, "ratio")
+        ax.annotate("%.2f" % ratio, (i, value(r, "automatic_ms")), textcoords="offset points", xytext=(0, 3),
+                    ha="center", fontsize=7, color="red" if ratio > 1.2 else "black")
+    ax.set_yscale("log")
+    ax.set_xticks(range(len(solvers)))
+    ax.set_xticklabels([r["case"] for r in solvers], rotation=35, ha="right")
+    ax.set_ylabel("CPU ms per in-between (median)")
+    ax.set_title("Frame solvers, interleaved rounds; figure: default / min(CG, direct) (red: > 1.2)", fontsize=10)
+    ax.legend(fontsize=8)
+    ax.grid(axis="y", which="major", alpha=0.3)
+    fig.tight_layout()
+    save(fig, plt, directory, "quality_frame_solvers.png", 120)
 
 
 # ---------------------------------------------------------------- speed
@@ -119,21 +162,31 @@ def fmt(x, digits=3):
     return "%.*g" % (digits, x)
 
 
+FAMILIES = {"tube": "bent tube (straight -> 270 degrees, nearly isometric)",
+            "proportioned": "proportioned tube (other proportions, bent by 3 rad: far from isometric)"}
+
+
 def speed(directory):
     data = json.load(open(os.path.join(directory, "speed.json")))
     context = data.get("context", {})
-    # faces -> "kind/method" -> seconds per iteration: process CPU time (all threads) and wall clock
-    cpu, wall, iterations = defaultdict(dict), defaultdict(dict), defaultdict(dict)
+    # rung (family, faces) -> "kind/method" -> seconds per iteration: process CPU time (all
+    # threads) and wall clock; solvers[rung]: the counters of the frame-solver comparison
+    cpu, wall, iterations, solvers = defaultdict(dict), defaultdict(dict), defaultdict(dict), {}
     scale = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.}
     for b in data.get("benchmarks", []):
         if b.get("run_type", "iteration") != "iteration" or "error_occurred" in b:
             continue
         kind, method, faces = b["name"].split("/")[:3]
-        faces, key = int(faces), kind + "/" + method
+        family = "tube"
+        if ":" in kind:
+            family, kind = kind.split(":", 1)
+        rung, key = (family, int(faces)), kind + "/" + method
         unit = scale[b.get("time_unit", "ns")]
-        cpu[faces][key] = b["cpu_time"] * unit
-        wall[faces][key] = b["real_time"] * unit
-        iterations[faces][key] = b["iterations"]
+        cpu[rung][key] = b["cpu_time"] * unit
+        wall[rung][key] = b["real_time"] * unit
+        iterations[rung][key] = b["iterations"]
+        if kind == "solvers":
+            solvers[rung] = b
     memory, agreement = [], {}
     memory_name = os.path.join(directory, "speed_memory.json")
     if os.path.exists(memory_name):
@@ -141,65 +194,92 @@ def speed(directory):
         memory = m.get("probes", [])
         agreement = {a["size"]: a["ISI_vs_ISI-direct_max_deviation_over_diagonal"] for a in m.get("agreement", [])}
 
-    sizes = sorted(cpu)
+    order = list(FAMILIES)
+    rungs = sorted(cpu, key=lambda r: (order.index(r[0]) if r[0] in order else len(order), r[1]))
+    families = list(OrderedDict.fromkeys(r[0] for r in rungs))
     methods = []
-    for f in sizes:
-        for key in cpu[f]:
+    for r in rungs:
+        for key in cpu[r]:
             if key.startswith("inbetween/") and key[10:] not in methods:
                 methods.append(key[10:])
 
-    def ratio(times, f, a, b):
-        x, y = times[f].get(a), times[f].get(b)
+    def ratio(times, r, a, b):
+        x, y = times[r].get(a), times[r].get(b)
         return x / y if x is not None and y is not None and y > 0 else None
 
-    def ms(f, key):
-        c, w = cpu[f].get(key), wall[f].get(key)
+    def ms(r, key):
+        c, w = cpu[r].get(key), wall[r].get(key)
         return "n/a" if c is None else "%s (%s)" % (fmt(1e3 * c), fmt(1e3 * w))
 
-    def both_ratios(f, a, b):
-        return "%s (%s)" % (fmt(ratio(cpu, f, a, b)), fmt(ratio(wall, f, a, b)))
+    def both_ratios(r, a, b):
+        return "%s (%s)" % (fmt(ratio(cpu, r, a, b)), fmt(ratio(wall, r, a, b)))
 
     out = []
     out.append("# Speed ladder\n")
-    out.append("Tube of n x 2n quads (4 n^2 faces), straight -> bent by 270 degrees; t cycles through "
+    out.append("Tubes of n x 2n quads (4 n^2 faces), r = 1, L = 4 pi: %s; t cycles through "
                "0.25, 0.5, 0.75. One run of `speed` (Google Benchmark) on host %s, %s CPUs, load average "
                "at start %s. Figures are process CPU time (all threads), wall-clock time in parentheses: "
                "on a shared machine the CPU time is the robust one. Ratios are computed from figures of this run.\n"
-               % (context.get("host_name", "?"), context.get("num_cpus", "?"),
-                  ", ".join("%.2f" % x for x in context.get("load_avg", [])) or "?"))
+               % ("; ".join(FAMILIES.get(f, f) for f in families), context.get("host_name", "?"),
+                  context.get("num_cpus", "?"), ", ".join("%.2f" % x for x in context.get("load_avg", [])) or "?"))
     out.append("## Time per in-between (ms)\n")
-    header = ("| faces | " + " | ".join(methods) +
+    header = ("| family | faces | " + " | ".join(methods) +
               " | 3-RHS back-substitution | ISI-direct / ISI | ISI / back-substitution |")
     out.append(header)
     out.append("|" + "---|" * (header.count("|") - 1))
-    for f in sizes:
-        out.append("| %d | %s | %s | %s | %s |" % (
-            f, " | ".join(ms(f, "inbetween/" + m) for m in methods), ms(f, "floor/backsub3"),
-            both_ratios(f, "inbetween/ISI-direct", "inbetween/ISI"),
-            both_ratios(f, "inbetween/ISI", "floor/backsub3")))
+    for r in rungs:
+        out.append("| %s | %d | %s | %s | %s | %s |" % (
+            r[0], r[1], " | ".join(ms(r, "inbetween/" + m) for m in methods), ms(r, "floor/backsub3"),
+            both_ratios(r, "inbetween/ISI-direct", "inbetween/ISI"),
+            both_ratios(r, "inbetween/ISI", "floor/backsub3")))
     out.append("\nIterations per figure: " + "; ".join(
-        "%d faces: %s" % (f, ", ".join("%s %d" % (k, v) for k, v in iterations[f].items())) for f in sizes) + ".\n")
+        "%s %d faces: %s" % (r[0], r[1], ", ".join("%s %d" % (k, v) for k, v in iterations[r].items()))
+        for r in rungs) + ".\n")
+
+    if solvers:
+        out.append("## Frame solvers: default against both forced (CPU ms per in-between)\n")
+        out.append("The benchmark solvers/ISI: our method with the default frame solver (AUTOMATIC), with conjugate "
+                   "gradients forced and with the direct solve forced, set up on the same key-frames, one untimed "
+                   "in-between per t each, then rounds that time one in-between per t of each (t = 0.25, 0.5, 0.75; "
+                   "0.5 only above 200k faces), the order rotating from round to round; medians over the rounds. "
+                   "Deviation: max |p_default - p_direct| / bounding-box diagonal. Targets: ratio <= 1.2, "
+                   "deviation <= 1e-7. Bold: misses its target.\n")
+        out.append("| family | faces | default | CG forced | direct forced | default / min(CG, direct) | "
+                   "direct / default | default chose | CG iterations of the default (mean over t) | "
+                   "deviation from direct | rounds |")
+        out.append("|---|---|---|---|---|---|---|---|---|---|---|")
+        for r in rungs:
+            b = solvers.get(r)
+            if b is None:
+                continue
+            flag = lambda x, bad: ("**%s**" % fmt(x)) if bad else fmt(x)
+            out.append("| %s | %d | %s | %s | %s | %s | %s | %s | %s | %s | %d |" % (
+                r[0], r[1], fmt(b["automatic_ms"]), fmt(b["cg_ms"]), fmt(b["direct_ms"]),
+                flag(b["ratio"], not b["ratio"] <= 1.2), fmt(b["direct_ms"] / b["automatic_ms"]),
+                b.get("label", "?"), fmt(b["automatic_cg_iterations"]),
+                flag(b["deviation"], not b["deviation"] <= 1e-7), int(b["rounds"])))
+        out.append("")
 
     out.append("## Set-up (ms)\n")
     out.append("ISI: construction + add_key_frame() of both key-frames. DG: topology, polar decompositions, "
                "factorization of the Laplacian. The first in-between after set-up may do one-time "
                "work (the direct frame solve analyses the sparsity pattern there): see the probes below.\n")
-    out.append("| faces | ISI set-up | DG set-up |")
-    out.append("|---|---|---|")
-    for f in sizes:
-        out.append("| %d | %s | %s |" % (f, ms(f, "setup/ISI"), ms(f, "setup/DG")))
+    out.append("| family | faces | ISI set-up | DG set-up |")
+    out.append("|---|---|---|---|")
+    for r in rungs:
+        out.append("| %s | %d | %s | %s |" % (r[0], r[1], ms(r, "setup/ISI"), ms(r, "setup/DG")))
 
     if memory:
         out.append("\n## Peak memory and cold times (one fresh process per size and method)\n")
         out.append("The process builds both key-frames and an output mesh, sets the method up and makes one "
                    "in-between at t = 0.5. Memory: VmHWM (peak resident set) of that process. Times: CPU (wall).\n")
-        out.append("| faces | method | after key-frames (MB) | peak after set-up (MB) | peak (MB) | set-up (s) | first in-between (s) | CG iterations |")
-        out.append("|---|---|---|---|---|---|---|---|")
+        out.append("| family | faces | method | after key-frames (MB) | peak after set-up (MB) | peak (MB) | set-up (s) | first in-between (s) | CG iterations |")
+        out.append("|---|---|---|---|---|---|---|---|---|")
         for p in memory:
             its = "%d%s" % (p.get("frame_solver_iterations", 0), " (fell back to direct)" if p.get("direct_fallback") else "")
-            out.append("| %d | %s | %s | %s | %s | %s (%s) | %s (%s) | %s |" % (
-                int(p["faces"]), p["method"], fmt(p["rss_after_key_frames_MB"], 4), fmt(p["peak_after_setup_MB"], 4),
-                fmt(p["peak_MB"], 4), fmt(p.get("setup_cpu_s")), fmt(p["setup_s"]),
+            out.append("| %s | %d | %s | %s | %s | %s | %s (%s) | %s (%s) | %s |" % (
+                p.get("family", "tube"), int(p["faces"]), p["method"], fmt(p["rss_after_key_frames_MB"], 4),
+                fmt(p["peak_after_setup_MB"], 4), fmt(p["peak_MB"], 4), fmt(p.get("setup_cpu_s")), fmt(p["setup_s"]),
                 fmt(p.get("first_inbetween_cpu_s")), fmt(p["first_inbetween_s"]), its))
         if agreement:
             out.append("\nISI vs ISI-direct at t = 0.5, max |p - q| / bounding-box diagonal: " +
@@ -209,53 +289,66 @@ def speed(directory):
     # of an in-between in back-substitutions, the 1M rung), from this run.
     out.append("## Speed targets, as measured in this run (CPU, wall in parentheses)\n")
     out.append("The back-substitution is Eigen's SimplicialLDLT::solve() of the vertex Laplacian with three "
-               "columns (see floor/backsub3 in README.md).\n")
+               "columns (see floor/backsub3 in README.md). Sizes: the bent tube.\n")
     out.append("| figure | measured | target |")
     out.append("|---|---|---|")
     def near(n):
-        f = min(sizes, key=lambda f: abs(math.log(f / n))) if sizes else None
-        return f if f is not None and abs(math.log(f / n)) < 0.2 else None
+        tube = [r for r in rungs if r[0] == "tube"]
+        r = min(tube, key=lambda r: abs(math.log(r[1] / n))) if tube else None
+        return r if r is not None and abs(math.log(r[1] / n)) < 0.2 else None
     for n, target in ((1e5, ">= 5"), (4e5, ">= 15")):
-        f = near(n)
-        if f is not None:
+        r = near(n)
+        if r is not None:
             out.append("| %d faces: ISI-direct time / ISI time | %s | %s |"
-                       % (f, both_ratios(f, "inbetween/ISI-direct", "inbetween/ISI"), target))
-    f = near(1e5)
-    if f is not None:
+                       % (r[1], both_ratios(r, "inbetween/ISI-direct", "inbetween/ISI"), target))
+    r = near(1e5)
+    if r is not None and r in solvers:
+        b = solvers[r]
+        out.append("| %d faces: direct forced / default, interleaved (solvers/ISI) | %s | >= 20 |"
+                   % (r[1], fmt(b["direct_ms"] / b["automatic_ms"])))
+    if solvers:
+        worst = max(solvers, key=lambda r: solvers[r]["ratio"])
+        out.append("| default / min(CG, direct), worst rung (%s %d) | %s | <= 1.2 |"
+                   % (worst[0], worst[1], fmt(solvers[worst]["ratio"])))
+        worst = max(solvers, key=lambda r: solvers[r]["deviation"])
+        out.append("| default vs direct positions / diagonal, worst rung (%s %d) | %s | <= 1e-7 |"
+                   % (worst[0], worst[1], fmt(solvers[worst]["deviation"])))
+    if r is not None:
         out.append("| %d faces: ISI time / 3-RHS back-substitution | %s | <= 25 |"
-                   % (f, both_ratios(f, "inbetween/ISI", "floor/backsub3")))
-    f = near(1e6)
-    if f is not None:
-        probe = [p for p in memory if int(p["faces"]) == f and p["method"] == "ISI"]
+                   % (r[1], both_ratios(r, "inbetween/ISI", "floor/backsub3")))
+    r = near(1e6)
+    if r is not None:
+        probe = [p for p in memory if int(p["faces"]) == r[1] and p["method"] == "ISI" and p.get("family", "tube") == "tube"]
         def seconds(key):
-            c, w = cpu[f].get(key), wall[f].get(key)
+            c, w = cpu[r].get(key), wall[r].get(key)
             return "n/a" if c is None else "%s (%s)" % (fmt(c), fmt(w))
-        out.append("| %d faces: ISI set-up (s) | %s | < 60 |" % (f, seconds("setup/ISI")))
+        out.append("| %d faces: ISI set-up (s) | %s | < 60 |" % (r[1], seconds("setup/ISI")))
         out.append("| %d faces: ISI first in-between after set-up (s, probe) | %s | |"
-                   % (f, "%s (%s)" % (fmt(probe[0]["first_inbetween_cpu_s"]), fmt(probe[0]["first_inbetween_s"]))
+                   % (r[1], "%s (%s)" % (fmt(probe[0]["first_inbetween_cpu_s"]), fmt(probe[0]["first_inbetween_s"]))
                       if probe else "n/a"))
-        out.append("| %d faces: ISI in-between (s) | %s | < 15 |" % (f, seconds("inbetween/ISI")))
+        out.append("| %d faces: ISI in-between (s) | %s | < 15 |" % (r[1], seconds("inbetween/ISI")))
         out.append("| %d faces: ISI peak memory (MB, probe) | %s | < 3072 |"
-                   % (f, fmt(probe[0]["peak_MB"], 4) if probe else "n/a"))
+                   % (r[1], fmt(probe[0]["peak_MB"], 4) if probe else "n/a"))
     if agreement:
-        out.append("| ISI vs ISI-direct positions / diagonal (worst size) | %s | <= 1e-6 |" % fmt(max(agreement.values())))
+        out.append("| ISI vs ISI-direct positions / diagonal, probes (worst size) | %s | <= 1e-6 |" % fmt(max(agreement.values())))
     # The polish from our linear in-between against the same Levenberg-Marquardt from key-frame 0.
-    polish_sizes = [f for f in sizes if "inbetween/ISI-polish" in cpu[f] and "inbetween/GN-key0" in cpu[f]]
-    if polish_sizes:
+    polish_rungs = [r for r in rungs if "inbetween/ISI-polish" in cpu[r] and "inbetween/GN-key0" in cpu[r]]
+    if polish_rungs:
         out.append("\n## Nonlinear polish, from our in-between (ISI-polish) and from key-frame 0 (GN-key0)\n")
         out.append("In-between times of this run (ms, CPU (wall)); energies and iterations from the probes at t = 0.5. "
                    "GN-key0 stops at a relative energy decrease below 1e-4 or after 100 iterations.\n")
-        out.append("| faces | ISI in-between | ISI-polish in-between | GN-key0 in-between | ISI-polish / GN-key0 "
+        out.append("| family | faces | ISI in-between | ISI-polish in-between | GN-key0 in-between | ISI-polish / GN-key0 "
                    "| ISI-polish energy (iterations) | GN-key0 energy (iterations) |")
-        out.append("|---|---|---|---|---|---|---|")
-        for f in polish_sizes:
+        out.append("|---|---|---|---|---|---|---|---|")
+        for r in polish_rungs:
             def energy(method):
-                p = [p for p in memory if int(p["faces"]) == f and p["method"] == method]
+                p = [p for p in memory if int(p["faces"]) == r[1] and p["method"] == method
+                     and p.get("family", "tube") == r[0]]
                 return ("%s (%d)" % (fmt(p[0].get("polish_final_energy")), int(p[0].get("polish_iterations", 0)))
                         if p else "n/a")
-            out.append("| %d | %s | %s | %s | %s | %s | %s |" % (
-                f, ms(f, "inbetween/ISI"), ms(f, "inbetween/ISI-polish"), ms(f, "inbetween/GN-key0"),
-                both_ratios(f, "inbetween/ISI-polish", "inbetween/GN-key0"), energy("ISI-polish"), energy("GN-key0")))
+            out.append("| %s | %d | %s | %s | %s | %s | %s | %s |" % (
+                r[0], r[1], ms(r, "inbetween/ISI"), ms(r, "inbetween/ISI-polish"), ms(r, "inbetween/GN-key0"),
+                both_ratios(r, "inbetween/ISI-polish", "inbetween/GN-key0"), energy("ISI-polish"), energy("GN-key0")))
     text = "\n".join(out) + "\n"
     open(os.path.join(directory, "speed.md"), "w").write(text)
     print(text)
@@ -264,29 +357,45 @@ def speed(directory):
     plt = load_pyplot()
     if plt is None:
         return
-    fig, ax = plt.subplots(figsize=(7, 5))
-    series = [("inbetween/" + m, "in-between " + m, "o-") for m in methods]
-    series += [("floor/backsub3", "3-RHS back-substitution", "k--"), ("setup/ISI", "set-up ISI", "s:"),
-               ("setup/DG", "set-up DG", "d:")]
-    for key, label, style in series:
-        pts = [(f, cpu[f][key]) for f in sizes if key in cpu[f]]
-        if pts:
-            ax.plot([p[0] for p in pts], [p[1] for p in pts], style, label=label)
+    fig, ax = plt.subplots(figsize=(10, 5.5))
+    styles = {"tube": "-", "proportioned": "--"}
+    # One colour per series, the same in both families (solid: bent tube, dashed: proportioned).
+    series = [("inbetween/" + m, "in-between " + m, "o") for m in methods]
+    series += [("floor/backsub3", "3-RHS back-substitution", "."), ("setup/ISI", "set-up ISI", "s"),
+               ("setup/DG", "set-up DG", "d")]
+    counters = [("automatic_ms", "frame solvers: default", "^"), ("cg_ms", "frame solvers: CG forced", "v"),
+                ("direct_ms", "frame solvers: direct forced", "x")]
+    colours = {key: "C%d" % (i % 10) for i, (key, _, _) in enumerate(series + counters)}
+    for family in families:
+        fr = [r for r in rungs if r[0] == family]
+        tag = "" if len(families) == 1 else " (%s)" % family
+        line = styles.get(family, ":")
+        for key, label, marker in series:
+            pts = [(r[1], cpu[r][key]) for r in fr if key in cpu[r]]
+            if pts:
+                ax.plot([p[0] for p in pts], [p[1] for p in pts], marker + line, color=colours[key], label=label + tag)
+        for key, label, marker in counters:
+            pts = [(r[1], 1e-3 * solvers[r][key]) for r in fr if r in solvers]
+            if pts:
+                ax.plot([p[0] for p in pts], [p[1] for p in pts], marker + line, color=colours[key], label=label + tag,
+                        markersize=8, fillstyle="none")
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_xlabel("faces")
     ax.set_ylabel("CPU time (s)")
-    ax.set_title("Speed ladder (tube bent by 270 degrees)")
+    ax.set_title("Speed ladder (solid: tube bent by 270 degrees; dashed: proportioned tube)", fontsize=10)
     ax.grid(which="both", alpha=0.3)
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.))
     fig.tight_layout()
-    fig.savefig(os.path.join(directory, "speed.png"), dpi=120)
-    plt.close(fig)
-    print("wrote", os.path.join(directory, "speed.png"))
+    save(fig, plt, directory, "speed.png", 120)
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 3 or sys.argv[1] not in ("quality", "speed"):
+    args = sys.argv[1:]
+    if len(args) == 4 and args[2] == "--fig":
+        FIG_DIR = args[3]
+        args = args[:2]
+    if len(args) != 2 or args[0] not in ("quality", "speed"):
         print(__doc__, file=sys.stderr)
         sys.exit(2)
-    (quality if sys.argv[1] == "quality" else speed)(sys.argv[2])
+    (quality if args[0] == "quality" else speed)(args[1])

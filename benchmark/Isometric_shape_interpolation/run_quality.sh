@@ -2,18 +2,23 @@
 # Copyright (c) 2026 The Isometric_shape_interpolation authors.
 # SPDX-License-Identifier: GPL-3.0-or-later
 # The quality report: builds `quality`, runs it and makes the plots.
-#   run_quality.sh [--build DIR] [--out DIR] [any option of quality: --data DIR --quick --repeat N --case NAME]
+#   run_quality.sh [--build DIR] [--out DIR] [--fig DIR] [any option of quality: --data DIR --quick --repeat N
+#                  --case NAME --proportioned LIST]
 # Default build directory <repo>/build-bench, output <build>/benchmark-results/quality:
-# quality.md, quality.csv, quality_edge_rms.png, quality_dihedral.png, quality_along_t.png.
+# quality.md, quality.csv, frame_solvers.csv, quality_edge_rms.png, quality_dihedral.png,
+# quality_along_t.png, quality_frame_solvers.png. --fig DIR also writes small copies of the plots
+# there (the README's are in benchmark/Isometric_shape_interpolation/fig).
 set -euo pipefail
 source "$(dirname "$0")/common.sh"
 build="$root/build-bench"
 out=""
+fig=()
 args=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --build) build="$2"; shift 2 ;;
     --out) out="$2"; shift 2 ;;
+    --fig) fig=(--fig "$2"); shift 2 ;;
     *) args+=("$1"); shift ;;
   esac
 done
@@ -21,4 +26,4 @@ done
 mkdir -p "$out"
 isi_prepare "$build" quality
 "$build/bin/quality" --out "$out" ${args[@]+"${args[@]}"}
-"$python" "$here/report.py" quality "$out"
+"$python" "$here/report.py" quality "$out" ${fig[@]+"${fig[@]}"}

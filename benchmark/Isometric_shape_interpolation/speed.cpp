@@ -3,13 +3,21 @@
 // Author(s): The Isometric_shape_interpolation authors
 
 // The speed ladder (Google Benchmark): a tube of n x 2n quads (4 n^2 faces) bent from straight
-// to 270 degrees, at about 1k, 10k, 100k, 400k (and 1M) faces. Per size:
+// to 270 degrees, at about 1k, 10k, 100k, 400k (and 1M) faces; and the same sizes of the
+// proportioned tube, far from isometric (key_frame_families.h), named "proportioned:SIZE".
+// Per size:
 //   setup/<method>      the one-time work for two key-frames (construction + add_key_frame for ours)
 //   inbetween/<method>  one in-between, t cycling through 0.25, 0.5, 0.75
 //   floor/backsub3      one back-substitution of the factored vertex Laplacian with three
 //                       right-hand sides: Eigen's SimplicialLDLT::solve() on a matrix of three
 //                       columns (the DG baseline's own solve, baselines/Edge_vector_poisson_solver.h),
 //                       what a global linear method built on Eigen pays per in-between at least
+//   solvers/ISI         the frame-solver comparison (frame_solver_comparison.h): our method with
+//                       the default (AUTOMATIC), CG forced and direct forced, timed in
+//                       interleaved rounds at t = 0.25, 0.5, 0.75 (t = 0.5 only above 200k
+//                       faces); the medians, their ratio, the solver the default chose and its
+//                       deviation from the direct solve are counters (one benchmark iteration)
+// The benchmarks of the proportioned tube are named "proportioned:<kind>/<method>/<faces>".
 // Google Benchmark reports wall-clock and process CPU time (all threads). On a shared machine
 // the CPU time is the robust figure; compare figures of one run only.
 //
@@ -17,15 +25,15 @@
 //         [--isi_memory_out=FILE] [--isi_check] [Google Benchmark flags]
 //
 // --isi_sizes (or the environment variable ISI_SPEED_SIZES): labels 1k 10k 100k 400k 1m, or face
-// counts. --isi_memory first runs, per size and method, a fresh process (this program with
+// counts, of the bent tube; "proportioned:100k" and the like for the proportioned tube. --isi_memory first runs, per size and method, a fresh process (this program with
 // --isi_probe) that builds the key-frames, sets up, makes one in-between at t = 0.5 and reports
 // its peak memory (VmHWM) and times; it also compares the positions of ISI and ISI-direct.
 // --isi_check exits 1 if a probe failed, gave non-finite positions, or ISI and ISI-direct differ
 // by more than 1e-6 of the bounding-box diagonal.
 
+#include "frame_solver_comparison.h"
+#include "key_frame_families.h"
 #include "methods.h"
-
-#include "support/generated_key_frames.h"
 
 #include <benchmark/benchmark.h>
 
@@ -57,47 +65,44 @@ using namespace ISI_bench;
 
 struct Size
 {
+  std::string family; // of key_frame_families.h
   std::string label;
   std::size_t n; // n x 2n quads around x along
 
   std::size_t faces() const { return 4 * n * n; }
+  /// As given to --isi_sizes: "100k" for the bent tube, "proportioned:100k".
+  std::string id() const { return family == "tube" ? label : family + ":" + label; }
+  /// The prefix of the benchmark names: "" for the bent tube, "proportioned:".
+  std::string prefix() const { return family == "tube" ? std::string() : family + ":"; }
 };
 
 Size parse_size(const std::string& s)
 {
-  static const std::map<std::string, std::size_t> named = {{"1k", 16}, {"10k", 50}, {"100k", 158}, {"400k", 316}, {"1m", 500}};
   std::string lower = s;
   std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  const auto it = named.find(lower);
-  if(it != named.end()) return {lower, it->second};
-  char* end = nullptr;
-  const double faces = std::strtod(s.c_str(), &end);
-  if(end == s.c_str() || *end != '\0' || !(faces >= 16.)) {
-    std::cerr << "error: invalid size '" << s << "' (use 1k, 10k, 100k, 400k, 1m or a face count >= 16)\n";
+  std::string family = "tube";
+  const std::size_t colon = lower.find(':');
+  if(colon != std::string::npos) {
+    family = lower.substr(0, colon);
+    lower = lower.substr(colon + 1);
+  }
+  if(family != "tube" && family != "proportioned") {
+    std::cerr << "error: unknown family '" << family << "' in size '" << s << "' (tube, proportioned)\n";
     std::exit(2);
   }
-  return {s, std::size_t(std::lround(std::sqrt(faces / 4.)))};
+  if(const std::size_t n = named_size_n(lower)) return {family, lower, n};
+  char* end = nullptr;
+  const double faces = std::strtod(lower.c_str(), &end);
+  if(end == lower.c_str() || *end != '\0' || !(faces >= 16.)) {
+    std::cerr << "error: invalid size '" << s << "' (use 1k, 10k, 100k, 400k, 1m or a face count >= 16, "
+                 "optionally after proportioned:)\n";
+    std::exit(2);
+  }
+  return {family, lower, std::size_t(std::lround(std::sqrt(faces / 4.)))};
 }
 
-std::vector<std::string> split(const std::string& s)
-{
-  std::vector<std::string> parts;
-  std::stringstream in(s);
-  std::string part;
-  while(std::getline(in, part, ','))
-    if(!part.empty()) parts.push_back(part);
-  return parts;
-}
-
-/// The two key-frames of a size: straight and bent by 270 degrees (radius 1, length 4 pi, so
-/// that the quads are about square).
-Key_frames make_key_frames(const Size& size)
-{
-  using namespace ISI_support;
-  Key_frames keys;
-  for(double bend : {0., 1.5 * PI}) keys.push_back(to_mesh<Mesh>(bent_tube(size.n, 2 * size.n, 1., 4. * PI, bend)));
-  return keys;
-}
+/// The two key-frames of a size (key_frame_families.h).
+Key_frames make_key_frames(const Size& size) { return family_key_frames(size.family, size.n); }
 
 std::vector<double> weights_at(double t) { return {1. - t, t}; }
 
@@ -122,21 +127,26 @@ struct Cache
 
   const Key_frames& key_frames(const Size& size)
   {
-    if(size_label != size.label || !keys) {
-      method.reset();
-      out.reset();
-      method_key.clear();
+    if(size_label != size.id() || !keys) {
+      release_method();
       keys.reset(); // free the previous size first
       keys = std::make_unique<Key_frames>(make_key_frames(size));
-      size_label = size.label;
+      size_label = size.id();
     }
     return *keys;
+  }
+
+  void release_method()
+  {
+    method.reset();
+    out.reset();
+    method_key.clear();
   }
 
   Interpolation_method& set_up(const Size& size, const Method& m)
   {
     const Key_frames& k = key_frames(size);
-    const std::string key = m.name + "/" + size.label;
+    const std::string key = m.name + "/" + size.id();
     if(method_key != key || !method) {
       method.reset();
       method = m.set_up(k);
@@ -158,13 +168,42 @@ void set_counters(benchmark::State& state, const Size& size)
   state.counters["vertices"] = double(num_vertices(cache.key_frames(size).front()));
 }
 
+/// The rounds of the frame-solver comparison: at least 3, more while they take less than two
+/// seconds (at most 15); one where a round takes more than a minute.
+const Round_budget SPEED_ROUNDS = {3, 15, 2., 60.};
+
+void register_solver_comparison(const Size& size)
+{
+  benchmark::RegisterBenchmark(
+    (size.prefix() + "solvers/ISI/" + std::to_string(size.faces())).c_str(), [size](benchmark::State& state) {
+      cache.release_method(); // three of ours at once: free the cached method first
+      const Key_frames& keys = cache.key_frames(size);
+      std::vector<std::vector<double>> weights = {weights_at(0.25), weights_at(0.5), weights_at(0.75)};
+      if(size.faces() > 200000) weights = {weights_at(0.5)};
+      Frame_solver_comparison c;
+      for(auto _ : state) c = compare_frame_solvers(keys, weights, SPEED_ROUNDS);
+      state.counters["automatic_ms"] = c.ms[c.AUTOMATIC];
+      state.counters["cg_ms"] = c.ms[c.CG];
+      state.counters["direct_ms"] = c.ms[c.DIRECT];
+      state.counters["ratio"] = c.ratio();
+      state.counters["deviation"] = c.deviation;
+      state.counters["rounds"] = double(c.rounds);
+      double iterations = 0.;
+      for(const Report& r : c.automatic_reports) iterations += double(r.frame_solver_iterations);
+      state.counters["automatic_cg_iterations"] = iterations / double(c.automatic_reports.size());
+      state.SetLabel(c.automatic_used());
+      set_counters(state, size);
+    })->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
+}
+
 void register_benchmarks(const std::vector<Size>& sizes, const std::vector<Method>& methods)
 {
   for(const Size& size : sizes) {
     const std::string suffix = "/" + std::to_string(size.faces());
+    register_solver_comparison(size);
     for(const Method& m : methods) {
       if(m.name != "ISI" && m.name != "DG") continue; // set-up of LERP is a copy; ISI-direct = ISI's
-      benchmark::RegisterBenchmark(("setup/" + m.name + suffix).c_str(), [size, m](benchmark::State& state) {
+      benchmark::RegisterBenchmark((size.prefix() + "setup/" + m.name + suffix).c_str(), [size, m](benchmark::State& state) {
         const Key_frames& keys = cache.key_frames(size);
         std::unique_ptr<Interpolation_method> object;
         for(auto _ : state) {
@@ -179,7 +218,7 @@ void register_benchmarks(const std::vector<Size>& sizes, const std::vector<Metho
     }
     for(const Method& m : methods) {
       if(size.faces() > m.speed_max_faces) continue;
-      benchmark::RegisterBenchmark(("inbetween/" + m.name + suffix).c_str(), [size, m](benchmark::State& state) {
+      benchmark::RegisterBenchmark((size.prefix() + "inbetween/" + m.name + suffix).c_str(), [size, m](benchmark::State& state) {
         Interpolation_method& object = cache.set_up(size, m);
         const std::vector<double> w[3] = {weights_at(0.25), weights_at(0.5), weights_at(0.75)};
         std::size_t i = 0;
@@ -191,7 +230,7 @@ void register_benchmarks(const std::vector<Size>& sizes, const std::vector<Metho
       })->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
       if(m.name == "DG") {
         // Right after DG: its cached object holds the factored Laplacian.
-        benchmark::RegisterBenchmark(("floor/backsub3" + suffix).c_str(), [size, m](benchmark::State& state) {
+        benchmark::RegisterBenchmark((size.prefix() + "floor/backsub3" + suffix).c_str(), [size, m](benchmark::State& state) {
           auto& dg = dynamic_cast<Deformation_gradient_method&>(cache.set_up(size, m));
           Edge_vector_poisson_solver& solver = dg.baseline().poisson_solver();
           // The cost of a back-substitution does not depend on the values of the right-hand side.
@@ -223,18 +262,10 @@ double seconds_since(std::chrono::steady_clock::time_point start)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-/// CPU time of the process (all threads), in seconds.
-double cpu_seconds()
-{
-  timespec ts;
-  ::clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
-}
-
 /// The child side of --isi_memory: one method at one size in a fresh process.
 int run_probe(const std::string& spec, const std::string& positions_file, const std::vector<Method>& methods)
 {
-  const std::size_t colon = spec.find(':');
+  const std::size_t colon = spec.rfind(':');
   if(colon == std::string::npos) return 2;
   const Size size = parse_size(spec.substr(0, colon));
   const Method& m = find_method(methods, spec.substr(colon + 1));
@@ -282,7 +313,7 @@ Probe_result spawn_probe(const std::string& self, const Size& size, const std::s
                          const std::string& positions_file)
 {
   Probe_result r;
-  r.size_label = size.label;
+  r.size_label = size.id();
   r.method = method;
   int fd[2];
   if(::pipe(fd) != 0) return r;
@@ -292,7 +323,7 @@ Probe_result spawn_probe(const std::string& self, const Size& size, const std::s
     ::dup2(fd[1], STDOUT_FILENO);
     ::close(fd[0]);
     ::close(fd[1]);
-    const std::string a1 = "--isi_probe=" + size.label + ":" + method, a2 = "--isi_positions=" + positions_file;
+    const std::string a1 = "--isi_probe=" + size.id() + ":" + method, a2 = "--isi_positions=" + positions_file;
     ::execl(self.c_str(), self.c_str(), a1.c_str(), a2.c_str(), static_cast<char*>(nullptr));
     std::_Exit(127);
   }
@@ -315,7 +346,7 @@ Probe_result spawn_probe(const std::string& self, const Size& size, const std::s
     }
     r.ok = r.values.count("hwm_kb") > 0;
   } else {
-    std::cerr << "probe " << size.label << ":" << method << " failed (status " << status << "): " << output << "\n";
+    std::cerr << "probe " << size.id() << ":" << method << " failed (status " << status << "): " << output << "\n";
   }
   return r;
 }
@@ -329,23 +360,12 @@ std::vector<double> read_positions_file(const std::string& name)
   return x;
 }
 
-/// max |p_ISI - p_ISI-direct| / bounding-box diagonal of p_ISI.
+/// max |p_ISI - p_ISI-direct| / bounding-box diagonal of p_ISI, on the probes' flat arrays.
 double relative_deviation(const std::vector<double>& a, const std::vector<double>& b)
 {
-  if(a.size() != b.size() || a.empty()) return std::numeric_limits<double>::infinity();
-  double lo[3] = {a[0], a[1], a[2]}, hi[3] = {a[0], a[1], a[2]}, dev = 0.;
-  for(std::size_t i = 0; i < a.size(); i += 3) {
-    double d2 = 0.;
-    for(int c = 0; c < 3; ++c) {
-      lo[c] = (std::min)(lo[c], a[i + c]);
-      hi[c] = (std::max)(hi[c], a[i + c]);
-      d2 += (a[i + c] - b[i + c]) * (a[i + c] - b[i + c]);
-    }
-    dev = (std::max)(dev, std::sqrt(d2));
-  }
-  const double diag = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
-                                (hi[2] - lo[2]) * (hi[2] - lo[2]));
-  return dev / diag;
+  if(a.size() != b.size() || a.empty() || a.size() % 3 != 0) return std::numeric_limits<double>::infinity();
+  const Eigen::Index n = Eigen::Index(a.size() / 3);
+  return ISI_bench::relative_deviation(Eigen::Map<const Positions>(a.data(), 3, n), Eigen::Map<const Positions>(b.data(), 3, n));
 }
 
 /// --isi_memory: the probes of every size and method; writes a JSON file. Returns false if a
@@ -369,8 +389,8 @@ bool run_probes(const std::vector<Size>& sizes, const std::vector<Method>& metho
     std::map<std::string, std::string> files;
     for(const Method& m : methods) {
       if(size.faces() > m.speed_max_faces) continue;
-      const std::string file = std::string(dir) + "/" + size.label + "_" + m.name + ".bin";
-      std::cout << "probe " << size.label << " " << m.name << " ..." << std::flush;
+      const std::string file = std::string(dir) + "/" + size.family + "_" + size.label + "_" + m.name + ".bin";
+      std::cout << "probe " << size.id() << " " << m.name << " ..." << std::flush;
       const Probe_result r = spawn_probe(self, size, m.name, file);
       if(!r.ok) { ok = false; std::cout << " FAILED\n"; continue; }
       files[m.name] = file;
@@ -378,8 +398,9 @@ bool run_probes(const std::vector<Size>& sizes, const std::vector<Method>& metho
       std::cout << " peak " << v("hwm_kb") / 1024. << " MB, set-up " << v("setup_s") << " s (CPU "
                 << v("setup_cpu_s") << " s), first in-between " << v("inbetween_s") << " s (CPU "
                 << v("inbetween_cpu_s") << " s)\n";
-      if(v("finite") != 1.) { ok = false; std::cout << "CHECK FAILED: " << m.name << " at " << size.label << ": non-finite positions\n"; }
-      json << (first ? "" : ",\n") << "    {\"size\": \"" << size.label << "\", \"method\": \"" << m.name
+      if(v("finite") != 1.) { ok = false; std::cout << "CHECK FAILED: " << m.name << " at " << size.id() << ": non-finite positions\n"; }
+      json << (first ? "" : ",\n") << "    {\"size\": \"" << size.id() << "\", \"family\": \"" << size.family
+           << "\", \"method\": \"" << m.name
            << "\", \"faces\": " << v("faces") << ", \"vertices\": " << v("vertices")
            << ", \"rss_after_key_frames_MB\": " << v("rss_mesh_kb") / 1024. << ", \"peak_after_setup_MB\": "
            << v("hwm_setup_kb") / 1024. << ", \"peak_MB\": " << v("hwm_kb") / 1024.
@@ -393,9 +414,9 @@ bool run_probes(const std::vector<Size>& sizes, const std::vector<Method>& metho
     }
     if(files.count("ISI") && files.count("ISI-direct")) {
       const double dev = relative_deviation(read_positions_file(files["ISI"]), read_positions_file(files["ISI-direct"]));
-      std::cout << "ISI vs ISI-direct at " << size.label << ": max deviation " << dev << " x diagonal\n";
+      std::cout << "ISI vs ISI-direct at " << size.id() << ": max deviation " << dev << " x diagonal\n";
       if(!(dev <= 1e-6)) { ok = false; std::cout << "CHECK FAILED: ISI and ISI-direct differ by more than 1e-6 x diagonal\n"; }
-      agreement_json << (first_agreement ? "" : ",\n") << "    {\"size\": \"" << size.label
+      agreement_json << (first_agreement ? "" : ",\n") << "    {\"size\": \"" << size.id()
                      << "\", \"ISI_vs_ISI-direct_max_deviation_over_diagonal\": " << dev << "}";
       first_agreement = false;
     }
@@ -442,11 +463,11 @@ int main(int argc, char* argv[])
   }
   if(!methods_spec.empty()) {
     std::vector<Method> chosen;
-    for(const std::string& name : split(methods_spec)) chosen.push_back(find_method(methods, name));
+    for(const std::string& name : split_list(methods_spec)) chosen.push_back(find_method(methods, name));
     methods = chosen;
   }
   std::vector<Size> sizes;
-  for(const std::string& s : split(sizes_spec)) sizes.push_back(parse_size(s));
+  for(const std::string& s : split_list(sizes_spec)) sizes.push_back(parse_size(s));
 
   int bargc = int(rest.size());
   benchmark::Initialize(&bargc, rest.data());
