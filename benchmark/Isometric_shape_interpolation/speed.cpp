@@ -22,13 +22,15 @@
 // the CPU time is the robust figure; compare figures of one run only.
 //
 //   speed [--isi_sizes=1k,10k,100k,400k] [--isi_methods=ISI,DG,...] [--isi_memory]
-//         [--isi_memory_out=FILE] [--isi_check] [Google Benchmark flags]
+//         [--isi_memory_out=FILE] [--isi_check] [--isi_rounds=5,15,5,60] [Google Benchmark flags]
 //
 // --isi_sizes (or the environment variable ISI_SPEED_SIZES): labels 1k 10k 100k 400k 1m, or face
 // counts, of the bent tube; "proportioned:100k" and the like for the proportioned tube. --isi_memory first runs, per size and method, a fresh process (this program with
 // --isi_probe) that builds the key-frames, sets up, makes one in-between at t = 0.5 and reports
 // its peak memory (VmHWM) and times; it also compares the positions of ISI and ISI-direct.
-// --isi_check exits 1 if a probe failed, gave non-finite positions, or ISI and ISI-direct differ
+// --isi_rounds=MIN,MAX,TARGET_S,MAX_S: the rounds of the frame-solver comparison (at least MIN,
+// at most MAX, more than MIN only while they took less than TARGET_S seconds of CPU, one only
+// once a round took MAX_S). --isi_check exits 1 if a probe failed, gave non-finite positions, or ISI and ISI-direct differ
 // by more than 1e-6 of the bounding-box diagonal.
 
 #include "frame_solver_comparison.h"
@@ -168,9 +170,9 @@ void set_counters(benchmark::State& state, const Size& size)
   state.counters["vertices"] = double(num_vertices(cache.key_frames(size).front()));
 }
 
-/// The rounds of the frame-solver comparison: at least 3, more while they take less than two
-/// seconds (at most 15); one where a round takes more than a minute.
-const Round_budget SPEED_ROUNDS = {3, 15, 2., 60.};
+/// The rounds of the frame-solver comparison: at least 5, more while they take less than five
+/// seconds (at most 15); one where a round takes more than a minute (--isi_rounds).
+Round_budget speed_rounds = {5, 15, 5., 60.};
 
 void register_solver_comparison(const Size& size)
 {
@@ -181,7 +183,7 @@ void register_solver_comparison(const Size& size)
       std::vector<std::vector<double>> weights = {weights_at(0.25), weights_at(0.5), weights_at(0.75)};
       if(size.faces() > 200000) weights = {weights_at(0.5)};
       Frame_solver_comparison c;
-      for(auto _ : state) c = compare_frame_solvers(keys, weights, SPEED_ROUNDS);
+      for(auto _ : state) c = compare_frame_solvers(keys, weights, speed_rounds);
       state.counters["automatic_ms"] = c.ms[c.AUTOMATIC];
       state.counters["cg_ms"] = c.ms[c.CG];
       state.counters["direct_ms"] = c.ms[c.DIRECT];
@@ -445,6 +447,14 @@ int main(int argc, char* argv[])
     else if(a == "--isi_memory") memory = true;
     else if(a.rfind("--isi_memory_out=", 0) == 0) memory_out = value("--isi_memory_out=");
     else if(a == "--isi_check") do_check = true;
+    else if(a.rfind("--isi_rounds=", 0) == 0) {
+      Round_budget& b = speed_rounds;
+      if(std::sscanf(value("--isi_rounds=").c_str(), "%d,%d,%lf,%lf", &b.min_rounds, &b.max_rounds, &b.target_seconds,
+                     &b.max_seconds) != 4) {
+        std::cerr << "error: --isi_rounds=MIN,MAX,TARGET_S,MAX_S\n";
+        return 2;
+      }
+    }
     else if(a.rfind("--isi_probe=", 0) == 0) probe = value("--isi_probe=");
     else if(a.rfind("--isi_positions=", 0) == 0) positions_file = value("--isi_positions=");
     else rest.push_back(argv[i]);
