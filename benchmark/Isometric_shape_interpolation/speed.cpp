@@ -230,6 +230,20 @@ void register_benchmarks(const std::vector<Size>& sizes, const std::vector<Metho
         }
         set_counters(state, size);
       })->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
+      if(m.name == "ISI") {
+        // Right after ISI: the quality certificate's self-intersection check of its in-between
+        // (Options::count_self_intersections; the tool's default), against the in-between's time.
+        benchmark::RegisterBenchmark((size.prefix() + "certificate/self_intersections" + suffix).c_str(), [size, m](benchmark::State& state) {
+          cache.set_up(size, m).blend(weights_at(0.5), *cache.out);
+          std::size_t pairs = 0;
+          for(auto _ : state) {
+            pairs = CGAL::Isometric_interpolation::count_self_intersecting_face_pairs(*cache.out);
+            benchmark::DoNotOptimize(pairs);
+          }
+          state.counters["face_pairs"] = double(pairs);
+          set_counters(state, size);
+        })->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
+      }
       if(m.name == "DG") {
         // Right after DG: its cached object holds the factored Laplacian.
         benchmark::RegisterBenchmark((size.prefix() + "floor/backsub3" + suffix).c_str(), [size, m](benchmark::State& state) {
