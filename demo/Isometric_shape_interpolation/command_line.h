@@ -63,6 +63,7 @@ struct Arguments
   std::optional<double> time;
   std::optional<std::vector<double>> weights;
   std::optional<std::size_t> frames;
+  std::string vertex_weights;         // empty: none given
   std::string output;                 // empty: none given
   std::optional<std::string> format;  // extension of the frames written with -n
   std::string report;                 // empty: none; "-": standard output
@@ -160,6 +161,11 @@ inline const std::vector<Option_spec>& option_table()
     {"-w", "--weights", "W0,W1,...", "one in-between with these blend weights, one per key-frame, summing to 1 "
                                      "(negative weights extrapolate)",
      [](Arguments& a, const std::string& o, const std::string& v) { a.weights = in::parse_list(o, v); }},
+    {nullptr, "--vertex-weights", "FILE", "painted weights: one line per vertex, in the key-frames' vertex order, "
+                                          "with one weight per key-frame, summing to 1 ('#' starts a comment); "
+                                          "one shape, the painted blend, or with -n N the sequence from key-frame 0 "
+                                          "to it (the weights scaled from key-frame 0's)",
+     [](Arguments& a, const std::string&, const std::string& v) { a.vertex_weights = v; }},
     {"-n", "--frames", "N", "N shapes evenly spaced over [0, K-1], both ends included (N >= 2)",
      [](Arguments& a, const std::string& o, const std::string& v) { a.frames = in::parse_count(o, v, 2); }},
     {"-o", "--output", "PATH", "a file for one shape (format from the extension: .off .obj .ply .stl); "

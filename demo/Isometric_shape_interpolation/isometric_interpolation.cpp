@@ -15,6 +15,7 @@
 #include "report.h"
 #include "solvers.h"
 #include "svg_preview.h"
+#include "vertex_weights_file.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -77,6 +78,8 @@ struct Plan
   {
     std::optional<double> time;
     std::optional<std::vector<double>> weights;
+    // A painted blend: the painted weights scaled by this from key-frame 0's (1: as painted).
+    std::optional<double> painted_scale;
     std::string file; // "" when not written
   };
   bool is_demo = false;
@@ -85,6 +88,7 @@ struct Plan
   std::string output_directory;         // for sequences, "" if none
   std::vector<Shape> shapes;
   std::string report, preview;
+  std::string vertex_weights; // the file of painted weights, "" if none
 };
 
 /// Checks the combination of options and every output path; nothing is created yet.
@@ -96,6 +100,11 @@ inline Plan make_plan(const Arguments& a)
   if(modes > 1) throw Usage_error("-t, -w and -n exclude each other: give one of them");
   if(plan.is_demo && (a.time || a.weights))
     throw Usage_error("-t and -w need key-frame files (without key-frames the tool runs the demo, a sequence)");
+  plan.vertex_weights = a.vertex_weights;
+  const bool is_painted = !a.vertex_weights.empty();
+  if(is_painted && (a.time || a.weights))
+    throw Usage_error("--vertex-weights excludes -t and -w (with -n N the sequence goes from key-frame 0 to the painted blend)");
+  if(is_painted && plan.is_demo) throw Usage_error("--vertex-weights needs key-frame files");
   if(!plan.is_demo && a.key_frames.size() < 2)
     throw Usage_error(a.key_frames[0] + ": one key-frame given; an interpolation needs at least two");
   plan.is_sequence = plan.is_demo || a.frames;
@@ -119,7 +128,9 @@ inline Plan make_plan(const Arguments& a)
     const std::string ext = a.format ? *a.format : "off";
     for(std::size_t i = 0; i < n; ++i) {
       Plan::Shape s;
-      s.time = double(K - 1) * double(i) / double(n - 1);
+      const double fraction = double(i) / double(n - 1);
+      if(is_painted) s.painted_scale = fraction;
+      else s.time = double(K - 1) * fraction;
       if(!plan.output_directory.empty()) {
         char name[64];
         std::snprintf(name, sizeof(name), "frame_%04zu.%s", i, ext.c_str());
@@ -141,6 +152,8 @@ inline Plan make_plan(const Arguments& a)
         throw Usage_error("--weights: " + what);
       }
       s.weights = a.weights;
+    } else if(is_painted) {
+      s.painted_scale = 1.;
     } else {
       s.time = a.time ? *a.time : 0.5 * double(K - 1);
     }
@@ -223,6 +236,11 @@ inline std::string parameter_label(const Shape_record& s)
   std::ostringstream out;
   out.precision(3);
   if(s.time) { out << "t = " << *s.time; return out.str(); }
+  if(s.painted_scale) {
+    out << "painted";
+    if(*s.painted_scale != 1.) out << " s = " << *s.painted_scale;
+    return out.str();
+  }
   out << "w = (";
   for(std::size_t i = 0; i < s.weights.size(); ++i) out << (i ? ", " : "") << s.weights[i];
   out << ")";
@@ -243,20 +261,26 @@ inline std::vector<std::size_t> preview_selection(std::size_t number_of_shapes)
   return selection;
 }
 
-inline bool is_key_frame_time(const std::optional<double>& t, std::size_t K)
+/// The key-frame the shape is, by its parameters (both methods reproduce it), if any.
+inline std::optional<std::size_t> key_frame_of(const Shape_record& s, std::size_t K)
 {
-  return t && *t >= 0. && *t <= double(K - 1) && *t == std::floor(*t);
+  const std::optional<double>& t = s.time;
+  if(t && *t >= 0. && *t <= double(K - 1) && *t == std::floor(*t)) return std::size_t(*t);
+  if(s.painted_scale && *s.painted_scale == 0.) return std::size_t(0); // key-frame 0's weights everywhere
+  return std::nullopt;
 }
 
 /// The preview: row one the key-frames and the in-betweens, row two vertex LERP.
 inline Preview make_preview(const Plan& plan, const Mesh& reference, const std::vector<Mesh>& key_frames,
                             const Run_record& run, const std::vector<std::size_t>& selection,
                             const std::vector<std::vector<std::array<double, 3>>>& method_points,
-                            const std::vector<std::vector<std::array<double, 3>>>& lerp_points)
+                            const std::vector<std::vector<std::array<double, 3>>>& lerp_points,
+                            const std::vector<std::vector<std::vector<double>>>& painted_weights)
 {
   Preview preview;
   preview.title = plan.is_demo ? std::string("Isometric interpolation (blue) vs vertex LERP (orange): ") + Demo::DESCRIPTION
                                : "isometric_interpolation of " + std::to_string(key_frames.size()) + " key-frames";
+  if(!plan.vertex_weights.empty()) preview.title += "; painted weights, colour: " + weight_colour_legend(key_frames.size());
   for(Mesh::Face_index f : reference.faces()) {
     std::array<std::size_t, 3> t;
     int c = 0;
@@ -283,15 +307,17 @@ inline Preview make_preview(const Plan& plan, const Mesh& reference, const std::
     m.sublabel = "edge rms " + percent(s.method);
     m.style = Preview_panel::METHOD;
     m.warning = self_intersection_warning(s.method);
+    if(!painted_weights[k].empty()) m.face_colours = weight_colours(preview.triangles, painted_weights[k]);
     l.points = lerp_points[k];
     l.label = "LERP " + parameter_label(s);
     l.sublabel = "edge rms " + percent(s.lerp);
     l.style = Preview_panel::LERP;
     l.warning = self_intersection_warning(s.lerp);
-    if(is_key_frame_time(s.time, K)) {
+    if(const std::optional<std::size_t> key = key_frame_of(s, K)) {
       // The shape is the key-frame itself (both methods reproduce it): show it once.
       m.style = Preview_panel::KEY_FRAME;
-      m.label = "key-frame " + std::to_string(std::size_t(*s.time));
+      m.face_colours.clear();
+      m.label = "key-frame " + std::to_string(*key);
       m.sublabel = parameter_label(s);
       preview.rows[0].push_back(m);
       preview.rows[1].push_back(std::nullopt);
@@ -320,8 +346,9 @@ inline Preview make_preview(const Plan& plan, const Mesh& reference, const std::
 
 /// The interpolation itself, for one choice of solver traits.
 template <typename SolverTraits>
-int run(const Arguments& a, const Plan& plan, const std::vector<Mesh>& key_frames, Output_directory& output_directory,
-        Run_record& record, Clock::time_point start)
+int run(const Arguments& a, const Plan& plan, const std::vector<Mesh>& key_frames,
+        const std::vector<std::vector<double>>& painted_weights, Output_directory& output_directory, Run_record& record,
+        Clock::time_point start)
 {
   typedef CGAL::Isometric_shape_interpolation<Mesh, CGAL::Default, SolverTraits> Interpolation;
   const Mesh& reference = key_frames.front();
@@ -355,6 +382,7 @@ int run(const Arguments& a, const Plan& plan, const std::vector<Mesh>& key_frame
   const bool wants_preview = !plan.preview.empty();
   const std::vector<std::size_t> selection = preview_selection(plan.shapes.size());
   std::vector<std::vector<std::array<double, 3>>> method_points, lerp_points;
+  std::vector<std::vector<std::vector<double>>> preview_weights; // per shape of the preview, its painted weights
   const bool shows_progress = plan.is_sequence && !a.is_quiet && is_stderr_a_terminal();
   output_directory.make();
 
@@ -362,26 +390,45 @@ int run(const Arguments& a, const Plan& plan, const std::vector<Mesh>& key_frame
   // Edge indices are those of the reference in every copy: one map serves both shapes.
   const Target_map target = shape.add_property_map<Mesh::Edge_index, CGAL::Isometric_interpolation::Edge_coordinates>(
                                     "e:isi_blended_coordinates").first;
+  // The weights of every vertex of the shape being made (vertex indices too are the
+  // reference's); on the LERP mesh, which is never written (a writer could try to save them).
+  const auto vertex_weights =
+    lerp.add_property_map<Mesh::Vertex_index, std::vector<double>>("v:isi_painted_weights").first;
   for(std::size_t k = 0; k < plan.shapes.size(); ++k) {
     const Plan::Shape& entry = plan.shapes[k];
     Shape_record s;
     s.time = entry.time;
-    s.weights = entry.weights ? *entry.weights : interpolation->time_weights(*entry.time);
+    s.painted_scale = entry.painted_scale;
+    if(entry.painted_scale) {
+      // w_v(s) = (1 - s) e_0 + s w_v: key-frame 0 at s = 0, the painted blend at s = 1.
+      const double scale = *entry.painted_scale;
+      std::size_t index = 0;
+      for(Mesh::Vertex_index v : shape.vertices()) {
+        std::vector<double>& w = vertex_weights[v];
+        w = painted_weights[index++];
+        for(double& x : w) x *= scale;
+        w[0] += 1. - scale;
+      }
+    } else {
+      s.weights = entry.weights ? *entry.weights : interpolation->time_weights(*entry.time);
+      for(Mesh::Vertex_index v : shape.vertices()) vertex_weights[v] = s.weights;
+    }
     if(shows_progress) std::cerr << "\rshape " << (k + 1) << "/" << plan.shapes.size() << std::flush;
 
     clock = Clock::now();
-    s.blend = interpolation->blend(s.weights, shape);
+    s.blend = entry.painted_scale ? interpolation->blend_painted(vertex_weights, shape) : interpolation->blend(s.weights, shape);
     s.blend_seconds = seconds_since(clock);
 
     clock = Clock::now();
     std::size_t index = 0;
     for(Mesh::Vertex_index v : lerp.vertices()) {
       Kernel::Vector_3 p = CGAL::NULL_VECTOR;
-      for(std::size_t i = 0; i < K; ++i) p = p + s.weights[i] * key_positions[i][index];
+      for(std::size_t i = 0; i < K; ++i) p = p + vertex_weights[v][i] * key_positions[i][index];
       lerp.point(v) = CGAL::ORIGIN + p;
       ++index;
     }
-    interpolation->blended_coordinates(s.weights, target);
+    if(entry.painted_scale) interpolation->painted_coordinates(vertex_weights, target);
+    else interpolation->blended_coordinates(s.weights, target);
     s.method = measure(shape, target);
     s.lerp = measure(lerp, target);
     // The certificate: the blend's report for the method, the library's functions for LERP.
@@ -404,6 +451,9 @@ int run(const Arguments& a, const Plan& plan, const std::vector<Mesh>& key_frame
     if(wants_preview && std::find(selection.begin(), selection.end(), k) != selection.end()) {
       method_points.push_back(points_of(shape));
       lerp_points.push_back(points_of(lerp));
+      preview_weights.emplace_back();
+      if(entry.painted_scale)
+        for(Mesh::Vertex_index v : shape.vertices()) preview_weights.back().push_back(vertex_weights[v]);
     }
     if(s.blend.number_of_clamped_faces > 0 && !a.is_quiet)
       std::cerr << (shows_progress ? "\n" : "") << "warning: " << parameter_label(s) << ": " << s.blend.number_of_clamped_faces
@@ -414,7 +464,8 @@ int run(const Arguments& a, const Plan& plan, const std::vector<Mesh>& key_frame
 
   if(wants_preview)
     write_text_atomically(plan.preview, render_svg(make_preview(plan, reference, key_frames, record, selection,
-                                                                method_points, lerp_points)), std::cout);
+                                                                method_points, lerp_points, preview_weights)),
+                         std::cout);
   record.total_seconds = seconds_since(start);
   if(!plan.report.empty()) write_text_atomically(plan.report, to_json(record), std::cout);
   return 0;
@@ -499,6 +550,7 @@ inline int main_with_exit_codes(int argc, char* argv[])
     Clock::time_point clock = Clock::now();
     Output_directory output_directory(plan.output_directory); // made when first needed
     std::vector<Mesh> key_frames(plan.key_frames.size());
+    std::vector<std::vector<double>> painted_weights;
     if(plan.is_demo) {
       const std::vector<ISI_support::Triangle_soup> soups = Demo::key_frames();
       output_directory.make();
@@ -511,13 +563,16 @@ inline int main_with_exit_codes(int argc, char* argv[])
     } else {
       for(std::size_t i = 0; i < key_frames.size(); ++i) read_key_frame(plan.key_frames[i], key_frames[i]);
     }
+    // Before anything is computed or written: the weights are checked against the key-frames.
+    if(!plan.vertex_weights.empty())
+      painted_weights = read_vertex_weights(plan.vertex_weights, num_vertices(key_frames[0]), key_frames.size());
     record.read_seconds = seconds_since(clock);
     record.number_of_vertices = num_vertices(key_frames[0]);
     record.number_of_faces = num_faces(key_frames[0]);
     record.number_of_edges = num_edges(key_frames[0]);
 
     const int status = with_solver(a.solver, [&](auto tag) {
-      return run<typename decltype(tag)::type>(a, plan, key_frames, output_directory, record, start);
+      return run<typename decltype(tag)::type>(a, plan, key_frames, painted_weights, output_directory, record, start);
     });
     output_directory.keep();
     // The demo's summary is its main output; elsewhere stdout is kept for `--report -`.

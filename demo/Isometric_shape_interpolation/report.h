@@ -38,7 +38,8 @@ struct Measured_errors
 struct Shape_record
 {
   std::optional<double> time;  // the parameter along the sequence, if the shape has one
-  std::vector<double> weights; // the blend weights (from the time, or given)
+  std::vector<double> weights; // the blend weights (from the time, or given); empty for a painted blend
+  std::optional<double> painted_scale; // a painted blend: the painted weights' scale from key-frame 0's
   std::string file;            // where it was written ("" if nowhere)
   // What the blend reports: clamped faces, conjugate-gradient iterations of the frame solve
   // (0: direct solve) and its fallback, the polish's iterations, factorizations (one per damping
@@ -86,6 +87,13 @@ inline std::string string(const std::string& s)
   return out + "\"";
 }
 
+inline std::string list(const std::vector<double>& values)
+{
+  std::string out = "[";
+  for(std::size_t k = 0; k < values.size(); ++k) out += (k ? ", " : "") + number(values[k]);
+  return out + "]";
+}
+
 inline std::string errors(const Measured_errors& m)
 {
   const std::string certificate =
@@ -123,9 +131,16 @@ inline std::string to_json(const Run_record& run)
   for(std::size_t i = 0; i < run.shapes.size(); ++i) {
     const Shape_record& s = run.shapes[i];
     out << (i ? "," : "") << "\n    {\"index\": " << i << ", \"time\": " << (s.time ? in::number(*s.time) : "null")
-        << ", \"weights\": [";
-    for(std::size_t k = 0; k < s.weights.size(); ++k) out << (k ? ", " : "") << in::number(s.weights[k]);
-    out << "], \"file\": " << (s.file.empty() ? "null" : in::string(s.file))
+        << ", \"weights\": " << (s.painted_scale ? "null" : in::list(s.weights));
+    if(s.painted_scale) {
+      // The weights vary over the shape: the scale of the painted weights and the weights
+      // that placed each connected component.
+      out << ", \"painted\": {\"scale\": " << in::number(*s.painted_scale) << ", \"placement_weights\": [";
+      for(std::size_t c = 0; c < s.blend.placement_weights.size(); ++c)
+        out << (c ? ", " : "") << in::list(s.blend.placement_weights[c]);
+      out << "]}";
+    }
+    out << ", \"file\": " << (s.file.empty() ? "null" : in::string(s.file))
         << ", \"clamped_faces\": " << s.blend.number_of_clamped_faces
         << ", \"frame_solver_iterations\": " << s.blend.frame_solver_iterations
         << ", \"frame_solver_used\": "

@@ -6,7 +6,8 @@
 #define CGAL_ISOMETRIC_SHAPE_INTERPOLATION_TOOL_SVG_PREVIEW_H
 
 // A small, dependency-free SVG picture of several shapes with one connectivity, in a grid of
-// labelled panels (a red line under a shape that self-intersects): orthographic projection
+// labelled panels (a red line under a shape that self-intersects; the faces of a painted
+// blend coloured by its weights): orthographic projection
 // along one view direction for all panels, chosen from key-frame 0's principal axes, flat
 // shading with a Lambert light, faces drawn back to front (painter's algorithm). Back faces
 // are culled on closed meshes and drawn darker on open ones (their inside is visible).
@@ -33,6 +34,7 @@ struct Preview_panel
   std::string sublabel; // second line, e.g. "edge rms 0.9 %"
   std::string warning;  // third line in red, e.g. "self-intersects: 12 face pairs"; "" for none
   Style style = METHOD;
+  std::vector<std::array<double, 3>> face_colours; // per triangle, instead of the style's colour; empty: none
 };
 
 struct Preview
@@ -173,7 +175,52 @@ inline bool is_closed(const std::vector<std::array<std::size_t, 3>>& triangles)
   return !triangles.empty();
 }
 
+/// The colour of key-frame i in the pictures of painted weights: blue (the method's colour),
+/// red, green, gold, then again.
+inline Vector3 key_frame_colour(std::size_t i)
+{
+  static const Vector3 palette[4] = {Vector3(0.30, 0.52, 0.82), Vector3(0.85, 0.25, 0.30), Vector3(0.30, 0.68, 0.38),
+                                     Vector3(0.93, 0.68, 0.18)};
+  return palette[i % 4];
+}
+
 } // namespace svg_preview_internal
+
+/// The colours of the faces of a shape painted by `weights` (one row of K per vertex), from the
+/// mean row of each face's vertices: for two key-frames the mix of the colours of key-frames 0
+/// and 1 by the weight of key-frame 1 (clamped to [0, 1] where it extrapolates); for more, the
+/// colour of the key-frame of largest weight.
+inline std::vector<std::array<double, 3>> weight_colours(const std::vector<std::array<std::size_t, 3>>& triangles,
+                                                         const std::vector<std::vector<double>>& weights)
+{
+  namespace in = svg_preview_internal;
+  std::vector<std::array<double, 3>> colours;
+  for(const auto& t : triangles) {
+    const std::size_t K = weights[t[0]].size();
+    std::vector<double> mean(K, 0.);
+    for(std::size_t v : t)
+      for(std::size_t i = 0; i < K; ++i) mean[i] += weights[v][i] / 3.;
+    in::Vector3 c;
+    if(K == 2) {
+      const double s = std::clamp(mean[1], 0., 1.);
+      c = (1. - s) * in::key_frame_colour(0) + s * in::key_frame_colour(1);
+    } else {
+      c = in::key_frame_colour(std::size_t(std::max_element(mean.begin(), mean.end()) - mean.begin()));
+    }
+    colours.push_back({c[0], c[1], c[2]});
+  }
+  return colours;
+}
+
+/// The legend of `weight_colours()` for K key-frames, in words.
+inline std::string weight_colour_legend(std::size_t K)
+{
+  if(K == 2) return "the weight of key-frame 1 (blue 0 to red 1)";
+  static const char* const names[4] = {"blue", "red", "green", "gold"};
+  std::string legend = "the key-frame of largest weight (";
+  for(std::size_t i = 0; i < K; ++i) legend += (i ? ", " : "") + std::string(names[i % 4]) + " " + std::to_string(i);
+  return legend + ")";
+}
 
 /// The SVG text of the preview.
 inline std::string render_svg(const Preview& preview)
@@ -244,7 +291,7 @@ inline std::string render_svg(const Preview& preview)
         order.push_back({q[t[0]][2] + q[t[1]][2] + q[t[2]][2], f});
       }
       std::sort(order.begin(), order.end());
-      const Vector3 base = in::base_color(panel->style);
+      const bool has_face_colours = panel->face_colours.size() == preview.triangles.size();
       svg << "<g transform=\"translate(" << left + 0.5 * size << "," << top + 0.5 * size << ")\" stroke-width=\"0.35\" stroke-linejoin=\"round\">\n";
       for(const auto& entry : order) {
         const auto& t = preview.triangles[entry.second];
@@ -252,6 +299,7 @@ inline std::string render_svg(const Preview& preview)
         const bool is_back = n[2] < 0.;
         if(is_back) n = -n;
         const double lambert = (std::max)(0., n.dot(light));
+        const Vector3 base = has_face_colours ? in::to_vector(panel->face_colours[entry.second]) : in::base_color(panel->style);
         const Vector3 shade = base * ((is_back ? 0.55 : 1.) * (0.28 + 0.72 * lambert));
         const std::string fill = in::color(shade);
         svg << "<polygon points=\"";

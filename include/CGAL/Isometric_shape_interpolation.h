@@ -282,10 +282,7 @@ public:
   template <typename OutputVertexPointMap>
   Report blend(const std::vector<double>& weights, OutputVertexPointMap output_vpm)
   {
-    Report report = engine().blend(weights);
-    count_self_intersections(report);
-    Isometric_interpolation::internal::write_positions(engine().positions(), m_descriptors.vertices, output_vpm);
-    return report;
+    return written(engine().blend(weights), m_descriptors.vertices, output_vpm);
   }
 
   /// The blend of the key-frames with `weights` written into the points of `output`, a mesh
@@ -294,15 +291,8 @@ public:
   template <typename NamedParameters>
   Report blend(const std::vector<double>& weights, TriangleMesh& output, const NamedParameters& np)
   {
-    using parameters::choose_parameter;
-    using parameters::get_parameter;
-    Isometric_interpolation::internal::check_same_connectivity(output, np, engine().topology(), "the output mesh");
-    Report report = engine().blend(weights);
-    count_self_intersections(report);
-    Isometric_interpolation::internal::write_positions(
-      engine().positions(), vertices(output),
-      choose_parameter(get_parameter(np, internal_np::vertex_point), get_property_map(CGAL::vertex_point, output)));
-    return report;
+    const auto vpm = output_point_map(output, np);
+    return written(engine().blend(weights), vertices(output), vpm);
   }
 
   /// The blend of the key-frames with `weights` written into the points of `output`.
@@ -335,10 +325,69 @@ public:
   {
     Isometric_interpolation::internal::Coordinate_arrays x;
     Isometric_interpolation::internal::read_coordinates(m_descriptors.edges, ecm, x);
-    Report report = engine().reconstruct(x);
-    count_self_intersections(report);
-    Isometric_interpolation::internal::write_positions(engine().positions(), m_descriptors.vertices, output_vpm);
-    return report;
+    return written(engine().reconstruct(x), m_descriptors.vertices, output_vpm);
+  }
+  /// @}
+
+  /// \name Painted weights
+  /// A blend whose weights vary over the shape (manual section \ref isi_painted): every vertex
+  /// carries its own weights, one per key-frame and summing to one (negative weights
+  /// extrapolate). Every edge is blended with the mean of its two endpoints' weights; each
+  /// connected component is placed as a global blend with the mean of its vertices' weights,
+  /// weighted by their areas in key-frame 0 (`Report::placement_weights`). Weights equal at
+  /// every vertex give exactly the global `blend()` with those weights; weights that jump
+  /// between neighbouring vertices give a finite shape (faces whose blended lengths violate
+  /// the triangle inequality are clamped and counted in `Report::number_of_clamped_faces`).
+  /// @{
+
+  /// The painted blend of the key-frames with the vertex weights of `weights`, written through
+  /// `output_vpm`, a `WritablePropertyMap` on the vertices of the reference mesh.
+  /// \throws Isometric_interpolation::Invalid_input naming the first vertex (its position in
+  ///         `vertices(tm)`) whose weights are not one finite weight per key-frame summing to one
+  ///         within 1e-9, or if there is no key-frame.
+  /// \tparam VertexWeightMap a model of `ReadablePropertyMap` with `vertex_descriptor` as key
+  ///         type and, as value type, a model of `ConstRange` of numbers convertible to `double`
+  ///         (e.g. `std::vector<double>` or `std::array<double, K>`): the weights of the
+  ///         key-frames at the vertex, in the order the key-frames were added
+  template <typename VertexWeightMap, typename OutputVertexPointMap>
+  Report blend_painted(VertexWeightMap weights, OutputVertexPointMap output_vpm)
+  {
+    return written(engine().blend_painted(read_vertex_weights(weights)), m_descriptors.vertices, output_vpm);
+  }
+
+  /// The painted blend written into the points of `output`, a mesh with the connectivity of the
+  /// reference mesh, through the vertex point map of `np` (named parameters `vertex_point_map`
+  /// and `vertex_index_map` as in `add_key_frame()`). `weights` is read on the vertices of the
+  /// reference mesh.
+  /// \tparam VertexWeightMap as in the first `blend_painted()`
+  template <typename VertexWeightMap, typename NamedParameters>
+  Report blend_painted(VertexWeightMap weights, TriangleMesh& output, const NamedParameters& np)
+  {
+    const auto vpm = output_point_map(output, np);
+    return written(engine().blend_painted(read_vertex_weights(weights)), vertices(output), vpm);
+  }
+
+  /// The painted blend written into the points of `output`.
+  /// \tparam VertexWeightMap as in the first `blend_painted()`
+  template <typename VertexWeightMap>
+  Report blend_painted(VertexWeightMap weights, TriangleMesh& output)
+  {
+    return blend_painted(weights, output, parameters::default_values());
+  }
+
+  /// Writes the blended coordinates of the painted weights `weights`, as `blend_painted()`
+  /// reconstructs them, through `ecm`, a `WritablePropertyMap` with `edge_descriptor` as key and
+  /// `Edge_coordinates` as value type.
+  /// \throws Isometric_interpolation::Invalid_input on bad weights (see `blend_painted()`)
+  /// \tparam VertexWeightMap as in the first `blend_painted()`
+  template <typename VertexWeightMap, typename EdgeCoordinateMap>
+  void painted_coordinates(VertexWeightMap weights, EdgeCoordinateMap ecm) const
+  {
+    Isometric_interpolation::internal::Coordinate_arrays x;
+    std::vector<Isometric_interpolation::internal::Local_triangle> triangles;
+    Isometric_interpolation::internal::Weight_rows edge_weights;
+    engine().painted_coordinates(read_vertex_weights(weights), x, triangles, edge_weights);
+    Isometric_interpolation::internal::write_coordinates(x, m_descriptors.edges, ecm);
   }
   /// @}
 
@@ -378,6 +427,35 @@ private:
     m_engine.reset(new Engine(std::move(topology), anchor_positions, options));
     if(options.count_self_intersections)
       m_vertex_columns = Isometric_interpolation::internal::Vertex_columns<vertex_descriptor>(m_descriptors.vertices);
+  }
+
+  /// The rows of the vertex weights read through `vwm` on the reference mesh, validated.
+  template <typename VertexWeightMap>
+  Isometric_interpolation::internal::Vertex_weights read_vertex_weights(VertexWeightMap vwm) const
+  {
+    Isometric_interpolation::internal::Vertex_weights w;
+    Isometric_interpolation::internal::read_vertex_weights(m_descriptors.vertices, vwm, number_of_key_frames(), w);
+    return w;
+  }
+
+  /// The point map of `np` on `output`, after checking that `output` has the reference's connectivity.
+  template <typename NamedParameters>
+  auto output_point_map(TriangleMesh& output, const NamedParameters& np) const
+  {
+    using parameters::choose_parameter;
+    using parameters::get_parameter;
+    Isometric_interpolation::internal::check_same_connectivity(output, np, engine().topology(), "the output mesh");
+    return choose_parameter(get_parameter(np, internal_np::vertex_point), get_property_map(CGAL::vertex_point, output));
+  }
+
+  /// `report` of the last reconstruction completed (self-intersections) and its positions
+  /// written through `vpm` for `vertex_order`.
+  template <typename VertexRange, typename OutputVertexPointMap>
+  Report written(Report report, const VertexRange& vertex_order, OutputVertexPointMap vpm) const
+  {
+    count_self_intersections(report);
+    Isometric_interpolation::internal::write_positions(engine().positions(), vertex_order, vpm);
+    return report;
   }
 
   /// With `Options::count_self_intersections`, counts the self-intersections of the last

@@ -8,6 +8,9 @@
 
 #include "test_support.h"
 
+#include <array>
+#include <functional>
+
 using namespace ISI_test;
 
 namespace {
@@ -165,4 +168,393 @@ TEST(Robustness, Single_triangle_two_triangles_open_boundaries_and_several_compo
       EXPECT_LE(max_relative_length_difference(coordinates_of(out), x0), 1e-9) << "t = " << t;
     }
   }
+}
+
+// =============================================================================================
+// Painted weights: a blend whose weights vary over the shape (manual section isi_painted)
+
+namespace {
+
+/// Per-vertex weights as a function of the vertex's point in key-frame 0 (`paint`), stored in
+/// a property map of `tm` (which must be key-frame 0).
+typedef Mesh::Property_map<Mesh::Vertex_index, std::vector<double>> Weight_map;
+
+template <typename Field>
+Weight_map paint(Mesh& tm, const std::string& name, Field field)
+{
+  Weight_map w = tm.add_property_map<Mesh::Vertex_index, std::vector<double>>(name).first;
+  for(Mesh::Vertex_index v : tm.vertices()) w[v] = field(tm.point(v));
+  return w;
+}
+
+/// 0 below a, 1 above b, C1-smooth in between.
+double smoothstep(double a, double b, double x)
+{
+  const double s = std::clamp((x - a) / (b - a), 0., 1.);
+  return s * s * (3. - 2. * s);
+}
+
+/// The endpoints of every edge, in `edges(tm)` order.
+std::vector<std::array<std::size_t, 2>> edge_ends(const Mesh& tm)
+{
+  std::vector<std::array<std::size_t, 2>> ends;
+  for(Mesh::Edge_index e : tm.edges())
+    ends.push_back({std::size_t(tm.source(tm.halfedge(e))), std::size_t(tm.target(tm.halfedge(e)))});
+  return ends;
+}
+
+/// The largest relative length error and dihedral error (radians) of the edges of `shape`
+/// against key-frame coordinates `key`, over the edges for which `is_selected(k)` holds.
+struct Edge_errors
+{
+  double length = 0., dihedral = 0.;
+  std::size_t edges = 0;
+};
+
+template <typename Selected>
+Edge_errors errors_against(const Coordinates& shape, const Coordinates& key, Selected is_selected)
+{
+  Edge_errors e;
+  for(std::size_t k = 0; k < shape.number_of_edges(); ++k) {
+    if(!is_selected(k)) continue;
+    ++e.edges;
+    e.length = (std::max)(e.length, std::abs(shape.lengths[k] - key.lengths[k]) / key.lengths[k]);
+    if(!shape.is_border[k]) e.dihedral = (std::max)(e.dihedral, angle_distance(shape.dihedral_angles[k], key.dihedral_angles[k]));
+  }
+  return e;
+}
+
+/// Checks that the errors `e` of a one-hot region against its key-frame are at most `fraction`
+/// of how much the key-frames differ there (`difference`): the region is that key-frame, not a
+/// blend of it with another.
+void expect_key_frame_region(const Edge_errors& e, const Edge_errors& difference, double fraction, const std::string& name)
+{
+  report_figure(name + "_max_length_error", e.length);
+  report_figure(name + "_max_dihedral_error_rad", e.dihedral);
+  report_figure(name + "_key_frames_max_length_difference", difference.length);
+  report_figure(name + "_key_frames_max_dihedral_difference_rad", difference.dihedral);
+  EXPECT_GT(e.edges, 100u) << name;
+  EXPECT_LE(e.length, fraction * difference.length) << name;
+  EXPECT_LE(e.dihedral, fraction * difference.dihedral) << name;
+}
+
+/// The three poses of a tube (12 x 32 quads, radius 0.25, length 3): straight, bent by 90
+/// degrees, twisted by 90 degrees.
+Mesh tube(double bend, double twist) { return ISI_support::to_mesh<Mesh>(ISI_support::bent_tube(12, 32, 0.25, 3., bend, twist)); }
+
+} // namespace
+
+TEST(Painted, Uniform_weights_give_the_global_blend_to_the_last_bit)
+{
+  // Two components and an isolated vertex, three key-frames, both placements, with and
+  // without the polish: the painted blend of one weight row everywhere is the global blend.
+  Triangle_soup soup = concatenated(ISI_support::bent_tube(8, 10, 0.25, 3., 0.), translated(ISI_support::rolled_strip(6, 3, 2., 1., 0.), 2., 0., 0.));
+  soup.points.push_back({5., 5., 5.});
+  Triangle_soup bent = concatenated(ISI_support::bent_tube(8, 10, 0.25, 3., 0.5 * PI), translated(ISI_support::rolled_strip(6, 3, 2., 1., 2.), 2., 0., 0.));
+  bent.points.push_back({5., 6., 5.});
+  Triangle_soup twisted = concatenated(ISI_support::bent_tube(8, 10, 0.25, 3., 0., 0.5 * PI), translated(ISI_support::rolled_strip(6, 3, 2., 1., -1.), 2., 1., 0.));
+  twisted.points.push_back({6., 5., 5.});
+  Mesh k0 = ISI_support::to_mesh<Mesh>(soup);
+  const Mesh k1 = ISI_support::to_mesh<Mesh>(bent), k2 = ISI_support::to_mesh<Mesh>(twisted);
+  for(const bool is_anchor : {false, true})
+    for(const bool has_polish : {false, true}) {
+      SCOPED_TRACE(std::string(is_anchor ? "anchor" : "alignment") + " placement" + (has_polish ? ", polish" : ""));
+      Options options;
+      if(is_anchor) options.placement = ISI::Placement::ANCHOR;
+      options.polish = has_polish;
+      Interpolation interpolation(k0, options);
+      for(const Mesh* k : std::initializer_list<const Mesh*>{&k0, &k1, &k2}) interpolation.add_key_frame(*k);
+      for(const std::vector<double>& weights : {std::vector<double>{0.2, 0.5, 0.3}, std::vector<double>{-0.5, 1.5, 0.},
+                                                 std::vector<double>{0.1, 0.1, 0.8}}) {
+        Weight_map w = paint(k0, "v:uniform", [&](const Point_3&) { return weights; });
+        Mesh global(k0), painted(k0);
+        const Report rg = interpolation.blend(weights, global);
+        const Report rp = interpolation.blend_painted(w, painted);
+        EXPECT_EQ(max_distance(positions(global), positions(painted)), 0.) << "weights " << weights[0] << ", " << weights[1];
+        EXPECT_EQ(rg.placement_weights, rp.placement_weights);
+        ASSERT_EQ(rp.placement_weights.size(), 2u);
+        EXPECT_EQ(rp.placement_weights[1], weights);
+        EXPECT_EQ(rg.number_of_clamped_faces, rp.number_of_clamped_faces);
+        EXPECT_EQ(rg.number_of_flipped_faces, rp.number_of_flipped_faces);
+        const Coordinates xg = blended_coordinates(interpolation, k0, weights);
+        Edge_coordinate_storage<Mesh> storage;
+        interpolation.painted_coordinates(w, edge_map<Mesh>(storage));
+        const Coordinates xp = to_arrays(k0, storage);
+        EXPECT_EQ(xg.lengths, xp.lengths);
+        EXPECT_EQ(xg.dihedral_angles, xp.dihedral_angles);
+        EXPECT_EQ(xg.in_plane_angles, xp.in_plane_angles);
+        k0.remove_property_map(w);
+      }
+    }
+}
+
+TEST(Painted, Exact_isometry_follows_the_weight_field_and_keeps_one_hot_regions)
+{
+  // A strip 6 long, flat in key-frame 0 and rolled by 1.5 pi about the y axis in key-frame 1,
+  // painted by a smooth step of x over [2, 4]: flat for x < 2, rolled for x > 4. The rolling
+  // bends only the edges along y, whose two endpoints share x, so the painted coordinates are
+  // those of a strip rolled with a curvature that follows the field: integrable, up to the
+  // second-order difference between the flat and the rolled strip's chords (4e-4 relative).
+  Mesh k0 = ISI_support::to_mesh<Mesh>(ISI_support::rolled_strip(60, 10, 6., 1., 0.));
+  const Mesh k1 = ISI_support::to_mesh<Mesh>(ISI_support::rolled_strip(60, 10, 6., 1., 1.5 * PI));
+  const auto field = [](const Point_3& p) { const double s = smoothstep(2., 4., p.x()); return std::vector<double>{1. - s, s}; };
+  const Weight_map w = paint(k0, "v:w", field);
+  Interpolation interpolation(k0);
+  interpolation.add_key_frame(k0);
+  interpolation.add_key_frame(k1);
+  Mesh out(k0);
+  const Report report = interpolation.blend_painted(w, out);
+  ASSERT_TRUE(all_finite(positions(out)));
+  EXPECT_EQ(report.number_of_clamped_faces, 0u);
+  const Coordinates x = coordinates_of(out), x0 = coordinates_of(k0), x1 = coordinates_of(k1);
+  Edge_coordinate_storage<Mesh> storage;
+  interpolation.painted_coordinates(w, edge_map<Mesh>(storage));
+  const Coordinates target = to_arrays(k0, storage);
+  const auto ends = edge_ends(k0);
+  const Positions P0 = positions(k0);
+  const auto x_of = [&](std::size_t v) { return P0(0, Eigen::Index(v)); };
+  const auto both_below = [&](std::size_t k, double a) { return x_of(ends[k][0]) <= a && x_of(ends[k][1]) <= a; };
+  const auto both_above = [&](std::size_t k, double a) { return x_of(ends[k][0]) >= a && x_of(ends[k][1]) >= a; };
+  const Edge_errors flat = errors_against(x, x0, [&](std::size_t k) { return both_below(k, 2.); });
+  const Edge_errors rolled = errors_against(x, x1, [&](std::size_t k) { return both_above(k, 4.); });
+  const Edge_errors all = errors_against(x, target, [](std::size_t) { return true; });
+  report_figure("painted_strip_flat_region_max_length_error", flat.length);
+  report_figure("painted_strip_flat_region_max_dihedral_error_rad", flat.dihedral);
+  report_figure("painted_strip_rolled_region_max_length_error", rolled.length);
+  report_figure("painted_strip_rolled_region_max_dihedral_error_rad", rolled.dihedral);
+  report_figure("painted_strip_max_length_error_against_painted_targets", all.length);
+  report_figure("painted_strip_max_dihedral_error_against_painted_targets_rad", all.dihedral);
+  EXPECT_GT(flat.edges, 100u);
+  EXPECT_GT(rolled.edges, 100u);
+  EXPECT_LT(flat.length, 1e-6);
+  EXPECT_LT(flat.dihedral, 1e-6);
+  EXPECT_LT(rolled.length, 1e-6);
+  EXPECT_LT(rolled.dihedral, 1e-6);
+  // The transition is where the field is, and as wide: every edge along y bends by the field's
+  // share of the rolled strip's angle, at its own x.
+  double worst_profile = 0.;
+  for(std::size_t k = 0; k < ends.size(); ++k) {
+    if(x.is_border[k] || x_of(ends[k][0]) != x_of(ends[k][1])) continue;
+    const double expected = field(k0.point(Mesh::Vertex_index(Mesh::size_type(ends[k][0]))))[1] * x1.dihedral_angles[k];
+    worst_profile = (std::max)(worst_profile, std::abs(x.dihedral_angles[k] - expected));
+  }
+  report_figure("painted_strip_max_dihedral_error_against_the_field_profile_rad", worst_profile);
+  EXPECT_LT(worst_profile, 1e-6);
+  // It is not the global half blend, which bends the flat end by half the rolled strip's
+  // angle per edge (1.5 pi / 60).
+  Mesh half(k0);
+  interpolation.blend({0.5, 0.5}, half);
+  EXPECT_GT(errors_against(coordinates_of(half), x0, [&](std::size_t k) { return both_below(k, 2.); }).dihedral,
+            0.4 * 1.5 * PI / 60.);
+}
+
+TEST(Painted, Bent_end_of_a_straight_tube_keeps_its_key_frames_in_the_one_hot_regions)
+{
+  // Not an isometry (bending stretches the tube's outside): a tube straight for z < 1 and
+  // bent for z > 2 (its key-frame bent by 90 degrees), a smooth step between. In the one-hot
+  // regions the edges must keep their key-frame's lengths and dihedral angles: the least
+  // squares spread the transition band's misfit, so only within the linear method's error on
+  // this case (below 1e-3, measured: 5.3e-4 relative length, 7.5e-5 rad at worst).
+  Mesh k0 = tube(0., 0.);
+  const Mesh k1 = tube(0.5 * PI, 0.);
+  const auto field = [](const Point_3& p) { const double s = smoothstep(1., 2., p.z()); return std::vector<double>{1. - s, s}; };
+  const Weight_map w = paint(k0, "v:w", field);
+  Interpolation interpolation(k0);
+  interpolation.add_key_frame(k0);
+  interpolation.add_key_frame(k1);
+  Mesh out(k0), half(k0);
+  const Report report = interpolation.blend_painted(w, out);
+  ASSERT_TRUE(all_finite(positions(out)));
+  EXPECT_EQ(report.number_of_clamped_faces, 0u);
+  const Coordinates x = coordinates_of(out), x0 = coordinates_of(k0), x1 = coordinates_of(k1);
+  const auto ends = edge_ends(k0);
+  const Positions P0 = positions(k0);
+  const auto z_of = [&](std::size_t v) { return P0(2, Eigen::Index(v)); };
+  const auto below = [&](std::size_t k) { return z_of(ends[k][0]) <= 1. && z_of(ends[k][1]) <= 1.; };
+  const auto above = [&](std::size_t k) { return z_of(ends[k][0]) >= 2. && z_of(ends[k][1]) >= 2.; };
+  // Within 1 % of the difference of the key-frames there (measured: 0.2 % and 0.15 %; 2e-4
+  // relative in length, 7e-5 rad in dihedral angle).
+  expect_key_frame_region(errors_against(x, x0, below), errors_against(x1, x0, below), 0.01, "painted_tube_straight_region");
+  expect_key_frame_region(errors_against(x, x1, above), errors_against(x0, x1, above), 0.01, "painted_tube_bent_region");
+  // The linear method's error on the whole painted shape, against its painted targets, and
+  // for comparison on the global half blend of the same key-frames.
+  interpolation.blend({0.5, 0.5}, half);
+  const ISI::Distortion linear = distortion(half, blended_coordinates(interpolation, k0, {0.5, 0.5}));
+  Edge_coordinate_storage<Mesh> storage;
+  interpolation.painted_coordinates(w, edge_map<Mesh>(storage));
+  const ISI::Distortion painted = ISI::measure_distortion(out, edge_map<Mesh>(storage));
+  report_figure("painted_tube_max_length_error_against_painted_targets", painted.edge_length_max);
+  report_figure("painted_tube_rms_length_error_against_painted_targets", painted.edge_length_rms);
+  report_figure("painted_tube_max_dihedral_error_against_painted_targets_rad", painted.dihedral_max);
+  report_figure("global_half_blend_max_length_error", linear.edge_length_max);
+  report_figure("global_half_blend_max_dihedral_error_rad", linear.dihedral_max);
+  EXPECT_LE(painted.edge_length_max, 1e-3);
+  EXPECT_LE(painted.dihedral_max, 1e-3);
+  // The placement: the area-weighted mean of the field, about the share of the length of the
+  // bent end plus half the band (the tube's vertex rings are evenly spaced along z).
+  ASSERT_EQ(report.placement_weights.size(), 1u);
+  report_figure("painted_tube_placement_weight_of_key_frame_1", report.placement_weights[0][1]);
+  EXPECT_NEAR(report.placement_weights[0][0] + report.placement_weights[0][1], 1., 1e-12);
+  EXPECT_NEAR(report.placement_weights[0][1], 1.5 / 3., 0.02);
+}
+
+TEST(Painted, Sharp_boundaries_give_finite_shapes_and_keep_the_regions)
+{
+  // Weights that jump between neighbouring vertices: key-frame 0 for z < 1.5, key-frame 1
+  // above; the same with extrapolating weights (-1, 2) | (2, -1); and a checkerboard where every
+  // vertex picks one of three key-frames at random.
+  Mesh k0 = tube(0., 0.);
+  const Mesh k1 = tube(0.5 * PI, 0.), k2 = tube(0., 0.5 * PI);
+  Interpolation interpolation(k0);
+  for(const Mesh* k : std::initializer_list<const Mesh*>{&k0, &k1, &k2}) interpolation.add_key_frame(*k);
+  const Coordinates x0 = coordinates_of(k0), x1 = coordinates_of(k1);
+  const auto ends = edge_ends(k0);
+  const Positions P0 = positions(k0);
+  const auto z_of = [&](std::size_t v) { return P0(2, Eigen::Index(v)); };
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> pick(0, 2);
+  struct Case
+  {
+    const char* name;
+    std::function<std::vector<double>(const Point_3&)> field;
+  };
+  const std::vector<Case> cases = {
+    {"step", [](const Point_3& p) { return p.z() < 1.5 ? std::vector<double>{1., 0., 0.} : std::vector<double>{0., 1., 0.}; }},
+    {"extrapolating step",
+     [](const Point_3& p) { return p.z() < 1.5 ? std::vector<double>{-1., 2., 0.} : std::vector<double>{2., -1., 0.}; }},
+    {"random one-hot", [&](const Point_3&) { std::vector<double> w(3, 0.); w[std::size_t(pick(rng))] = 1.; return w; }}};
+  for(const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    Weight_map w = paint(k0, "v:sharp", c.field);
+    Mesh out(k0);
+    const Report report = interpolation.blend_painted(w, out);
+    EXPECT_TRUE(all_finite(positions(out)));
+    EXPECT_LT(bbox_diagonal(positions(out)), 10. * bbox_diagonal(P0));
+    std::cout << c.name << ": " << report.number_of_clamped_faces << " clamped faces, " << report.number_of_flipped_faces
+              << " flipped faces" << std::endl;
+    if(std::string(c.name) == "step") {
+      // Three rings (0.28 along z) away from the jump, each side keeps its key-frame's shape
+      // within the error of the global half blend of the same key-frames (measured below).
+      // Three rings (0.28 along z) away from the jump each side is its key-frame within 1 % of
+      // the key-frames' difference there.
+      const auto below = [&](std::size_t k) { return z_of(ends[k][0]) < 1.2 && z_of(ends[k][1]) < 1.2; };
+      const auto above = [&](std::size_t k) { return z_of(ends[k][0]) > 1.8 && z_of(ends[k][1]) > 1.8; };
+      const Coordinates x = coordinates_of(out);
+      expect_key_frame_region(errors_against(x, x0, below), errors_against(x1, x0, below), 0.01, "sharp_step_straight_side");
+      expect_key_frame_region(errors_against(x, x1, above), errors_against(x0, x1, above), 0.01, "sharp_step_bent_side");
+    }
+    k0.remove_property_map(w);
+  }
+}
+
+TEST(Painted, Three_regions_on_one_mesh_from_a_fixed_size_weight_array)
+{
+  // K = 3 on one tube: straight for z < 0.8, bent (key-frame 1) for 1.2 < z < 1.8, twisted
+  // (key-frame 2) for z > 2.2, smooth steps between; the weights are std::array<double, 3>.
+  Mesh k0 = tube(0., 0.);
+  const Mesh k1 = tube(0.5 * PI, 0.), k2 = tube(0., 0.5 * PI);
+  Interpolation interpolation(k0);
+  for(const Mesh* k : std::initializer_list<const Mesh*>{&k0, &k1, &k2}) interpolation.add_key_frame(*k);
+  auto w = k0.add_property_map<Mesh::Vertex_index, std::array<double, 3>>("v:w3").first;
+  for(Mesh::Vertex_index v : k0.vertices()) {
+    const double z = k0.point(v).z(), a = smoothstep(0.8, 1.2, z), b = smoothstep(1.8, 2.2, z);
+    w[v] = {1. - a, a - b, b};
+  }
+  Mesh out(k0);
+  const Report report = interpolation.blend_painted(w, out);
+  ASSERT_TRUE(all_finite(positions(out)));
+  const Coordinates x = coordinates_of(out);
+  const auto ends = edge_ends(k0);
+  const Positions P0 = positions(k0);
+  const auto within = [&](double lo, double hi) {
+    return [&, lo, hi](std::size_t k) {
+      for(std::size_t v : ends[k])
+        if(!(P0(2, Eigen::Index(v)) >= lo && P0(2, Eigen::Index(v)) <= hi)) return false;
+      return true;
+    };
+  };
+  const Mesh* keys[3] = {&k0, &k1, &k2};
+  const double bounds[3][2] = {{-1., 0.8}, {1.2, 1.8}, {2.2, 4.}};
+  // Each region within 5 % of its difference to the nearest other key-frame (the middle region
+  // is only six rings long, between two transition bands; measured there: 0.9 % in length,
+  // 4.4 % in dihedral angle, 2.1e-3 rad).
+  for(int i = 0; i < 3; ++i) {
+    const auto selected = within(bounds[i][0], bounds[i][1]);
+    const Coordinates xi = coordinates_of(*keys[i]);
+    Edge_errors nearest;
+    nearest.length = nearest.dihedral = 1e300;
+    for(int j = 0; j < 3; ++j) {
+      if(j == i) continue;
+      const Edge_errors d = errors_against(coordinates_of(*keys[j]), xi, selected);
+      nearest.length = (std::min)(nearest.length, d.length);
+      nearest.dihedral = (std::min)(nearest.dihedral, d.dihedral);
+    }
+    expect_key_frame_region(errors_against(x, xi, selected), nearest, 0.05, "three_regions_key_frame_" + std::to_string(i));
+  }
+  // The twisted region's dihedral angles differ from the straight one's: the regions are real.
+  EXPECT_GT(errors_against(x, coordinates_of(k0), within(2.2, 4.)).dihedral, 0.05);
+  ASSERT_EQ(report.placement_weights.size(), 1u);
+  for(double m : report.placement_weights[0]) EXPECT_NEAR(m, 1. / 3., 0.02);
+}
+
+TEST(Painted, Each_component_is_placed_by_its_own_weights)
+{
+  // Two tubes side by side, one painted key-frame 0, the other key-frame 1: each is its own
+  // key-frame, where that key-frame puts it.
+  const Triangle_soup a = ISI_support::bent_tube(8, 10, 0.25, 3., 0.), b = ISI_support::bent_tube(8, 10, 0.25, 3., 0.5 * PI);
+  Mesh k0 = ISI_support::to_mesh<Mesh>(concatenated(a, translated(a, 2., 0., 0.)));
+  const Mesh k1 = ISI_support::to_mesh<Mesh>(concatenated(translated(b, 0., 1., 0.), translated(ISI_support::rotated(b, 0., 0., 1., 1.), 2., 0., 0.)));
+  Interpolation interpolation(k0);
+  interpolation.add_key_frame(k0);
+  interpolation.add_key_frame(k1);
+  const std::size_t first = a.points.size();
+  std::size_t index = 0;
+  const Weight_map w = paint(k0, "v:w", [&](const Point_3&) { return index++ < first ? std::vector<double>{1., 0.} : std::vector<double>{0., 1.}; });
+  Mesh out(k0);
+  const Report report = interpolation.blend_painted(w, out);
+  const Positions P = positions(out), P0 = positions(k0), P1 = positions(k1);
+  const double diagonal = bbox_diagonal(P0);
+  EXPECT_LE(max_distance(P.leftCols(Eigen::Index(first)), P0.leftCols(Eigen::Index(first))), 1e-9 * diagonal);
+  EXPECT_LE(max_distance(P.rightCols(P.cols() - Eigen::Index(first)), P1.rightCols(P.cols() - Eigen::Index(first))), 1e-9 * diagonal);
+  ASSERT_EQ(report.placement_weights.size(), 2u);
+  EXPECT_EQ(report.placement_weights[0], (std::vector<double>{1., 0.}));
+  EXPECT_EQ(report.placement_weights[1], (std::vector<double>{0., 1.}));
+}
+
+TEST(Painted, Bad_painted_weights_are_refused_naming_the_vertex)
+{
+  Mesh k0 = strip_mesh();
+  const Mesh k1 = ISI_support::to_mesh<Mesh>(ISI_support::rolled_strip(6, 3, 3., 1., 1.5));
+  Interpolation interpolation(k0);
+  Mesh out(k0);
+  Weight_map w = paint(k0, "v:w", [](const Point_3&) { return std::vector<double>{0.5, 0.5}; });
+  EXPECT_NE(message_of<ISI::Invalid_input>([&] { interpolation.blend_painted(w, out); }).find("no key-frame"), std::string::npos);
+  interpolation.add_key_frame(k0);
+  interpolation.add_key_frame(k1);
+  const Positions before = positions(out);
+  const Mesh::Vertex_index v5(5), v7(7), v3(3);
+  w[v5] = {0.5, 0.25, 0.25};
+  std::string m = message_of<ISI::Invalid_input>([&] { interpolation.blend_painted(w, out); });
+  EXPECT_NE(m.find("vertex 5"), std::string::npos) << m;
+  EXPECT_NE(m.find("3 weights for 2 key-frames"), std::string::npos) << m;
+  w[v5] = {0.5, 0.5};
+  w[v7] = {std::nan(""), 1.};
+  m = message_of<ISI::Invalid_input>([&] { interpolation.blend_painted(w, out); });
+  EXPECT_NE(m.find("vertex 7"), std::string::npos) << m;
+  EXPECT_NE(m.find("not finite"), std::string::npos) << m;
+  w[v7] = {0.5, 0.5};
+  w[v3] = {0.5, 0.4};
+  m = message_of<ISI::Invalid_input>([&] { interpolation.blend_painted(w, out); });
+  EXPECT_NE(m.find("vertex 3"), std::string::npos) << m;
+  EXPECT_NE(m.find("sum to 0.9"), std::string::npos) << m;
+  Edge_coordinate_storage<Mesh> storage;
+  m = message_of<ISI::Invalid_input>([&] { interpolation.painted_coordinates(w, edge_map<Mesh>(storage)); });
+  EXPECT_NE(m.find("vertex 3"), std::string::npos) << m;
+  w[v3] = {};
+  m = message_of<ISI::Invalid_input>([&] { interpolation.blend_painted(w, out); });
+  EXPECT_NE(m.find("vertex 3"), std::string::npos) << m;
+  EXPECT_EQ(max_distance(positions(out), before), 0.) << "the output was written although the weights were refused";
+  w[v3] = {1.5, -0.5}; // extrapolating weights are fine
+  EXPECT_NO_THROW(interpolation.blend_painted(w, out));
+  EXPECT_TRUE(all_finite(positions(out)));
 }

@@ -512,6 +512,95 @@ EOF
   rm -f py_err.txt
   grep -q 'self-intersects' p_off.svg && fail "the preview marks self-intersections it did not look for"
   ;;
+painted_weights)
+  # A weight field painted along the tube's length (the longest extent of key-frame 0): key-frame 0
+  # on the first third, key-frame 1 on the last, a smooth step between; with comments.
+  python3 - "$k0" <<'EOF'
+import sys
+lines = [l for l in open(sys.argv[1]).read().split('\n') if l.strip()]
+nv = int(lines[1].split()[0])
+points = [[float(x) for x in l.split()[:3]] for l in lines[2:2 + nv]]
+axis = max(range(3), key=lambda a: max(p[a] for p in points) - min(p[a] for p in points))
+lo, hi = min(p[axis] for p in points), max(p[axis] for p in points)
+def step(x):
+    s = min(max((x - lo) / (hi - lo) * 3 - 1, 0), 1)
+    return s * s * (3 - 2 * s)
+with open('w.txt', 'w') as f:
+    f.write('# painted weights: key-frame 0, key-frame 1\n\n')
+    for i, p in enumerate(points):
+        s = step(p[axis])
+        f.write('%.17g %.17g%s\n' % (1 - s, s, '   # vertex %d' % i if i % 100 == 0 else ''))
+with open('uniform.txt', 'w') as f:
+    f.write(''.join('0.5 0.5\n' for _ in points))
+EOF
+  run --vertex-weights w.txt -o painted.off --report r.json --preview p.svg "$k0" "$k1"
+  expect_status 0
+  [ -s painted.off ] || fail "painted.off not written"
+  json_check r.json "len(r['shapes']) == 1 and r['shapes'][0]['weights'] is None" \
+    "r['shapes'][0]['painted']['scale'] == 1" \
+    "len(r['shapes'][0]['painted']['placement_weights']) == r['mesh']['components']" \
+    "abs(sum(r['shapes'][0]['painted']['placement_weights'][0]) - 1) < 1e-12" \
+    "0.2 < r['shapes'][0]['painted']['placement_weights'][0][1] < 0.8" \
+    "r['shapes'][0]['method']['edge_length']['rms'] < r['shapes'][0]['lerp']['edge_length']['rms']"
+  grep -q "weight of key-frame 1" p.svg || fail "the preview does not say what its colours are"
+  # The same weight everywhere is the global blend, to the last digit written.
+  run --vertex-weights uniform.txt -o uniform.off "$k0" "$k1"
+  expect_status 0
+  run -w 0.5,0.5 -o global.off "$k0" "$k1"
+  expect_status 0
+  cmp -s uniform.off global.off || fail "uniform painted weights 0.5 0.5 differ from -w 0.5,0.5"
+  # -n: from key-frame 0 (s = 0) to the painted blend (s = 1).
+  run -n 5 --vertex-weights w.txt -o seq --report seq.json --preview seq.svg "$k0" "$k1"
+  expect_status 0
+  { [ -s seq/frame_0004.off ] && [ ! -e seq/frame_0005.off ]; } || fail "-n 5 did not write 5 frames"
+  same_shape seq/frame_0000.off "$k0" 1e-9 || fail "the sequence does not start at key-frame 0"
+  cmp -s seq/frame_0004.off painted.off || fail "the sequence does not end at the painted blend"
+  json_check seq.json "[s['painted']['scale'] for s in r['shapes']] == [0, 0.25, 0.5, 0.75, 1]" \
+    "all(s['time'] is None and s['weights'] is None for s in r['shapes'])"
+  ;;
+painted_weights_errors)
+  nv=$(sed -n 2p "$k0" | awk '{print $1}')
+  good() { python3 -c "import sys; print(''.join('0.25 0.75\n' for _ in range(int(sys.argv[1]))), end='')" "$1"; }
+  # check_refused FILE WORD...: refused naming every WORD, for one shape and for -n, nothing written.
+  check_refused() {
+    local file=$1
+    shift
+    run --vertex-weights "$file" -o out.off --report r.json --preview p.svg "$k0" "$k1"
+    expect_error "$@"
+    run -n 3 --vertex-weights "$file" -o seq "$k0" "$k1"
+    expect_error "$@"
+    if [ -e out.off ] || [ -e r.json ] || [ -e p.svg ] || [ -e seq ]; then fail "output written for refused weights $file"; fi
+  }
+  good $((nv - 1)) >too_few.txt
+  check_refused too_few.txt "too_few.txt:$((nv - 1)):" "$((nv - 1)) weight lines" "$nv vertices"
+  { good "$nv"; echo "0.5 0.5"; } >too_many.txt
+  check_refused too_many.txt "too_many.txt:$((nv + 1)):" "more weight lines"
+  { echo "# header"; good 4; echo "0.2 0.3 0.5"; good $((nv - 5)); } >three_numbers.txt
+  check_refused three_numbers.txt "three_numbers.txt:6:" "vertex 4" "3 weights for 2 key-frames"
+  { good 2; echo "0.5"; good $((nv - 3)); } >one_number.txt
+  check_refused one_number.txt "one_number.txt:3:" "vertex 2" "1 weights for 2 key-frames"
+  { good 7; echo "0.5 abc"; good $((nv - 8)); } >not_a_number.txt
+  check_refused not_a_number.txt "not_a_number.txt:8:" "'abc' is not a number"
+  { good 9; echo "nan 1"; good $((nv - 10)); } >nan.txt
+  check_refused nan.txt "nan.txt:10:" "vertex 9" "weight 0 is not finite"
+  { good 3; echo "1 inf"; good $((nv - 4)); } >inf.txt
+  check_refused inf.txt "inf.txt:4:" "weight 1 is not finite"
+  { good 11; echo "0.5 0.4"; good $((nv - 12)); } >sum.txt
+  check_refused sum.txt "sum.txt:12:" "vertex 11" "sum to 0.9"
+  { good 11; echo "0.5 0.500000002"; good $((nv - 12)); } >sum_just_off.txt
+  check_refused sum_just_off.txt "sum_just_off.txt:12:" "not to 1"
+  # Within 1e-9 of one is accepted.
+  { good 11; echo "0.5 0.5000000005"; good $((nv - 12)); } >sum_within.txt
+  run --vertex-weights sum_within.txt -o within.off "$k0" "$k1"
+  expect_status 0
+  rm -f within.off
+  run --vertex-weights no_such_file.txt -o out.off "$k0" "$k1"
+  expect_error no_such_file.txt "cannot open"
+  run --vertex-weights too_few.txt -t 0.5 -o out.off "$k0" "$k1"
+  expect_error "--vertex-weights" "-t"
+  expect_only too_few.txt too_many.txt three_numbers.txt one_number.txt not_a_number.txt nan.txt inf.txt sum.txt \
+    sum_just_off.txt sum_within.txt
+  ;;
 *)
   fail "unknown case"
   ;;

@@ -61,6 +61,10 @@ struct Report
   /// `count_self_intersecting_face_pairs()`. Counted only with
   /// `Options::count_self_intersections`, 0 otherwise.
   std::size_t number_of_self_intersecting_face_pairs = 0;
+  /// The key-frame weights that placed each connected component (components in the order of
+  /// their first face): the blend's weights in every row for a global blend, the area-weighted
+  /// mean of the component's vertex weights for a painted one (manual section \ref isi_painted).
+  std::vector<std::vector<double>> placement_weights;
 };
 
 } // namespace Isometric_interpolation

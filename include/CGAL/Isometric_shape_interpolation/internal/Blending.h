@@ -7,7 +7,6 @@
 
 // Blending of key-frame coordinates (manual section isi_blending) and the weights of a time parameter.
 
-#include <CGAL/Isometric_shape_interpolation/internal/Coordinates.h>
 #include <CGAL/Isometric_shape_interpolation/Options.h>
 #include <CGAL/Isometric_shape_interpolation/internal/Coordinates.h>
 #include <CGAL/Isometric_shape_interpolation/internal/Geometry.h>
@@ -50,34 +49,37 @@ inline std::vector<double> time_weights(double t, std::size_t K, Time_curve curv
   return w;
 }
 
-/// Blends the key-frames' coordinates with `weights` (which sum to one). Angles are unwrapped
-/// against the reference key-frame 0. In CONSISTENT mode phi is recomputed from the blended
-/// lengths, laid out into `triangles` (the number of clamped faces is returned); in BLENDED mode
-/// it is blended like theta and `triangles` is filled all the same.
-inline std::size_t blend_coordinates(const Mesh_topology& topo,
-                                     const std::vector<Coordinate_arrays>& keys,
-                                     const std::vector<double>& weights, In_plane_angle phi_mode,
-                                     double min_length, Coordinate_arrays& x,
-                                     std::vector<Local_triangle>& triangles)
+/// Blends the key-frames' coordinates with the weights of each edge: `weights_of(k)` points to
+/// the K weights of edge k (which sum to one), the same row for every edge in a global blend,
+/// the edge's own in a painted one (manual section isi_painted). Angles are unwrapped against
+/// the reference key-frame 0. In CONSISTENT mode phi is recomputed from the blended lengths,
+/// laid out into `triangles` (the number of clamped faces is returned); in BLENDED mode it is
+/// blended like theta and `triangles` is filled all the same.
+template <typename EdgeWeights>
+std::size_t blend_coordinates(const Mesh_topology& topo, const std::vector<Coordinate_arrays>& keys,
+                              EdgeWeights weights_of, In_plane_angle phi_mode, double min_length,
+                              Coordinate_arrays& x, std::vector<Local_triangle>& triangles)
 {
   const std::size_t ne = topo.number_of_edges();
   const Coordinate_arrays& ref = keys[0];
   x.lengths.assign(ne, 0.);
   x.dihedral_angles = ref.dihedral_angles;
   x.in_plane_angles = ref.in_plane_angles;
-  for(std::size_t i = 0; i < keys.size(); ++i) {
-    const double w = weights[i];
-    if(w == 0.) continue;
-    const Coordinate_arrays& key = keys[i];
-    for(std::size_t k = 0; k < ne; ++k) {
+  for(std::size_t k = 0; k < ne; ++k) {
+    const double* weights = weights_of(k);
+    const bool is_border = topo.is_border_edge(k);
+    // Key by key in one order for every edge: the sums are the same, to the last bit, whether
+    // the row is shared or the edge's own.
+    for(std::size_t i = 0; i < keys.size(); ++i) {
+      const double w = weights[i];
+      if(w == 0.) continue;
+      const Coordinate_arrays& key = keys[i];
       x.lengths[k] += w * key.lengths[k];
-      if(topo.is_border_edge(k)) continue;
+      if(is_border) continue;
       x.dihedral_angles[k] += w * wrap_angle(key.dihedral_angles[k] - ref.dihedral_angles[k]);
       if(phi_mode == In_plane_angle::BLENDED)
         x.in_plane_angles[k] += w * wrap_angle(key.in_plane_angles[k] - ref.in_plane_angles[k]);
     }
-  }
-  for(std::size_t k = 0; k < ne; ++k) {
     x.dihedral_angles[k] = wrap_angle(x.dihedral_angles[k]);
     x.in_plane_angles[k] = wrap_angle_positive(x.in_plane_angles[k]);
   }

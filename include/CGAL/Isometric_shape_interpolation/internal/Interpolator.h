@@ -23,6 +23,7 @@
 #include <CGAL/Isometric_shape_interpolation/internal/Quality_certificate.h>
 #include <CGAL/Isometric_shape_interpolation/internal/Reconstruction.h>
 #include <CGAL/Isometric_shape_interpolation/internal/Validation.h>
+#include <CGAL/Isometric_shape_interpolation/internal/Vertex_weights.h>
 
 #include <CGAL/assertions.h>
 
@@ -74,6 +75,7 @@ public:
     compute_pose(m_topology, pose);
     if(m_key_coordinates.empty()) {
       m_clamping_length = clamping_length(x.lengths);
+      m_reference_areas = vertex_areas(m_topology, pose.positions);
       compute_face_normals<ConcurrencyTag>(m_topology, pose.positions, m_reference_normals);
     }
     m_key_coordinates.push_back(std::move(x));
@@ -93,8 +95,19 @@ public:
                                 std::vector<Local_triangle>& triangles) const
   {
     check_weights(weights, m_key_coordinates.size());
-    return internal::blend_coordinates(m_topology, m_key_coordinates, weights, m_options.in_plane_angle,
-                                       m_clamping_length, x, triangles);
+    return internal::blend_coordinates(m_topology, m_key_coordinates, [&](std::size_t) { return weights.data(); },
+                                       m_options.in_plane_angle, m_clamping_length, x, triangles);
+  }
+
+  /// The blended coordinates of the painted weights `w` (validated rows, one per vertex): every
+  /// edge blended with the mean of its endpoints' rows (manual section isi_painted).
+  std::size_t painted_coordinates(const Vertex_weights& w, Coordinate_arrays& x, std::vector<Local_triangle>& triangles,
+                                  Weight_rows& edge_w) const
+  {
+    CGAL_precondition(w.number_of_key_frames == m_key_coordinates.size() && w.size() == m_topology.number_of_vertices);
+    edge_weights(m_topology, w, edge_w);
+    return internal::blend_coordinates(m_topology, m_key_coordinates, [&](std::size_t k) { return edge_w.row(k); },
+                                       m_options.in_plane_angle, m_clamping_length, x, triangles);
   }
 
   /// The in-between of `weights` into positions().
@@ -102,7 +115,19 @@ public:
   {
     Report report;
     report.number_of_clamped_faces = blend_coordinates(weights, m_blended, m_triangles);
-    reconstruct_positions(m_blended, weights, report);
+    uniform_placement_weights(m_topology, weights, m_placement);
+    reconstruct_positions(m_blended, m_placement, report);
+    return report;
+  }
+
+  /// The in-between of the painted weights `w` into positions(), placed by the area-weighted
+  /// mean weights of each component.
+  Report blend_painted(const Vertex_weights& w)
+  {
+    Report report;
+    report.number_of_clamped_faces = painted_coordinates(w, m_blended, m_triangles, m_edge_weights);
+    painted_placement_weights(m_topology, w, m_reference_areas, m_placement);
+    reconstruct_positions(m_blended, m_placement, report);
     return report;
   }
 
@@ -113,10 +138,11 @@ public:
     check_coordinates(x);
     std::vector<double> weights(m_key_coordinates.size(), 0.);
     if(!weights.empty()) weights[0] = 1.;
+    uniform_placement_weights(m_topology, weights, m_placement);
     const double min_length = m_key_coordinates.empty() ? clamping_length(x.lengths) : m_clamping_length;
     Report report;
     report.number_of_clamped_faces = lay_out_triangles<ConcurrencyTag>(m_topology, x.lengths, min_length, m_triangles);
-    reconstruct_positions(x, weights, report);
+    reconstruct_positions(x, m_placement, report);
     return report;
   }
 
@@ -133,14 +159,15 @@ private:
       }
   }
 
-  /// Reconstruction, polish and placement of x, laid out in m_triangles; `weights` (empty
-  /// without key-frames) drive the placement. Counts the faces flipped against key-frame 0.
-  void reconstruct_positions(const Coordinate_arrays& x, const std::vector<double>& weights, Report& report)
+  /// Reconstruction, polish and placement of x, laid out in m_triangles; `placement` (rows of
+  /// no weight without key-frames) holds the weights of each component's placement. Counts the
+  /// faces flipped against key-frame 0.
+  void reconstruct_positions(const Coordinate_arrays& x, const Placement_weights& placement, Report& report)
   {
     const Mesh_topology& topo = m_topology;
     const bool has_key_frames = !m_key_coordinates.empty();
     if(has_key_frames) {
-      blend_anchors(topo, m_key_poses, weights, m_anchor_frames, m_anchor_positions);
+      blend_anchors(topo, m_key_poses, placement, m_anchor_frames, m_anchor_positions);
     } else {
       m_anchor_frames.assign(topo.number_of_components, Matrix3::Identity());
       m_anchor_positions.assign(topo.number_of_components, Vector3::Zero());
@@ -153,12 +180,14 @@ private:
       m_polish.polish(x, m_triangles, m_options.bending_weight, m_options.polish_iterations, m_options.polish_tolerance,
                       m_positions, report);
     if(has_key_frames) {
-      if(m_options.placement == Placement::KEY_FRAME_ALIGNMENT) align_to_key_frames(topo, m_key_poses, weights, m_positions);
-      place_isolated_vertices(topo, m_key_poses, weights, m_positions);
+      if(m_options.placement == Placement::KEY_FRAME_ALIGNMENT) align_to_key_frames(topo, m_key_poses, placement, m_positions);
+      place_isolated_vertices(topo, m_key_poses, placement, m_positions);
       report.number_of_flipped_faces = count_flipped_faces<ConcurrencyTag>(topo, m_positions, m_reference_normals);
     } else {
       for(std::size_t v : topo.isolated_vertices) m_positions.col(v).setZero();
     }
+    for(std::size_t c = 0; c < placement.components.size(); ++c)
+      report.placement_weights.push_back(placement.components.row_vector(c));
     CGAL_postcondition(m_positions.allFinite());
   }
 
@@ -170,12 +199,15 @@ private:
   std::vector<Key_frame_pose> m_key_poses;
   double m_clamping_length = 0.;
   Face_normals m_reference_normals; // of key-frame 0, for the flip count
+  std::vector<double> m_reference_areas; // of key-frame 0's vertices, for the painted placement
   // Per in-between work arrays.
   Coordinate_arrays m_blended;
   std::vector<Local_triangle> m_triangles;
   std::vector<Matrix3> m_anchor_frames;
   std::vector<Vector3> m_anchor_positions;
   Positions m_positions;
+  Weight_rows m_edge_weights;   // of a painted blend
+  Placement_weights m_placement;
 };
 
 } // namespace internal

@@ -11,6 +11,8 @@
 #include <CGAL/Isometric_shape_interpolation/Edge_coordinates.h>
 #include <CGAL/Isometric_shape_interpolation/internal/Coordinates.h>
 #include <CGAL/Isometric_shape_interpolation/internal/Geometry.h>
+#include <CGAL/Isometric_shape_interpolation/internal/Validation.h>
+#include <CGAL/Isometric_shape_interpolation/internal/Vertex_weights.h>
 
 #include <CGAL/number_utils.h>
 #include <boost/property_map/property_map.hpp>
@@ -73,6 +75,24 @@ void read_coordinates(const EdgeRange& edge_order, EdgeCoordinateMap ecm, Coordi
     x.dihedral_angles[k] = c.dihedral_angle;
     x.in_plane_angles[k] = c.in_plane_angle;
     ++k;
+  }
+}
+
+/// Reads the painted weights of `vertex_order` through `vwm` (a range of weights per vertex)
+/// into rows of K, refusing the first vertex whose weights are not K finite weights summing to one.
+template <typename VertexRange, typename VertexWeightMap>
+void read_vertex_weights(const VertexRange& vertex_order, VertexWeightMap vwm, std::size_t K, Vertex_weights& w)
+{
+  w.number_of_key_frames = K;
+  w.values.clear();
+  std::vector<double> row;
+  std::size_t v = 0;
+  for(auto vd : vertex_order) {
+    row.clear();
+    for(const auto& weight : get(vwm, vd)) row.push_back(static_cast<double>(weight));
+    check_weight_row(row.data(), row.size(), K, painted_weights_of_vertex(v));
+    w.values.insert(w.values.end(), row.begin(), row.end());
+    ++v;
   }
 }
 

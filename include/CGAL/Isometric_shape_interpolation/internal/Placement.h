@@ -9,6 +9,7 @@
 
 #include <CGAL/Isometric_shape_interpolation/internal/Geometry.h>
 #include <CGAL/Isometric_shape_interpolation/internal/Mesh_topology.h>
+#include <CGAL/Isometric_shape_interpolation/internal/Vertex_weights.h>
 
 #include <vector>
 
@@ -37,9 +38,10 @@ inline void compute_pose(const Mesh_topology& topo, Key_frame_pose& pose)
 }
 
 /// The anchor frames and anchor positions of the blend: rotation blend of the key-frames'
-/// anchor frames, weighted sum of the anchor vertex's key positions.
+/// anchor frames, weighted sum of the anchor vertex's key positions, with each component's
+/// placement weights.
 inline void blend_anchors(const Mesh_topology& topo, const std::vector<Key_frame_pose>& keys,
-                          const std::vector<double>& weights, std::vector<Matrix3>& anchor_frames,
+                          const Placement_weights& placement, std::vector<Matrix3>& anchor_frames,
                           std::vector<Vector3>& anchor_positions)
 {
   const std::size_t nc = topo.number_of_components;
@@ -47,6 +49,7 @@ inline void blend_anchors(const Mesh_topology& topo, const std::vector<Key_frame
   anchor_positions.assign(nc, Vector3::Zero());
   std::vector<Matrix3> rotations(keys.size());
   for(std::size_t c = 0; c < nc; ++c) {
+    const std::vector<double> weights = placement.components.row_vector(c);
     for(std::size_t i = 0; i < keys.size(); ++i) {
       rotations[i] = keys[i].anchor_frames[c];
       anchor_positions[c] += weights[i] * keys[i].positions.col(topo.component_anchor_vertex[c]);
@@ -55,12 +58,14 @@ inline void blend_anchors(const Mesh_topology& topo, const std::vector<Key_frame
   }
 }
 
-/// Moves every component of P rigidly by the blend of its alignments onto the key-frames.
+/// Moves every component of P rigidly by the blend of its alignments onto the key-frames,
+/// with the component's placement weights.
 inline void align_to_key_frames(const Mesh_topology& topo, const std::vector<Key_frame_pose>& keys,
-                                const std::vector<double>& weights, Positions& P)
+                                const Placement_weights& placement, Positions& P)
 {
   std::vector<Matrix3> rotations(keys.size(), Matrix3::Identity());
   for(std::size_t c = 0; c < topo.number_of_components; ++c) {
+    const std::vector<double> weights = placement.components.row_vector(c);
     const std::vector<std::size_t>& idx = topo.component_vertices[c];
     const Vector3 cP = centroid(P, idx);
     Vector3 target_centroid = Vector3::Zero();
@@ -78,9 +83,11 @@ inline void align_to_key_frames(const Mesh_topology& topo, const std::vector<Key
 
 /// Isolated vertices (no incident face) follow the weighted sum of their key positions.
 inline void place_isolated_vertices(const Mesh_topology& topo, const std::vector<Key_frame_pose>& keys,
-                                    const std::vector<double>& weights, Positions& P)
+                                    const Placement_weights& placement, Positions& P)
 {
-  for(std::size_t v : topo.isolated_vertices) {
+  for(std::size_t j = 0; j < topo.isolated_vertices.size(); ++j) {
+    const std::size_t v = topo.isolated_vertices[j];
+    const double* weights = placement.isolated_vertices.row(j);
     Vector3 p = Vector3::Zero();
     for(std::size_t i = 0; i < keys.size(); ++i) p += weights[i] * keys[i].positions.col(v);
     P.col(v) = p;

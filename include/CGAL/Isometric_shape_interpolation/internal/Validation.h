@@ -52,24 +52,26 @@ inline void check_geometry(const Mesh_topology& topo, const Positions& P, const 
   }
 }
 
-/// Throws unless `weights` has one finite weight per key-frame and sums to one.
-inline void check_weights(const std::vector<double>& weights, std::size_t number_of_key_frames)
+/// Throws unless the `n` weights at `weights` are one finite weight per key-frame summing to
+/// one; `what` starts the message ("invalid weights: ", or one that names a vertex).
+inline void check_weight_row(const double* weights, std::size_t n, std::size_t number_of_key_frames,
+                             const std::string& what)
 {
   if(number_of_key_frames == 0)
     throw Invalid_input("no key-frame has been added");
-  if(weights.empty())
-    throw Invalid_input("invalid weights: none given");
-  if(weights.size() != number_of_key_frames) {
+  if(n == 0)
+    throw Invalid_input(what + "none given");
+  if(n != number_of_key_frames) {
     std::ostringstream out;
-    out << "invalid weights: " << weights.size() << " weights for " << number_of_key_frames << " key-frames";
+    out << what << n << " weights for " << number_of_key_frames << " key-frames";
     throw Invalid_input(out.str());
   }
   double sum = 0.;
   double magnitude = 0.;
-  for(std::size_t i = 0; i < weights.size(); ++i) {
+  for(std::size_t i = 0; i < n; ++i) {
     if(!std::isfinite(weights[i])) {
       std::ostringstream out;
-      out << "invalid weights: weight " << i << " is not finite (" << weights[i] << ")";
+      out << what << "weight " << i << " is not finite (" << weights[i] << ")";
       throw Invalid_input(out.str());
     }
     sum += weights[i];
@@ -80,9 +82,21 @@ inline void check_weights(const std::vector<double>& weights, std::size_t number
   if(std::abs(sum - 1.) > 1e-9 * (std::max)(1., magnitude)) {
     std::ostringstream out;
     out.precision(17);
-    out << "invalid weights: they sum to " << sum << ", not to 1";
+    out << what << "they sum to " << sum << ", not to 1";
     throw Invalid_input(out.str());
   }
+}
+
+/// Throws unless `weights` has one finite weight per key-frame and sums to one.
+inline void check_weights(const std::vector<double>& weights, std::size_t number_of_key_frames)
+{
+  check_weight_row(weights.data(), weights.size(), number_of_key_frames, "invalid weights: ");
+}
+
+/// The message prefix of painted weights that names vertex v (its position in the vertex order).
+inline std::string painted_weights_of_vertex(std::size_t v)
+{
+  return "invalid painted weights: vertex " + std::to_string(v) + ": ";
 }
 
 /// Throws unless the time parameter is finite.
