@@ -25,6 +25,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <ctime>
 #include <limits>
@@ -504,6 +505,138 @@ void write_race_markdown(const std::vector<Energy_race>& races, std::ostream& ou
   }
 }
 
+// =============================================================================================
+// Painted weights (manual section isi_painted): a blend whose weights vary over the shape,
+// against vertex LERP with the same per-vertex weights, both judged against the painted
+// targets (`painted_coordinates()`), and the cost of a painted in-between against a global one.
+
+struct Painted_case
+{
+  std::string name, description;
+  Key_frames keys;
+  std::function<std::vector<double>(const Kernel::Point_3&)> field; // on key-frame 0's points
+};
+
+struct Painted_row
+{
+  std::string case_name, status = "ok";
+  std::size_t faces = 0, keys = 0, clamped = 0;
+  ISI::Distortion ours, lerp;
+  std::string lerp_status = "ok";
+  double painted_ms = NaN, global_ms = NaN; // steady state, CPU time, best of the rounds
+};
+
+/// 0 below a, 1 above b, C1-smooth in between.
+double smooth_step(double a, double b, double x)
+{
+  const double s = (std::min)(1., (std::max)(0., (x - a) / (b - a)));
+  return s * s * (3. - 2. * s);
+}
+
+std::vector<Painted_case> painted_cases()
+{
+  using namespace ISI_support;
+  std::vector<Painted_case> cases;
+  auto keys_of = [](const std::vector<Triangle_soup>& soups) {
+    Key_frames keys;
+    for(const Triangle_soup& s : soups) keys.push_back(to_mesh<Mesh>(s));
+    return keys;
+  };
+  cases.push_back({"painted_strip_roll", "strip 60x10, flat for x < 2, rolled (1.8 pi key-frame) for x > 4",
+                   keys_of({rolled_strip(60, 10, 6., 1., 0.), rolled_strip(60, 10, 6., 1., 1.8 * PI)}),
+                   [](const Kernel::Point_3& p) { const double s = smooth_step(2., 4., p.x()); return std::vector<double>{1. - s, s}; }});
+  cases.push_back({"painted_tube_bend_180", "tube 24x48 (r 0.5, L 6), straight for z < 2, bent (180-degree key-frame) for z > 4",
+                   keys_of({bent_tube(24, 48, 0.5, 6., 0.), bent_tube(24, 48, 0.5, 6., PI)}),
+                   [](const Kernel::Point_3& p) { const double s = smooth_step(2., 4., p.z()); return std::vector<double>{1. - s, s}; }});
+  cases.push_back({"painted_tube_three_regions",
+                   "tube 24x48: straight for z < 1.6, bent by 90 degrees for 2.4 < z < 3.6, twisted by 90 degrees for z > 4.4",
+                   keys_of({bent_tube(24, 48, 0.5, 6., 0.), bent_tube(24, 48, 0.5, 6., 0.5 * PI),
+                            bent_tube(24, 48, 0.5, 6., 0., 0.5 * PI)}),
+                   [](const Kernel::Point_3& p) {
+                     const double a = smooth_step(1.6, 2.4, p.z()), b = smooth_step(3.6, 4.4, p.z());
+                     return std::vector<double>{1. - a, a - b, b};
+                   }});
+  return cases;
+}
+
+Painted_row painted_row(const Painted_case& c, int repeat)
+{
+  Painted_row r;
+  r.case_name = c.name;
+  r.faces = num_faces(c.keys.front());
+  r.keys = c.keys.size();
+  try {
+    CGAL::Isometric_shape_interpolation<Mesh> interpolation(c.keys.front());
+    for(const Mesh& key : c.keys) interpolation.add_key_frame(key);
+    Mesh out = c.keys.front(), lerp = c.keys.front();
+    auto weights = lerp.add_property_map<Mesh::Vertex_index, std::vector<double>>("v:painted").first;
+    for(Mesh::Vertex_index v : lerp.vertices()) weights[v] = c.field(lerp.point(v));
+    auto target = lerp.add_property_map<Mesh::Edge_index, ISI::Edge_coordinates>("e:painted_target").first;
+    interpolation.painted_coordinates(weights, target);
+    // The painted and the global in-between (at the painted one's placement weights) timed in
+    // alternation: the ratio is what is measured on a shared machine.
+    Report painted = interpolation.blend_painted(weights, out);
+    const std::vector<double> global = painted.placement_weights.front();
+    r.painted_ms = r.global_ms = std::numeric_limits<double>::infinity();
+    for(int round = 0; round < (std::max)(repeat, 5); ++round) {
+      double t0 = cpu_seconds();
+      interpolation.blend(global, out);
+      r.global_ms = (std::min)(r.global_ms, 1e3 * (cpu_seconds() - t0));
+      t0 = cpu_seconds();
+      painted = interpolation.blend_painted(weights, out);
+      r.painted_ms = (std::min)(r.painted_ms, 1e3 * (cpu_seconds() - t0));
+    }
+    r.clamped = painted.number_of_clamped_faces;
+    r.ours = ISI::measure_distortion(out, target);
+    std::size_t index = 0;
+    for(Mesh::Vertex_index v : lerp.vertices()) {
+      Kernel::Vector_3 p = CGAL::NULL_VECTOR;
+      for(std::size_t i = 0; i < c.keys.size(); ++i)
+        p = p + weights[v][i] * (c.keys[i].point(Mesh::Vertex_index(Mesh::size_type(index))) - CGAL::ORIGIN);
+      lerp.point(v) = CGAL::ORIGIN + p;
+      ++index;
+    }
+    try {
+      r.lerp = ISI::measure_distortion(lerp, target);
+    } catch(const std::exception& e) {
+      r.lerp_status = std::string("degenerate output: ") + e.what(); // LERP may collapse faces
+    }
+  } catch(const std::exception& e) {
+    r.status = std::string("failed: ") + e.what();
+  }
+  return r;
+}
+
+void write_painted_markdown(const std::vector<Painted_case>& cases, const std::vector<Painted_row>& rows, std::ostream& out)
+{
+  out << "\n## Painted weights: ISI against per-vertex LERP, and the cost of a painted in-between\n\n"
+         "Per-vertex weights (a smooth step between one-hot regions); each edge is blended with the mean of its "
+         "endpoints' weights, the target of both methods (`painted_coordinates()`). LERP: every vertex the blend of "
+         "its key-frame positions with its own weights. Edge: relative length error, rms and max; dihedral: "
+         "radians, mean and max. Cost: CPU time of one steady in-between, painted and global (at the painted "
+         "blend's placement weights), best of the alternated rounds.\n\n";
+  for(const Painted_case& c : cases) out << "- `" << c.name << "`: " << c.description << "\n";
+  out << "\n| case | faces | K | ISI edge rms | ISI edge max | ISI dihedral mean | ISI dihedral max | LERP edge rms | "
+         "LERP edge max | LERP dihedral mean | LERP dihedral max | clamped faces | painted ms | global ms | "
+         "painted / global |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for(const Painted_row& r : rows) {
+    out << "| " << r.case_name << " | " << r.faces << " | " << r.keys << " | ";
+    if(r.status != "ok") {
+      out << r.status << " | | | | | | | | | | | |\n";
+      continue;
+    }
+    out << fmt(r.ours.edge_length_rms) << " | " << fmt(r.ours.edge_length_max) << " | " << fmt(r.ours.dihedral_mean)
+        << " | " << fmt(r.ours.dihedral_max) << " | ";
+    if(r.lerp_status == "ok")
+      out << fmt(r.lerp.edge_length_rms) << " | " << fmt(r.lerp.edge_length_max) << " | " << fmt(r.lerp.dihedral_mean)
+          << " | " << fmt(r.lerp.dihedral_max) << " | ";
+    else
+      out << "degenerate | | | | ";
+    out << r.clamped << " | " << fmt(r.painted_ms) << " | " << fmt(r.global_ms) << " | " << fmt(r.painted_ms / r.global_ms)
+        << " |\n";
+  }
+}
+
 /// The known answers of the generated cases (and of the rigid data case, when present).
 bool check(const std::vector<Row>& rows)
 {
@@ -620,11 +753,22 @@ int main(int argc, char* argv[])
       std::cout << " " << races.back().status << "\n";
     }
 
+  std::vector<Painted_case> painted;
+  for(Painted_case& c : painted_cases())
+    if(only.empty() || c.name.find(only) != std::string::npos) painted.push_back(std::move(c));
+  std::vector<Painted_row> painted_rows;
+  for(const Painted_case& c : painted) {
+    std::cout << "painted " << c.name << " ..." << std::flush;
+    painted_rows.push_back(painted_row(c, repeat));
+    std::cout << " " << painted_rows.back().status << "\n";
+  }
+
   write_csv(rows, out_dir + "/quality.csv");
   write_markdown(rows, cases, methods, command, out_dir + "/quality.md");
   {
     std::ofstream md(out_dir + "/quality.md", std::ios::app);
     write_race_markdown(races, md);
+    write_painted_markdown(painted, painted_rows, md);
   }
   std::cout << "wrote " << out_dir << "/quality.csv and " << out_dir << "/quality.md\n";
   if(do_check && !check(rows)) return 1;

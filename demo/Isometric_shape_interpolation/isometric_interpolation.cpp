@@ -280,7 +280,9 @@ inline Preview make_preview(const Plan& plan, const Mesh& reference, const std::
   Preview preview;
   preview.title = plan.is_demo ? std::string("Isometric interpolation (blue) vs vertex LERP (orange): ") + Demo::DESCRIPTION
                                : "isometric_interpolation of " + std::to_string(key_frames.size()) + " key-frames";
-  if(!plan.vertex_weights.empty()) preview.title += "; painted weights, colour: " + weight_colour_legend(key_frames.size());
+  if(!plan.vertex_weights.empty())
+    preview.title = "painted weights of " + std::to_string(key_frames.size()) + " key-frames, coloured by " +
+                    weight_colour_legend(key_frames.size());
   for(Mesh::Face_index f : reference.faces()) {
     std::array<std::size_t, 3> t;
     int c = 0;
@@ -295,7 +297,7 @@ inline Preview make_preview(const Plan& plan, const Mesh& reference, const std::
     Preview_panel p;
     p.points = points_of(key_frames[i]);
     p.label = "key-frame " + std::to_string(i);
-    p.sublabel = "t = " + std::to_string(i);
+    p.sublabel = plan.vertex_weights.empty() ? "t = " + std::to_string(i) : "";
     p.style = Preview_panel::KEY_FRAME;
     return p;
   };
@@ -326,8 +328,15 @@ inline Preview make_preview(const Plan& plan, const Mesh& reference, const std::
       preview.rows[1].push_back(l);
     }
   };
+  const bool is_painted = !plan.vertex_weights.empty();
   if(plan.is_sequence) {
     for(std::size_t k = 0; k < selection.size(); ++k) shape_panels(k);
+    // A painted sequence starts at key-frame 0 and ends at the painted blend: the other
+    // key-frames follow, for comparison.
+    for(std::size_t i = 1; is_painted && i < K; ++i) {
+      preview.rows[0].push_back(key_panel(i));
+      preview.rows[1].push_back(std::nullopt);
+    }
   } else {
     // The key-frames in order with the in-between at its place along the sequence
     // (after them for a blend given by weights).

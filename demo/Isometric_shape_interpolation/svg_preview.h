@@ -215,7 +215,7 @@ inline std::vector<std::array<double, 3>> weight_colours(const std::vector<std::
 /// The legend of `weight_colours()` for K key-frames, in words.
 inline std::string weight_colour_legend(std::size_t K)
 {
-  if(K == 2) return "the weight of key-frame 1 (blue 0 to red 1)";
+  if(K == 2) return "the weight of key-frame 1 (blue 0, red 1)";
   static const char* const names[4] = {"blue", "red", "green", "gold"};
   std::string legend = "the key-frame of largest weight (";
   for(std::size_t i = 0; i < K; ++i) legend += (i ? ", " : "") + std::string(names[i % 4]) + " " + std::to_string(i);
