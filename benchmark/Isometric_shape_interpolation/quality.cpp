@@ -548,6 +548,10 @@ std::vector<Painted_case> painted_cases()
   cases.push_back({"painted_tube_bend_180", "tube 24x48 (r 0.5, L 6), straight for z < 2, bent (180-degree key-frame) for z > 4",
                    keys_of({bent_tube(24, 48, 0.5, 6., 0.), bent_tube(24, 48, 0.5, 6., PI)}),
                    [](const Kernel::Point_3& p) { const double s = smooth_step(2., 4., p.z()); return std::vector<double>{1. - s, s}; }});
+  // The cost at a size where the solves, not the set-up of an in-between, dominate.
+  cases.push_back({"painted_tube_bend_180_large", "tube 96x192 (r 0.5, L 6), as painted_tube_bend_180",
+                   keys_of({bent_tube(96, 192, 0.5, 6., 0.), bent_tube(96, 192, 0.5, 6., PI)}),
+                   [](const Kernel::Point_3& p) { const double s = smooth_step(2., 4., p.z()); return std::vector<double>{1. - s, s}; }});
   cases.push_back({"painted_tube_three_regions",
                    "tube 24x48: straight for z < 1.6, bent by 90 degrees for 2.4 < z < 3.6, twisted by 90 degrees for z > 4.4",
                    keys_of({bent_tube(24, 48, 0.5, 6., 0.), bent_tube(24, 48, 0.5, 6., 0.5 * PI),
@@ -755,7 +759,8 @@ int main(int argc, char* argv[])
 
   std::vector<Painted_case> painted;
   for(Painted_case& c : painted_cases())
-    if(only.empty() || c.name.find(only) != std::string::npos) painted.push_back(std::move(c));
+    if((only.empty() || c.name.find(only) != std::string::npos) && !(quick && num_faces(c.keys.front()) > 10000))
+      painted.push_back(std::move(c));
   std::vector<Painted_row> painted_rows;
   for(const Painted_case& c : painted) {
     std::cout << "painted " << c.name << " ..." << std::flush;
