@@ -62,26 +62,26 @@ std::size_t blend_coordinates(const Mesh_topology& topo, const std::vector<Coord
 {
   const std::size_t ne = topo.number_of_edges();
   const Coordinate_arrays& ref = keys[0];
-  x.lengths.assign(ne, 0.);
-  x.dihedral_angles = ref.dihedral_angles;
-  x.in_plane_angles = ref.in_plane_angles;
+  x.resize(ne);
+  const bool blends_phi = phi_mode == In_plane_angle::BLENDED;
   for(std::size_t k = 0; k < ne; ++k) {
     const double* weights = weights_of(k);
     const bool is_border = topo.is_border_edge(k);
-    // Key by key in one order for every edge: the sums are the same, to the last bit, whether
-    // the row is shared or the edge's own.
+    // Sums in locals (the weights could alias x for the compiler), key by key in one order for
+    // every edge: the same to the last bit whether the row is shared or the edge's own.
+    double length = 0., theta = ref.dihedral_angles[k], phi = ref.in_plane_angles[k];
     for(std::size_t i = 0; i < keys.size(); ++i) {
       const double w = weights[i];
       if(w == 0.) continue;
       const Coordinate_arrays& key = keys[i];
-      x.lengths[k] += w * key.lengths[k];
+      length += w * key.lengths[k];
       if(is_border) continue;
-      x.dihedral_angles[k] += w * wrap_angle(key.dihedral_angles[k] - ref.dihedral_angles[k]);
-      if(phi_mode == In_plane_angle::BLENDED)
-        x.in_plane_angles[k] += w * wrap_angle(key.in_plane_angles[k] - ref.in_plane_angles[k]);
+      theta += w * wrap_angle(key.dihedral_angles[k] - ref.dihedral_angles[k]);
+      if(blends_phi) phi += w * wrap_angle(key.in_plane_angles[k] - ref.in_plane_angles[k]);
     }
-    x.dihedral_angles[k] = wrap_angle(x.dihedral_angles[k]);
-    x.in_plane_angles[k] = wrap_angle_positive(x.in_plane_angles[k]);
+    x.lengths[k] = length;
+    x.dihedral_angles[k] = wrap_angle(theta);
+    x.in_plane_angles[k] = wrap_angle_positive(phi);
   }
   const std::size_t clamped = lay_out_triangles(topo, x.lengths, min_length, triangles);
   if(phi_mode == In_plane_angle::CONSISTENT)
