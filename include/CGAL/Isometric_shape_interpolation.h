@@ -12,6 +12,7 @@
 
 #include <CGAL/Isometric_shape_interpolation/Edge_coordinates.h>
 #include <CGAL/Isometric_shape_interpolation/Options.h>
+#include <CGAL/Isometric_shape_interpolation/Reduced_model.h>
 #include <CGAL/Isometric_shape_interpolation/Report.h>
 #include <CGAL/Isometric_shape_interpolation/compute_isometry_invariant_coordinates.h>
 #include <CGAL/Isometric_shape_interpolation/count_self_intersecting_face_pairs.h>
@@ -248,7 +249,7 @@ public:
   template <typename OutputVertexPointMap>
   Report interpolate(double t, OutputVertexPointMap output_vpm)
   {
-    return blend(time_weights(t), output_vpm);
+    return written(engine().interpolate(t), m_descriptors.vertices, output_vpm);
   }
 
   /// The in-between at time `t` written into the points of `output`, a mesh with the
@@ -257,11 +258,12 @@ public:
   template <typename NamedParameters>
   Report interpolate(double t, TriangleMesh& output, const NamedParameters& np)
   {
-    return blend(time_weights(t), output, np);
+    const auto vpm = output_point_map(output, np);
+    return written(engine().interpolate(t), vertices(output), vpm);
   }
 
   /// The in-between at time `t` written into the points of `output`.
-  Report interpolate(double t, TriangleMesh& output) { return blend(time_weights(t), output, parameters::default_values()); }
+  Report interpolate(double t, TriangleMesh& output) { return interpolate(t, output, parameters::default_values()); }
 
   /// The blend of the key-frames with `weights` (one per key-frame, summing to one; negative
   /// weights extrapolate), written through `output_vpm`, a `WritablePropertyMap` on the
@@ -378,6 +380,38 @@ public:
     engine().painted_coordinates(read_vertex_weights(weights), x, triangles, edge_weights);
     Isometric_interpolation::internal::write_coordinates(x, m_descriptors.edges, ecm);
   }
+  /// @}
+
+  /// \name Interactive Mode: the Reduced Model
+  /// @{
+
+  /// Precomputes the reduced model of the in-betweens of the key-frames added so far (manual
+  /// section \ref isi_reduced): full in-betweens at the nodes of a polynomial interpolation over
+  /// the weights of `options.domain`, refined until the estimated deviation is below
+  /// `options.tolerance` or `options.max_samples` in-betweens were computed, then compressed to
+  /// a mean shape and a basis of its principal deviations. From then on, until the next
+  /// `add_key_frame()` or `clear_reduced_model()`, every `blend()` and `interpolate()` whose
+  /// weights (or time) the model covers costs a few Lagrange weights and the expansion of the
+  /// positions, a matrix-vector product with the basis (`Report::used_reduced_model`); the others
+  /// are full solves, and `Report::reduced_model_choice` says why. `blend_painted()` and
+  /// `reconstruct()` are always full solves. The polish (`Options::polish`) is not part of the
+  /// model: the samples are unpolished in-betweens, and so are the model's.
+  /// \returns what it cost and the estimated accuracy
+  /// \throws Isometric_interpolation::Invalid_input with fewer than two key-frames, a tolerance
+  ///         that is not positive and finite, or fewer samples allowed than the coarsest
+  ///         interpolation needs (see `Isometric_interpolation::Reduced_model_options::max_samples`).
+  Isometric_interpolation::Reduced_model_report
+  precompute_reduced_model(const Isometric_interpolation::Reduced_model_options& options =
+                             Isometric_interpolation::Reduced_model_options())
+  {
+    return engine().precompute_reduced_model(options);
+  }
+
+  /// Whether a reduced model is in use.
+  bool has_reduced_model() const { return engine().has_reduced_model(); }
+
+  /// Drops the reduced model: every in-between is a full solve again.
+  void clear_reduced_model() { engine().clear_reduced_model(); }
   /// @}
 
   /// \name Access

@@ -63,6 +63,14 @@ struct Report
   /// their first face): the blend's weights in every row for a global blend, the area-weighted
   /// mean of the component's vertex weights for a painted one (manual section \ref isi_painted).
   std::vector<std::vector<double>> placement_weights;
+  /// Whether the in-between came from the reduced model
+  /// (`Isometric_shape_interpolation::precompute_reduced_model()`, manual section \ref isi_reduced).
+  /// Its cost is that of expanding the positions: nothing is blended, solved or measured on the
+  /// mesh, so the other counts of this report are 0 and the frame solver fields keep their defaults.
+  bool used_reduced_model = false;
+  /// With a reduced model: "the reduced model", or why the full solve ran instead (weights or a
+  /// time outside what the model covers, painted weights). Empty without a reduced model.
+  std::string reduced_model_choice;
 };
 
 } // namespace Isometric_interpolation

@@ -160,17 +160,24 @@ inline Matrix3 rotation_exp(const Vector3& w)
   return Eigen::AngleAxisd(angle, w / angle).toRotationMatrix();
 }
 
-/// Blend of rotations R_i with weights w_i around the reference rotation R_r:
-/// R_r exp(sum_i w_i log(R_r^T R_i)). For two rotations with weights (1-t, t) it is the slerp.
-inline Matrix3 blend_rotations(const std::vector<Matrix3>& rotations, const std::vector<double>& weights,
-                               std::size_t reference)
+/// The weighted mean of the rotations R_i (weights summing to one, negative ones extrapolate):
+/// the fixed point of R <- R exp(sum_i w_i log(R^T R_i)), started from the rotation of largest
+/// weight. For two rotations with weights (1-t, t) it is the slerp, reached in one step; a
+/// rotation of weight zero plays no part. A blend around one fixed reference rotation instead
+/// would depend on that reference, and jump wherever the reference is unstable (the alignment
+/// of an in-between onto a key-frame of weight zero far from it).
+inline Matrix3 blend_rotations(const std::vector<Matrix3>& rotations, const std::vector<double>& weights)
 {
-  const Matrix3& Rr = rotations[reference];
-  Vector3 w = Vector3::Zero();
-  for(std::size_t i = 0; i < rotations.size(); ++i)
-    if(weights[i] != 0.)
-      w += weights[i] * rotation_log(Rr.transpose() * rotations[i]);
-  return Rr * rotation_exp(w);
+  const std::size_t start = std::size_t(std::max_element(weights.begin(), weights.end()) - weights.begin());
+  Matrix3 R = rotations[start];
+  for(int iteration = 0; iteration < 50; ++iteration) {
+    Vector3 step = Vector3::Zero();
+    for(std::size_t i = 0; i < rotations.size(); ++i)
+      if(weights[i] != 0.) step += weights[i] * rotation_log(R.transpose() * rotations[i]);
+    R = R * rotation_exp(step);
+    if(!(step.norm() > 1e-14)) break;
+  }
+  return R;
 }
 
 /// Least-squares rigid alignment (Kabsch, no scale) of the points `X.col(idx)` onto

@@ -7,7 +7,7 @@
 
 // The whole method on index arrays, independent of the mesh data structure: key-frame
 // coordinates and poses, blending, reconstruction, polish and placement of every in-between,
-// and its flip count against the coordinates it rebuilt.
+// and its flip count against the coordinates it rebuilt; the reduced model of its in-betweens.
 // The public class translates descriptors and property maps to and from these arrays.
 //
 // Its parts point to each other (the solvers to the topology and to the frame unknowns), so
@@ -22,6 +22,7 @@
 #include <CGAL/Isometric_shape_interpolation/internal/Placement.h>
 #include <CGAL/Isometric_shape_interpolation/internal/Quality_certificate.h>
 #include <CGAL/Isometric_shape_interpolation/internal/Reconstruction.h>
+#include <CGAL/Isometric_shape_interpolation/internal/Reduced_model.h>
 #include <CGAL/Isometric_shape_interpolation/internal/Validation.h>
 #include <CGAL/Isometric_shape_interpolation/internal/Vertex_weights.h>
 
@@ -79,6 +80,7 @@ public:
     }
     m_key_coordinates.push_back(std::move(x));
     m_key_poses.push_back(std::move(pose));
+    m_reduced.reset(); // it interpolates the in-betweens of the other key-frames
   }
 
   std::vector<double> time_weights(double t) const
@@ -109,15 +111,63 @@ public:
                                        m_options.in_plane_angle, m_clamping_length, x, triangles);
   }
 
-  /// The in-between of `weights` into positions().
+  /// The in-between of `weights` into positions(): the reduced model's if there is one that
+  /// covers them, else the full solve.
   Report blend(const std::vector<double>& weights)
   {
-    Report report;
-    report.number_of_clamped_faces = blend_coordinates(weights, m_blended, m_triangles);
-    uniform_placement_weights(m_topology, weights, m_placement);
-    reconstruct_positions(m_blended, m_placement, report);
+    check_weights(weights, m_key_coordinates.size());
+    if(m_reduced) {
+      if(m_reduced->blend(weights, m_positions)) return reduced_report(weights);
+      return full_blend(weights, m_options.polish, "the full solve: the reduced model does not cover these weights");
+    }
+    return full_blend(weights, m_options.polish, std::string());
+  }
+
+  /// The in-between at time t into positions(), the reduced model's if there is one that
+  /// covers t.
+  Report interpolate(double t)
+  {
+    const std::vector<double> weights = time_weights(t);
+    if(m_reduced) {
+      if(m_reduced->interpolate(t, m_positions)) return reduced_report(weights);
+      return full_blend(weights, m_options.polish, "the full solve: the reduced model does not cover this time");
+    }
+    return full_blend(weights, m_options.polish, std::string());
+  }
+
+  /// Builds the reduced model of the in-betweens of the key-frames added so far (manual section
+  /// isi_reduced); blend() and interpolate() use it until the next key-frame or clear_reduced_model().
+  Reduced_model_report precompute_reduced_model(const Reduced_model_options& options)
+  {
+    const std::size_t K = m_key_coordinates.size();
+    if(K < 2) throw Invalid_input("the reduced model needs at least two key-frames, not " + std::to_string(K));
+    if(!(options.tolerance > 0.) || !std::isfinite(options.tolerance)) {
+      std::ostringstream out;
+      out << "invalid reduced model options: tolerance must be positive and finite, not " << options.tolerance;
+      throw Invalid_input(out.str());
+    }
+    const bool on_curve = options.domain == Reduced_domain::TIME_CURVE || K == 2;
+    const std::size_t minimum = on_curve ? 2 * K - 1 : K;
+    if(options.max_samples < minimum) {
+      std::ostringstream out;
+      out << "invalid reduced model options: max_samples must be at least " << minimum << " for " << K
+          << " key-frames on the " << (on_curve ? "time curve" : "convex hull") << ", not " << options.max_samples;
+      throw Invalid_input(out.str());
+    }
+    m_reduced.reset();
+    std::unique_ptr<Reduced_model<ConcurrencyTag>> model(new Reduced_model<ConcurrencyTag>());
+    const Reduced_model_report report = model->build(
+      K, m_options.time_curve, options, bounding_box_diagonal(m_key_poses.front().positions),
+      [&](const std::vector<double>& w) -> const Positions& {
+        full_blend(w, false, std::string()); // the polish is not part of the model
+        return m_positions;
+      });
+    m_reduced = std::move(model);
     return report;
   }
+
+  bool has_reduced_model() const { return m_reduced != nullptr; }
+  void clear_reduced_model() { m_reduced.reset(); }
 
   /// The in-between of the painted weights `w` into positions(), placed by the area-weighted
   /// mean weights of each component.
@@ -126,7 +176,8 @@ public:
     Report report;
     report.number_of_clamped_faces = painted_coordinates(w, m_blended, m_triangles, m_edge_weights);
     painted_placement_weights(m_topology, w, m_reference_areas, m_placement);
-    reconstruct_positions(m_blended, m_placement, report);
+    if(m_reduced) report.reduced_model_choice = "the full solve: the reduced model does not cover painted weights";
+    reconstruct_positions(m_blended, m_placement, m_options.polish, report);
     return report;
   }
 
@@ -141,11 +192,39 @@ public:
     const double min_length = m_key_coordinates.empty() ? clamping_length(x.lengths) : m_clamping_length;
     Report report;
     report.number_of_clamped_faces = lay_out_triangles<ConcurrencyTag>(m_topology, x.lengths, min_length, m_triangles);
-    reconstruct_positions(x, m_placement, report);
+    reconstruct_positions(x, m_placement, m_options.polish, report);
     return report;
   }
 
 private:
+  Report full_blend(const std::vector<double>& weights, bool polish, const std::string& note)
+  {
+    Report report;
+    report.reduced_model_choice = note;
+    report.number_of_clamped_faces = blend_coordinates(weights, m_blended, m_triangles);
+    uniform_placement_weights(m_topology, weights, m_placement);
+    reconstruct_positions(m_blended, m_placement, polish, report);
+    return report;
+  }
+
+  /// The report of an in-between of the reduced model, whose positions are in m_positions.
+  Report reduced_report(const std::vector<double>& weights) const
+  {
+    Report report;
+    report.used_reduced_model = true;
+    report.reduced_model_choice = "the reduced model";
+    for(std::size_t c = 0; c < m_topology.number_of_components; ++c) report.placement_weights.push_back(weights);
+    CGAL_postcondition(m_positions.allFinite());
+    return report;
+  }
+
+  static double bounding_box_diagonal(const Positions& P)
+  {
+    if(P.cols() == 0) return 1.;
+    const double d = (P.rowwise().maxCoeff() - P.rowwise().minCoeff()).norm();
+    return d > 0. ? d : 1.;
+  }
+
   void check_coordinates(const Coordinate_arrays& x) const
   {
     const std::size_t ne = m_topology.number_of_edges();
@@ -158,10 +237,10 @@ private:
       }
   }
 
-  /// Reconstruction, polish and placement of x, laid out in m_triangles; `placement` (rows of
+  /// Reconstruction, polish (if `polish`) and placement of x, laid out in m_triangles; `placement` (rows of
   /// no weight without key-frames) holds the weights of each component's placement. Counts the
   /// faces on a fold against x.
-  void reconstruct_positions(const Coordinate_arrays& x, const Placement_weights& placement, Report& report)
+  void reconstruct_positions(const Coordinate_arrays& x, const Placement_weights& placement, bool polish, Report& report)
   {
     const Mesh_topology& topo = m_topology;
     const bool has_key_frames = !m_key_coordinates.empty();
@@ -172,10 +251,10 @@ private:
       m_anchor_positions.assign(topo.number_of_components, Vector3::Zero());
     }
     const bool starts_from_key_frame =
-      m_options.polish && m_options.polish_start == Polish_start::KEY_FRAME_0 && has_key_frames;
+      polish && m_options.polish_start == Polish_start::KEY_FRAME_0 && has_key_frames;
     if(starts_from_key_frame) m_positions = m_key_poses[0].positions;
     else m_reconstructor.reconstruct(x, m_triangles, m_anchor_frames, m_anchor_positions, m_positions, report);
-    if(m_options.polish)
+    if(polish)
       m_polish.polish(x, m_triangles, m_options.bending_weight, m_options.polish_iterations, m_options.polish_tolerance,
                       m_positions, report);
     if(has_key_frames) {
@@ -206,6 +285,7 @@ private:
   Positions m_positions;
   Weight_rows m_edge_weights;   // of a painted blend
   Placement_weights m_placement;
+  std::unique_ptr<Reduced_model<ConcurrencyTag>> m_reduced; // of the current key-frames, if precomputed
 };
 
 } // namespace internal

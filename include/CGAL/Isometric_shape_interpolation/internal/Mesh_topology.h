@@ -305,11 +305,15 @@ void check_same_connectivity(const TriangleMesh& tm, const NamedParameters& np, 
   std::size_t f_index = 0;
   for(auto f : faces(tm)) {
     if(f_index == common) break;
-    std::vector<std::size_t> corners;
-    for(halfedge_descriptor h : halfedges_around_face(halfedge(f, tm), tm))
-      corners.push_back(vpos[get(vimap, source(h, tm))]);
+    // Every call of blend() into a mesh checks it: no allocation per face.
+    std::size_t corners[3] = {0, 0, 0};
+    std::size_t degree = 0;
+    for(halfedge_descriptor h : halfedges_around_face(halfedge(f, tm), tm)) {
+      if(degree < 3) corners[degree] = vpos[get(vimap, source(h, tm))];
+      ++degree;
+    }
     const auto& ref = topo.face_vertices[f_index];
-    bool is_same = corners.size() == 3;
+    bool is_same = degree == 3;
     if(is_same) {
       int shift = 0;
       while(shift < 3 && corners[shift] != ref[0]) ++shift;

@@ -54,7 +54,7 @@ inline void blend_anchors(const Mesh_topology& topo, const std::vector<Key_frame
       rotations[i] = keys[i].anchor_frames[c];
       anchor_positions[c] += weights[i] * keys[i].positions.col(topo.component_anchor_vertex[c]);
     }
-    anchor_frames[c] = blend_rotations(rotations, weights, 0);
+    anchor_frames[c] = blend_rotations(rotations, weights);
   }
 }
 
@@ -70,13 +70,12 @@ inline void align_to_key_frames(const Mesh_topology& topo, const std::vector<Key
     const Vector3 cP = centroid(P, idx);
     Vector3 target_centroid = Vector3::Zero();
     for(std::size_t i = 0; i < keys.size(); ++i) {
-      // The reference rotation is needed even when its weight is zero.
-      if(weights[i] == 0. && i != 0) continue;
+      if(weights[i] == 0.) continue; // plays no part in the blend
       const Vector3& cK = keys[i].component_centroids[c];
       rotations[i] = kabsch_rotation(P, cP, keys[i].positions, cK, idx);
       target_centroid += weights[i] * cK;
     }
-    const Matrix3 R = blend_rotations(rotations, weights, 0);
+    const Matrix3 R = blend_rotations(rotations, weights);
     for(std::size_t v : idx) P.col(v) = R * (P.col(v) - cP) + target_centroid;
   }
 }

@@ -1,0 +1,78 @@
+// Copyright (c) 2026 The Isometric_shape_interpolation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s): The Isometric_shape_interpolation authors
+
+#ifndef CGAL_ISOMETRIC_SHAPE_INTERPOLATION_REDUCED_MODEL_H
+#define CGAL_ISOMETRIC_SHAPE_INTERPOLATION_REDUCED_MODEL_H
+
+/// \file Reduced_model.h
+/// The settings and the report of the reduced model, the interactive mode of
+/// `CGAL::Isometric_shape_interpolation` (manual section \ref isi_reduced).
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Isometric_interpolation {
+
+/// \ingroup PkgIsometricShapeInterpolationRef
+/// The blend weights a reduced model covers (manual section \ref isi_reduced).
+enum class Reduced_domain {
+  /// The weights of the time curve of the options, `time_weights(t)` for `t` in `[0, K-1]`:
+  /// one interpolation per key-frame segment, for `interpolate()`, and for `blend()` with the
+  /// weights of a point of a piecewise-linear time curve (two consecutive key-frames). Its
+  /// sample count grows linearly with the number of key-frames (the default).
+  TIME_CURVE,
+  /// Every blend of the key-frames with non-negative weights (their convex hull), for `blend()`
+  /// and `interpolate()`. Its sample count grows with the dimension of the hull, `K-1`: within
+  /// the default sample budget the interpolation is of degree 16 for two key-frames, 4 for three,
+  /// 2 for four to seven and 1 (vertex interpolation of the key-frames) for eight.
+  CONVEX_HULL
+};
+
+/// \ingroup PkgIsometricShapeInterpolationRef
+/// The settings of `CGAL::Isometric_shape_interpolation::precompute_reduced_model()`.
+struct Reduced_model_options
+{
+  /// The weights the model covers; outside them the in-betweens are full solves.
+  Reduced_domain domain = Reduced_domain::TIME_CURVE;
+  /// The precomputation refines the interpolation until its estimated largest vertex deviation
+  /// from the full in-between, as a fraction of the bounding-box diagonal of key-frame 0, is
+  /// at most this, or the sample budget is spent. Positive.
+  double tolerance = 2e-4;
+  /// The most full in-betweens the precomputation computes (its cost); at least 3 for
+  /// `Reduced_domain::TIME_CURVE` and two key-frames, and enough for the coarsest
+  /// interpolation of the domain in general (`3K-2` samples for `TIME_CURVE`, `K` for `CONVEX_HULL`).
+  std::size_t max_samples = 30;
+};
+
+/// \ingroup PkgIsometricShapeInterpolationRef
+/// What `CGAL::Isometric_shape_interpolation::precompute_reduced_model()` reports.
+struct Reduced_model_report
+{
+  /// Full in-betweens computed (the samples of the interpolation, key-frames included).
+  std::size_t number_of_samples = 0;
+  /// Columns of the basis that expands the positions (at most the number of samples).
+  std::size_t number_of_modes = 0;
+  /// The polynomial degree of the interpolation of each piece: one per key-frame segment for
+  /// `Reduced_domain::TIME_CURVE`, one for `Reduced_domain::CONVEX_HULL`.
+  std::vector<unsigned int> degrees;
+  /// The estimated largest vertex deviation from the full in-between, as a fraction of the
+  /// bounding-box diagonal of key-frame 0: the deviation, at the samples of the finest level,
+  /// of the interpolation of the level before it (which the finest level refines, so this
+  /// overestimates its error where the interpolation converges). NaN with a single level.
+  double estimated_max_deviation = 0.;
+  /// Whether `estimated_max_deviation` is at most `Reduced_model_options::tolerance`; if not,
+  /// the sample budget was spent first.
+  bool reached_tolerance = false;
+  /// Bytes of the model kept for the in-betweens (basis, mean shape and coefficients).
+  std::size_t memory_bytes = 0;
+  /// Wall-clock seconds of the precomputation.
+  double seconds = 0.;
+};
+
+} // namespace Isometric_interpolation
+} // namespace CGAL
+
+#endif // CGAL_ISOMETRIC_SHAPE_INTERPOLATION_REDUCED_MODEL_H

@@ -1,0 +1,435 @@
+// Copyright (c) 2026 The Isometric_shape_interpolation authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s): The Isometric_shape_interpolation authors
+
+#ifndef CGAL_ISOMETRIC_SHAPE_INTERPOLATION_INTERNAL_REDUCED_MODEL_H
+#define CGAL_ISOMETRIC_SHAPE_INTERPOLATION_INTERNAL_REDUCED_MODEL_H
+
+// The reduced model of the in-betweens (manual section isi_reduced): polynomial interpolation,
+// over the blend weights, of full in-betweens sampled at interpolation nodes, stored as a mean
+// shape plus a truncated orthonormal basis of the samples' deviations from it (their principal
+// components) and the coefficients of every sample in that basis. An in-between of the model is
+// a few Lagrange weights, one small matrix-vector product and the expansion of the positions.
+//
+// Pieces: along the time curve, one Chebyshev-Lobatto interpolation per key-frame segment, in
+// the segment's parameter; over the convex hull of K >= 3 key-frames, one interpolation of
+// total degree L on the principal lattice of the simplex. Both refine by doubling the degree,
+// which keeps every node of the coarser level, so that the full in-betweens at the new nodes
+// both extend the model and measure the error of the coarser one.
+
+#include <CGAL/Isometric_shape_interpolation/Options.h>
+#include <CGAL/Isometric_shape_interpolation/Reduced_model.h>
+#include <CGAL/Isometric_shape_interpolation/internal/Blending.h>
+#include <CGAL/Isometric_shape_interpolation/internal/Geometry.h>
+#include <CGAL/Isometric_shape_interpolation/internal/Parallel.h>
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <map>
+#include <numeric>
+#include <vector>
+
+namespace CGAL {
+namespace Isometric_interpolation {
+namespace internal {
+
+/// Node j of the Chebyshev-Lobatto interpolation of degree d on [0, 1], computed from the
+/// reduced fraction j/d so that a node shared by two levels gets the same double in both.
+inline double chebyshev_lobatto_node(unsigned int j, unsigned int d)
+{
+  const unsigned int g = std::gcd(j, d);
+  return 0.5 * (1. - std::cos(CGAL_PI * double(j / g) / double(d / g)));
+}
+
+/// The Lagrange weights at s of the Chebyshev-Lobatto nodes of degree d (the barycentric
+/// formula, stable at any degree; exact at the nodes).
+inline void chebyshev_lobatto_weights(unsigned int d, double s, std::vector<double>& l)
+{
+  l.assign(d + 1, 0.);
+  double sum = 0.;
+  for(unsigned int j = 0; j <= d; ++j) {
+    const double x = chebyshev_lobatto_node(j, d);
+    if(s == x) {
+      l.assign(d + 1, 0.);
+      l[j] = 1.;
+      return;
+    }
+    const double beta = ((j % 2) ? -1. : 1.) * ((j == 0 || j == d) ? 0.5 : 1.);
+    l[j] = beta / (s - x);
+    sum += l[j];
+  }
+  for(double& v : l) v /= sum;
+}
+
+/// The tuples of `size` non-negative integers summing to `total` (`exact_sum`: the lattice points
+/// of the simplex of order `total`) or to at most `total` (the exponents of the monomials of
+/// total degree at most `total`), in lexicographic order.
+inline void integer_tuples(std::size_t size, unsigned int total, bool exact_sum, std::vector<std::vector<unsigned int>>& out)
+{
+  out.clear();
+  std::vector<unsigned int> t(size, 0);
+  // Fills t[k...] with at most `left` in all.
+  auto fill = [&](auto& self, std::size_t k, unsigned int left) -> void {
+    if(k == size) {
+      if(!exact_sum || left == 0) out.push_back(t);
+      return;
+    }
+    for(unsigned int v = 0; v <= left; ++v) {
+      t[k] = v;
+      self(self, k + 1, left - v);
+    }
+    t[k] = 0;
+  };
+  fill(fill, 0, total);
+}
+
+/// One interpolation of the model: its nodes (indices into the samples) and how to get their
+/// Lagrange weights.
+struct Reduced_piece
+{
+  unsigned int degree = 0;
+  std::size_t segment = 0;                          // time curve: key-frame segment [segment, segment + 1]
+  std::vector<std::size_t> nodes;                   // sample of every node
+  std::vector<std::vector<unsigned int>> exponents; // convex hull: the monomials, in w_1 ... w_{K-1}
+  Eigen::MatrixXd inverse_vandermonde;              // convex hull: monomial coefficients of the Lagrange polynomials
+  double estimated_deviation = std::numeric_limits<double>::quiet_NaN(); // of the level before this one
+
+  bool on_lattice() const { return !exponents.empty(); }
+};
+
+template <typename ConcurrencyTag>
+class Reduced_model
+{
+public:
+  /// Builds the model of the in-betweens of K key-frames on `curve`: `full(weights)` returns the
+  /// full in-between (positions, 3 x #V) of `weights`; `diagonal` is the length deviations are
+  /// measured against.
+  template <typename FullInBetween>
+  Reduced_model_report build(std::size_t K, Time_curve curve, const Reduced_model_options& options, double diagonal,
+                             FullInBetween full)
+  {
+    const auto start = std::chrono::steady_clock::now();
+    m_K = K;
+    m_curve = curve;
+    m_domain = options.domain;
+    m_tolerance = options.tolerance;
+    m_diagonal = diagonal;
+    m_samples.clear();
+    m_sample_weights.clear();
+    m_index.clear();
+    m_pieces.clear();
+    if(is_time_curve()) build_time_curve(options.max_samples, full);
+    else build_convex_hull(options.max_samples, full);
+    Reduced_model_report report;
+    report.number_of_samples = m_samples.size();
+    report.estimated_max_deviation = 0.;
+    report.reached_tolerance = true;
+    for(const Reduced_piece& p : m_pieces) {
+      report.degrees.push_back(p.degree);
+      if(!(p.estimated_deviation <= m_tolerance)) report.reached_tolerance = false;
+      if(std::isnan(p.estimated_deviation) || std::isnan(report.estimated_max_deviation))
+        report.estimated_max_deviation = std::numeric_limits<double>::quiet_NaN();
+      else
+        report.estimated_max_deviation = (std::max)(report.estimated_max_deviation, p.estimated_deviation);
+    }
+    compress();
+    report.number_of_modes = std::size_t(m_basis.cols());
+    report.memory_bytes = memory_bytes();
+    report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return report;
+  }
+
+  /// The model's in-between of `weights` into P, if the model covers them.
+  bool blend(const std::vector<double>& weights, Positions& P) const
+  {
+    const double eps = 1e-12;
+    for(double w : weights)
+      if(w < -eps) return false; // outside the hull: extrapolation is left to the full solve
+    if(!is_time_curve()) {
+      lattice_weights(m_pieces.front(), weights, m_lagrange);
+      expand(m_pieces.front(), P);
+      return true;
+    }
+    // Time curve: the weights of a point of a segment, which only a piecewise-linear curve
+    // (or two key-frames) has.
+    if(m_curve != Time_curve::PIECEWISE_LINEAR && m_K > 2) return false;
+    std::size_t first = m_K, last = 0;
+    for(std::size_t k = 0; k < m_K; ++k)
+      if(std::abs(weights[k]) > eps) {
+        first = (std::min)(first, k);
+        last = k;
+      }
+    if(first == m_K) return false;
+    if(last > first + 1) return false;
+    const std::size_t segment = (std::min)(first, m_K - 2);
+    return evaluate_segment(segment, weights[segment + 1], P);
+  }
+
+  /// The model's in-between at time t into P, if the model covers it.
+  bool interpolate(double t, Positions& P) const
+  {
+    const double last = double(m_K - 1);
+    if(!(t >= 0. && t <= last)) return false;
+    if(!is_time_curve()) return blend(time_weights(t, m_K, m_curve), P);
+    const std::size_t segment = (std::min)(std::size_t(std::floor(t)), m_K - 2);
+    return evaluate_segment(segment, t - double(segment), P);
+  }
+
+  std::size_t memory_bytes() const
+  {
+    return std::size_t(m_basis.size()) * sizeof(float) + std::size_t(m_mean.size() + m_coefficients.size()) * sizeof(double);
+  }
+
+private:
+  typedef Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> Basis;
+
+  bool is_time_curve() const { return m_domain == Reduced_domain::TIME_CURVE || m_K == 2; }
+
+  bool evaluate_segment(std::size_t segment, double s, Positions& P) const
+  {
+    const Reduced_piece& piece = m_pieces[segment];
+    chebyshev_lobatto_weights(piece.degree, s, m_lagrange);
+    expand(piece, P);
+    return true;
+  }
+
+  /// The index of the sample at `weights`, computed by `full` if it is new.
+  template <typename FullInBetween>
+  std::size_t sample(const std::vector<double>& weights, FullInBetween& full)
+  {
+    const auto found = m_index.find(weights);
+    if(found != m_index.end()) return found->second;
+    const Positions& P = full(weights);
+    m_samples.push_back(Eigen::Map<const Eigen::VectorXd>(P.data(), P.size()));
+    m_sample_weights.push_back(weights);
+    m_index.emplace(weights, m_samples.size() - 1);
+    return m_samples.size() - 1;
+  }
+
+  /// Largest vertex distance / diagonal between the interpolation of `piece` (samples as they
+  /// are, before compression) with the Lagrange weights `l`, and sample `s`.
+  double deviation(const Reduced_piece& piece, const std::vector<double>& l, std::size_t s) const
+  {
+    const Eigen::VectorXd& exact = m_samples[s];
+    Eigen::VectorXd P = Eigen::VectorXd::Zero(exact.size());
+    for(std::size_t j = 0; j < piece.nodes.size(); ++j) P += l[j] * m_samples[piece.nodes[j]];
+    double worst = 0.;
+    for(Eigen::Index v = 0; v < exact.size() / 3; ++v)
+      worst = (std::max)(worst, (P.segment<3>(3 * v) - exact.segment<3>(3 * v)).norm());
+    return worst / m_diagonal;
+  }
+
+  // --- time curve ---------------------------------------------------------------------------
+
+  std::vector<double> segment_weights(std::size_t segment, double s) const
+  {
+    if(s == 0.) return time_weights(double(segment), m_K, m_curve);
+    if(s == 1.) return time_weights(double(segment + 1), m_K, m_curve);
+    return time_weights(double(segment) + s, m_K, m_curve);
+  }
+
+  template <typename FullInBetween>
+  void set_segment_level(Reduced_piece& piece, unsigned int degree, FullInBetween& full)
+  {
+    piece.degree = degree;
+    piece.nodes.resize(degree + 1);
+    for(unsigned int j = 0; j <= degree; ++j)
+      piece.nodes[j] = sample(segment_weights(piece.segment, chebyshev_lobatto_node(j, degree)), full);
+  }
+
+  template <typename FullInBetween>
+  void build_time_curve(std::size_t max_samples, FullInBetween& full)
+  {
+    const std::size_t segments = m_K - 1;
+    m_pieces.resize(segments);
+    for(std::size_t i = 0; i < segments; ++i) {
+      m_pieces[i].segment = i;
+      set_segment_level(m_pieces[i], 2, full);
+    }
+    // Refine the segment of largest (first: unknown) error while the budget allows.
+    while(true) {
+      Reduced_piece* worst = nullptr;
+      double worst_error = -1.;
+      for(Reduced_piece& p : m_pieces) {
+        const double e = std::isnan(p.estimated_deviation) ? std::numeric_limits<double>::infinity() : p.estimated_deviation;
+        if(e > m_tolerance && e > worst_error && m_samples.size() + p.degree <= max_samples) {
+          worst = &p;
+          worst_error = e;
+        }
+      }
+      if(worst == nullptr) return;
+      const Reduced_piece coarse = *worst;
+      set_segment_level(*worst, 2 * coarse.degree, full);
+      double error = 0.;
+      for(unsigned int j = 1; j < worst->degree; j += 2) { // the new nodes
+        chebyshev_lobatto_weights(coarse.degree, chebyshev_lobatto_node(j, worst->degree), m_lagrange);
+        error = (std::max)(error, deviation(coarse, m_lagrange, worst->nodes[j]));
+      }
+      worst->estimated_deviation = error;
+    }
+  }
+
+  // --- convex hull ----------------------------------------------------------------------------
+
+  std::size_t lattice_size(unsigned int L) const
+  {
+    double c = 1.; // binomial(K - 1 + L, L)
+    for(unsigned int i = 1; i <= L; ++i) c = c * double(m_K - 1 + i) / double(i);
+    return std::size_t(std::lround(c));
+  }
+
+  void monomials(const Reduced_piece& piece, const std::vector<double>& w, Eigen::VectorXd& phi) const
+  {
+    phi.resize(Eigen::Index(piece.exponents.size()));
+    for(std::size_t j = 0; j < piece.exponents.size(); ++j) {
+      double m = 1.;
+      for(std::size_t k = 0; k + 1 < m_K; ++k)
+        for(unsigned int e = 0; e < piece.exponents[j][k]; ++e) m *= w[k + 1];
+      phi[Eigen::Index(j)] = m;
+    }
+  }
+
+  void lattice_weights(const Reduced_piece& piece, const std::vector<double>& w, std::vector<double>& l) const
+  {
+    Eigen::VectorXd phi;
+    monomials(piece, w, phi);
+    const Eigen::VectorXd lv = piece.inverse_vandermonde.transpose() * phi;
+    l.assign(lv.data(), lv.data() + lv.size());
+  }
+
+  template <typename FullInBetween>
+  void set_lattice_level(Reduced_piece& piece, unsigned int L, FullInBetween& full)
+  {
+    piece.degree = L;
+    std::vector<std::vector<unsigned int>> points;
+    integer_tuples(m_K, L, true, points);
+    integer_tuples(m_K - 1, L, false, piece.exponents);
+    piece.nodes.clear();
+    Eigen::MatrixXd V(Eigen::Index(points.size()), Eigen::Index(points.size()));
+    for(std::size_t i = 0; i < points.size(); ++i) {
+      std::vector<double> w(m_K);
+      for(std::size_t k = 0; k < m_K; ++k) w[k] = double(points[i][k]) / double(L);
+      piece.nodes.push_back(sample(w, full));
+      Eigen::VectorXd phi;
+      monomials(piece, w, phi);
+      V.row(Eigen::Index(i)) = phi.transpose();
+    }
+    // The lattice is unisolvent for the polynomials of total degree L: V is invertible.
+    piece.inverse_vandermonde = V.fullPivLu().inverse();
+  }
+
+  template <typename FullInBetween>
+  void build_convex_hull(std::size_t max_samples, FullInBetween& full)
+  {
+    m_pieces.resize(1);
+    Reduced_piece& piece = m_pieces.front();
+    set_lattice_level(piece, 1, full);
+    while(!(piece.estimated_deviation <= m_tolerance) && lattice_size(2 * piece.degree) <= max_samples) {
+      const Reduced_piece coarse = piece;
+      const std::size_t known = m_samples.size();
+      set_lattice_level(piece, 2 * coarse.degree, full);
+      double error = 0.;
+      for(std::size_t s = known; s < m_samples.size(); ++s) {
+        lattice_weights(coarse, m_sample_weights[s], m_lagrange);
+        error = (std::max)(error, deviation(coarse, m_lagrange, s));
+      }
+      piece.estimated_deviation = error;
+    }
+  }
+
+  // --- compression and expansion --------------------------------------------------------------
+
+  /// The mean shape and the principal components of the samples' deviations from it, truncated
+  /// where the samples' rms vertex error stays below a hundredth of the tolerance; the samples
+  /// are released.
+  void compress()
+  {
+    const Eigen::Index N = Eigen::Index(m_samples.size());
+    const Eigen::Index n3 = m_samples.front().size();
+    m_mean = Eigen::VectorXd::Zero(n3);
+    for(const Eigen::VectorXd& s : m_samples) m_mean += s;
+    m_mean /= double(N);
+    for(Eigen::VectorXd& s : m_samples) s -= m_mean;
+    Eigen::MatrixXd G(N, N);
+    for(Eigen::Index i = 0; i < N; ++i)
+      for(Eigen::Index j = 0; j <= i; ++j) G(i, j) = G(j, i) = m_samples[std::size_t(i)].dot(m_samples[std::size_t(j)]);
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(G);
+    const Eigen::VectorXd& lambda = eigen.eigenvalues(); // ascending
+    const Eigen::MatrixXd& vectors = eigen.eigenvectors();
+    // Sum over the samples of their squared distance to the basis = the discarded eigenvalues.
+    const double vertices = double(n3 / 3);
+    const double allowed = vertices * std::pow(0.01 * m_tolerance * m_diagonal, 2);
+    Eigen::Index discarded = 0;
+    double discarded_sum = 0.;
+    while(discarded < N) {
+      const double l = (std::max)(lambda[discarded], 0.);
+      if(discarded_sum + l > allowed && l > 1e-14 * lambda[N - 1]) break;
+      discarded_sum += l;
+      ++discarded;
+    }
+    const Eigen::Index r = N - discarded;
+    m_basis.resize(n3, r);
+    m_coefficients.resize(r, N);
+    for(Eigen::Index c = 0; c < r; ++c) {
+      const Eigen::Index e = N - 1 - c; // largest first
+      const double sigma = std::sqrt(lambda[e]);
+      Eigen::VectorXd u = Eigen::VectorXd::Zero(n3);
+      for(Eigen::Index s = 0; s < N; ++s) u += vectors(s, e) * m_samples[std::size_t(s)];
+      m_basis.col(c) = (u / sigma).cast<float>();
+      for(Eigen::Index s = 0; s < N; ++s) m_coefficients(c, s) = sigma * vectors(s, e);
+    }
+    m_samples.clear();
+    m_samples.shrink_to_fit();
+    m_index.clear();
+  }
+
+  /// P = mean + basis * (coefficients of the piece's nodes, weighted by m_lagrange).
+  void expand(const Reduced_piece& piece, Positions& P) const
+  {
+    const Eigen::Index r = m_basis.cols();
+    Eigen::VectorXf a = Eigen::VectorXf::Zero(r);
+    for(std::size_t j = 0; j < piece.nodes.size(); ++j)
+      a += (m_lagrange[j] * m_coefficients.col(Eigen::Index(piece.nodes[j]))).cast<float>();
+    P.resize(3, m_mean.size() / 3);
+    double* out = P.data();
+    const double* mean = m_mean.data();
+    const float* basis = m_basis.data();
+    const float* coefficients = a.data();
+    const std::size_t rows = std::size_t(m_mean.size()), block = 4096;
+    parallel_for<ConcurrencyTag>((rows + block - 1) / block, [&](std::size_t b) {
+      const std::size_t end = (std::min)(rows, (b + 1) * block);
+      for(std::size_t i = b * block; i < end; ++i) {
+        const float* u = basis + i * std::size_t(r);
+        float sum = 0.f;
+        for(Eigen::Index c = 0; c < r; ++c) sum += u[c] * coefficients[c];
+        out[i] = mean[i] + double(sum);
+      }
+    });
+  }
+
+  std::size_t m_K = 0;
+  Time_curve m_curve = Time_curve::PIECEWISE_LINEAR;
+  Reduced_domain m_domain = Reduced_domain::TIME_CURVE;
+  double m_tolerance = 0., m_diagonal = 1.;
+  std::vector<Reduced_piece> m_pieces;
+  // Set-up only: the full in-betweens, their weights, and the sample of given weights.
+  std::vector<Eigen::VectorXd> m_samples;
+  std::vector<std::vector<double>> m_sample_weights;
+  std::map<std::vector<double>, std::size_t> m_index;
+  // The model.
+  Eigen::VectorXd m_mean;
+  Basis m_basis;                 // 3 #V x modes, float: it is the memory traffic of every in-between
+  Eigen::MatrixXd m_coefficients; // modes x samples
+  mutable std::vector<double> m_lagrange; // work array
+};
+
+} // namespace internal
+} // namespace Isometric_interpolation
+} // namespace CGAL
+
+#endif // CGAL_ISOMETRIC_SHAPE_INTERPOLATION_INTERNAL_REDUCED_MODEL_H
