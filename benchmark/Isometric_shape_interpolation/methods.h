@@ -114,6 +114,30 @@ private:
   CGAL::Isometric_shape_interpolation<Mesh> m_interpolation;
 };
 
+/// Our method in its interactive mode: set-up = construction + add_key_frame() of each key +
+/// precompute_reduced_model() of the time curve (which covers the weights of the benchmarks:
+/// points of the piecewise-linear time curve); every in-between comes from the reduced model.
+class Reduced_isometric_method : public Interpolation_method
+{
+public:
+  explicit Reduced_isometric_method(const Key_frames& keys) : m_interpolation(keys.front())
+  {
+    for(const Mesh& key : keys) m_interpolation.add_key_frame(key);
+    m_precomputation = m_interpolation.precompute_reduced_model();
+  }
+
+  Report blend(const std::vector<double>& weights, Mesh& out) override
+  {
+    return m_interpolation.blend(weights, get(CGAL::vertex_point, out));
+  }
+
+  const ISI::Reduced_model_report& precomputation() const { return m_precomputation; }
+
+private:
+  CGAL::Isometric_shape_interpolation<Mesh> m_interpolation;
+  ISI::Reduced_model_report m_precomputation;
+};
+
 /// The key-frames' positions, read once at set-up, in the order of `vertices()`.
 inline std::vector<Positions> key_frame_positions(const Key_frames& keys)
 {
@@ -185,6 +209,12 @@ inline std::vector<Method> interpolation_methods()
                      IN_QUALITY | IN_SPEED,
                      [](const Key_frames& k) -> std::unique_ptr<Interpolation_method> {
                        return std::make_unique<Isometric_method>(k, direct_frame_solve_options());
+                     }});
+  methods.push_back({"ISI-reduced",
+                     "our method's interactive mode: the reduced model of the time curve (precomputed at set-up)",
+                     IN_QUALITY | IN_SPEED,
+                     [](const Key_frames& k) -> std::unique_ptr<Interpolation_method> {
+                       return std::make_unique<Reduced_isometric_method>(k);
                      }});
   methods.push_back({"ISI-paper", "our method, paper-literal: blended phi, anchor placement, direct frame solve",
                      IN_QUALITY,

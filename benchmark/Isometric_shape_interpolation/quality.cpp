@@ -73,6 +73,9 @@ struct Row
   Report report;             // of the timed in-between
   double time_ms = NaN, setup_ms = NaN;
   double first_ms = NaN; // the first in-between after set-up (ours also analyses the frame pattern there)
+  // ISI-reduced only: rms and largest vertex distance to ISI's in-between, over the bounding-box
+  // diagonal of key-frame 0.
+  double deviation_rms = NaN, deviation_max = NaN;
 
   bool ok() const { return status == "ok"; }
 };
@@ -246,6 +249,10 @@ std::vector<Row> evaluate(const Case& c, const std::vector<Method>& methods, int
   }
   std::cout << "  " << c.name << " / frame solvers done (" << solvers.comparison.rounds << " rounds, "
             << (cpu_seconds() - comparison_start) << " s CPU)\n" << std::flush;
+  // ISI's in-betweens, which ISI-reduced (a later column) is compared with.
+  std::vector<Positions> isi_positions(SEQUENCE_PARAMETERS.size());
+  const Positions key0 = read_positions(c.keys.front(), get(CGAL::vertex_point, c.keys.front()));
+  const double diagonal = (key0.rowwise().maxCoeff() - key0.rowwise().minCoeff()).norm();
   for(const Method& method : methods) {
     if(!c.runs(method.name)) continue;
     Row proto;
@@ -290,6 +297,13 @@ std::vector<Row> evaluate(const Case& c, const std::vector<Method>& methods, int
         if(!all_points_finite(out)) throw std::runtime_error("non-finite output");
       } catch(const std::exception& e) {
         row.status = std::string("failed: ") + e.what();
+      }
+      if(row.ok() && method.name == "ISI") isi_positions[k] = read_positions(out, get(CGAL::vertex_point, out));
+      if(row.ok() && method.name == "ISI-reduced" && isi_positions[k].cols() == key0.cols()) {
+        const Positions P = read_positions(out, get(CGAL::vertex_point, out));
+        const Eigen::VectorXd d = (P - isi_positions[k]).colwise().norm();
+        row.deviation_rms = std::sqrt(d.squaredNorm() / double(d.size())) / diagonal;
+        row.deviation_max = d.maxCoeff() / diagonal;
       }
       if(row.ok()) {
         try {
@@ -448,6 +462,42 @@ void write_markdown(const std::vector<Row>& rows, const std::vector<Case>& cases
     else
       out << r.status << " | | | | | | | |\n";
   }
+}
+
+/// The targets of the interactive mode against the full solve (manual section isi_reduced).
+constexpr double REDUCED_RMS_TARGET = 1e-3, REDUCED_MAX_TARGET = 5e-3, REDUCED_EDGE_EXCESS_TARGET = 1e-3;
+constexpr double REDUCED_PRECOMPUTE_TARGET = 30.; // in-betweens of ISI
+
+/// ISI-reduced against ISI on every case and parameter: deviation, edge-length error above
+/// ISI's, and the costs as multiples of ISI's in-between.
+void write_reduced_markdown(const std::vector<Row>& rows, const std::vector<Case>& cases, std::ostream& out)
+{
+  out << "\n## The interactive mode: ISI-reduced against ISI\n\n"
+         "Deviation: rms and largest vertex distance of ISI-reduced's in-between to ISI's at the same weights, over "
+         "the bounding-box diagonal of key-frame 0 (targets "
+      << fmt(REDUCED_RMS_TARGET) << " and " << fmt(REDUCED_MAX_TARGET)
+      << "). Edge excess: ISI-reduced's rms edge-length error minus ISI's, in percentage points (target <= "
+      << fmt(100. * REDUCED_EDGE_EXCESS_TARGET)
+      << "). Precompute: ISI-reduced's set-up minus ISI's, in ISI in-betweens at that s (target <= "
+      << fmt(REDUCED_PRECOMPUTE_TARGET) << "). Speed-up: ISI's in-between time over ISI-reduced's (CPU, best of the repeats).\n\n"
+         "| case | faces | keys | s | deviation rms | deviation max | edge excess (pp) | precompute (in-betweens) | speed-up | within targets |\n"
+         "|---|---|---|---|---|---|---|---|---|---|\n";
+  for(const Case& c : cases)
+    for(const Row& r : rows) {
+      if(r.case_name != c.name || r.method != "ISI-reduced") continue;
+      const Row* isi = find_row(rows, c.name, "ISI", r.s);
+      if(isi == nullptr || !isi->ok() || !r.ok()) {
+        out << "| " << c.name << " | " << r.faces << " | " << r.keys << " | " << r.s << " | " << r.status << " | | | | | |\n";
+        continue;
+      }
+      const double excess = r.distortion.edge_length_rms - isi->distortion.edge_length_rms;
+      const double precompute = (r.setup_ms - isi->setup_ms) / isi->time_ms;
+      const bool ok = r.deviation_rms <= REDUCED_RMS_TARGET && r.deviation_max <= REDUCED_MAX_TARGET &&
+                      excess <= REDUCED_EDGE_EXCESS_TARGET && precompute <= REDUCED_PRECOMPUTE_TARGET;
+      out << "| " << c.name << " | " << r.faces << " | " << r.keys << " | " << r.s << " | " << fmt(r.deviation_rms) << " | "
+          << fmt(r.deviation_max) << " | " << fmt(100. * excess, "%.2g") << " | " << fmt(precompute, "%.3g") << " | "
+          << fmt(isi->time_ms / r.time_ms, "%.3g") << " | " << (ok ? "yes" : "**no**") << " |\n";
+    }
 }
 
 /// The target of the default frame solver: at most this much slower than the faster of the two.
@@ -765,6 +815,14 @@ bool check(const std::vector<Row>& rows)
       ++checked;
       if(!(e.edge_length_rms > 1e-2)) fail(where + ": LERP rms edge error " + fmt(e.edge_length_rms) + " <= 1e-2 on a roll");
     }
+    if(r.method == "ISI-reduced") {
+      // It approximates ISI: its own targets, not ISI's known answers.
+      ++checked;
+      if(!(r.deviation_rms <= REDUCED_RMS_TARGET && r.deviation_max <= REDUCED_MAX_TARGET))
+        fail(where + ": deviation from ISI rms " + fmt(r.deviation_rms) + ", max " + fmt(r.deviation_max) +
+             " above the targets");
+      continue;
+    }
     if(r.case_name == "rigid_rotation" || r.case_name == "rigid_cylinders") {
       ++checked;
       if(is_ours || r.method == "DG") {
@@ -887,6 +945,7 @@ int main(int argc, char* argv[])
   write_markdown(rows, cases, methods, command, out_dir + "/quality.md");
   {
     std::ofstream md(out_dir + "/quality.md", std::ios::app);
+    write_reduced_markdown(rows, cases, md);
     write_solver_markdown(solver_rows, md);
     write_race_markdown(races, md);
     write_painted_markdown(painted, painted_rows, md);

@@ -204,7 +204,8 @@ void register_benchmarks(const std::vector<Size>& sizes, const std::vector<Metho
     const std::string suffix = "/" + std::to_string(size.faces());
     register_solver_comparison(size);
     for(const Method& m : methods) {
-      if(m.name != "ISI" && m.name != "DG") continue; // set-up of LERP is a copy; ISI-direct = ISI's
+      // Set-up of LERP is a copy; ISI-direct's = ISI's; ISI-reduced's is ISI's + the precomputation.
+      if(m.name != "ISI" && m.name != "DG" && m.name != "ISI-reduced") continue;
       benchmark::RegisterBenchmark((size.prefix() + "setup/" + m.name + suffix).c_str(), [size, m](benchmark::State& state) {
         const Key_frames& keys = cache.key_frames(size);
         std::unique_ptr<Interpolation_method> object;
@@ -229,6 +230,12 @@ void register_benchmarks(const std::vector<Size>& sizes, const std::vector<Metho
           benchmark::ClobberMemory();
         }
         set_counters(state, size);
+        if(const auto* reduced = dynamic_cast<const Reduced_isometric_method*>(&object)) {
+          state.counters["samples"] = double(reduced->precomputation().number_of_samples);
+          state.counters["modes"] = double(reduced->precomputation().number_of_modes);
+          state.counters["precompute_s"] = reduced->precomputation().seconds;
+          state.counters["estimated_deviation"] = reduced->precomputation().estimated_max_deviation;
+        }
       })->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
       if(m.name == "ISI") {
         // Right after ISI: the quality certificate's self-intersection check of its in-between
@@ -241,6 +248,30 @@ void register_benchmarks(const std::vector<Size>& sizes, const std::vector<Metho
             benchmark::DoNotOptimize(pairs);
           }
           state.counters["face_pairs"] = double(pairs);
+          set_counters(state, size);
+        })->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
+      }
+      if(m.name == "ISI-reduced") {
+        // Right after ISI-reduced: the physical floor of its in-between, reading the basis
+        // (streaming as many bytes as the model holds) and writing the output points.
+        benchmark::RegisterBenchmark((size.prefix() + "floor/read_basis" + suffix).c_str(), [size, m](benchmark::State& state) {
+          auto& reduced = dynamic_cast<Reduced_isometric_method&>(cache.set_up(size, m));
+          const std::vector<float> bytes(reduced.precomputation().memory_bytes / sizeof(float), 1.f);
+          for(auto _ : state) {
+            float sum = 0.f;
+            for(float x : bytes) sum += x;
+            benchmark::DoNotOptimize(sum);
+          }
+          state.counters["basis_MB"] = double(reduced.precomputation().memory_bytes) / 1e6;
+          set_counters(state, size);
+        })->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
+        benchmark::RegisterBenchmark((size.prefix() + "floor/write_points" + suffix).c_str(), [size, m](benchmark::State& state) {
+          cache.set_up(size, m);
+          const Positions P = read_positions(cache.key_frames(size).front(), get(CGAL::vertex_point, cache.key_frames(size).front()));
+          for(auto _ : state) {
+            write_positions(P, *cache.out, get(CGAL::vertex_point, *cache.out));
+            benchmark::ClobberMemory();
+          }
           set_counters(state, size);
         })->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
       }

@@ -23,7 +23,7 @@ foreach(case good_input weights missing_file empty_file non_mesh_file truncated_
              isolated_vertex bad_option_values wrong_number_of_weights missing_output_directory
              read_only_output_directory no_partial_output report frames preview quiet_and_progress
              version_and_help solvers frame_solvers polish demo_options demo_next_step certificate
-             painted_weights painted_weights_errors)
+             painted_weights painted_weights_errors reduced)
   add_test(NAME tool_${case} COMMAND bash ${isi_tool_test} ${case} $<TARGET_FILE:isometric_interpolation> ${isi_runs}/tool)
   set_tests_properties(tool_${case} PROPERTIES FIXTURES_REQUIRED isi_demo_key_frames)
 endforeach()

@@ -70,6 +70,8 @@ struct Arguments
   std::string preview;                // empty: none
   std::string solver = "ldlt";
   CGAL::Isometric_interpolation::Options options = tool_options();
+  bool reduced = false;       // --reduced: the shapes from the reduced model
+  bool reduced_check = false; // --reduced-check: and each compared with the full solve
   bool is_quiet = false;
   bool wants_help = false;
   bool wants_version = false;
@@ -229,6 +231,14 @@ inline const std::vector<Option_spec>& option_table()
     {nullptr, "--no-self-intersections", nullptr, "do not look for self-intersections (faster on large meshes; "
                                                   "the report then gives null for them)",
      [](Arguments& a, const std::string&, const std::string&) { a.options.count_self_intersections = false; }},
+    {nullptr, "--reduced", nullptr, "interactive mode: precompute the reduced model of the in-betweens (of the time "
+                                    "curve for -n and -t, of the convex hull of the key-frames for -w) and make every "
+                                    "shape from it; the report gives the precomputation and every shape's time",
+     [](Arguments& a, const std::string&, const std::string&) { a.reduced = true; }},
+    {nullptr, "--reduced-check", nullptr, "with --reduced (which it implies): also make every shape by the full solve "
+                                          "and report its deviation (rms and largest vertex distance over the "
+                                          "bounding-box diagonal of key-frame 0)",
+     [](Arguments& a, const std::string&, const std::string&) { a.reduced = a.reduced_check = true; }},
     {nullptr, "--preview", "FILE.svg", "a picture of the key-frames, the shapes produced and their vertex LERP",
      [](Arguments& a, const std::string&, const std::string& v) { a.preview = v; }},
     {"-q", "--quiet", nullptr, "no progress and no summary on stderr (errors are still printed)",

@@ -106,6 +106,8 @@ inline Plan make_plan(const Arguments& a)
   if(is_painted && plan.is_demo) throw Usage_error("--vertex-weights needs key-frame files");
   if(!plan.is_demo && a.key_frames.size() < 2)
     throw Usage_error(a.key_frames[0] + ": one key-frame given; an interpolation needs at least two");
+  if(a.reduced && is_painted) throw Usage_error("--reduced excludes --vertex-weights: the reduced model covers global blends only");
+  if(a.reduced && a.options.polish) throw Usage_error("--reduced excludes the polish: the reduced model interpolates unpolished in-betweens");
   plan.is_sequence = plan.is_demo || a.frames;
   if(a.format && !plan.is_sequence) throw Usage_error("--format applies to -n only; for one shape the extension of -o gives the format");
 
@@ -382,6 +384,28 @@ int run(const Arguments& a, const Plan& plan, const std::vector<Mesh>& key_frame
   record.set_up_seconds = seconds_since(clock);
   record.number_of_components = interpolation->number_of_connected_components();
 
+  // The interactive mode: the reduced model of what the run asks for (blend weights: the convex
+  // hull; times: the time curve), and with --reduced-check a second object for the full solves.
+  std::optional<Interpolation> full;
+  double diagonal = 1.;
+  if(a.reduced) {
+    CGAL::Isometric_interpolation::Reduced_model_options reduced_options;
+    const bool is_hull = plan.shapes.front().weights.has_value();
+    reduced_options.domain = is_hull ? CGAL::Isometric_interpolation::Reduced_domain::CONVEX_HULL
+                                     : CGAL::Isometric_interpolation::Reduced_domain::TIME_CURVE;
+    record.reduced_domain = is_hull ? "convex_hull" : "time_curve";
+    if(!a.is_quiet) std::cerr << "precomputing the reduced model...\n";
+    record.reduced_model = interpolation->precompute_reduced_model(reduced_options);
+    if(a.reduced_check) {
+      full.emplace(reference, a.options);
+      for(const Mesh& key_frame : key_frames) full->add_key_frame(key_frame);
+      const CGAL::Bbox_3 box = CGAL::bbox_3(reference.points().begin(), reference.points().end());
+      diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                           CGAL::square(box.zmax() - box.zmin()));
+      if(!(diagonal > 0.)) diagonal = 1.;
+    }
+  }
+
   // Key-frame positions for vertex LERP, in the order of the reference's vertices.
   std::vector<std::vector<Kernel::Vector_3>> key_positions(K);
   for(std::size_t i = 0; i < K; ++i)
@@ -394,7 +418,7 @@ int run(const Arguments& a, const Plan& plan, const std::vector<Mesh>& key_frame
   const bool shows_progress = plan.is_sequence && !a.is_quiet && is_stderr_a_terminal();
   output_directory.make();
 
-  Mesh shape(reference), lerp(reference);
+  Mesh shape(reference), lerp(reference), full_shape(reference);
   // Edge indices are those of the reference in every copy: one map serves both shapes.
   const Target_map target = shape.add_property_map<Mesh::Edge_index, CGAL::Isometric_interpolation::Edge_coordinates>(
                                     "e:isi_blended_coordinates").first;
@@ -424,8 +448,23 @@ int run(const Arguments& a, const Plan& plan, const std::vector<Mesh>& key_frame
     if(shows_progress) std::cerr << "\rshape " << (k + 1) << "/" << plan.shapes.size() << std::flush;
 
     clock = Clock::now();
-    s.blend = entry.painted_scale ? interpolation->blend_painted(vertex_weights, shape) : interpolation->blend(s.weights, shape);
+    // A time goes to interpolate(): the reduced model of a cubic time curve is indexed by time.
+    s.blend = entry.painted_scale ? interpolation->blend_painted(vertex_weights, shape)
+              : entry.time        ? interpolation->interpolate(*entry.time, shape)
+                                  : interpolation->blend(s.weights, shape);
     s.blend_seconds = seconds_since(clock);
+    if(full) {
+      if(entry.time) full->interpolate(*entry.time, full_shape);
+      else full->blend(s.weights, full_shape);
+      double sum = 0., worst = 0.;
+      for(Mesh::Vertex_index v : shape.vertices()) {
+        const double d2 = CGAL::squared_distance(shape.point(v), full_shape.point(v));
+        sum += d2;
+        worst = (std::max)(worst, d2);
+      }
+      s.reduced_deviation_rms = std::sqrt(sum / double(num_vertices(shape))) / diagonal;
+      s.reduced_deviation_max = std::sqrt(worst) / diagonal;
+    }
 
     clock = Clock::now();
     std::size_t index = 0;
@@ -514,6 +553,22 @@ inline void print_summary(const Plan& plan, const Run_record& run, std::ostream&
     const Shape_record& s = run.shapes.front();
     out << (s.file.empty() ? std::string("computed") : "wrote " + s.file) << " at " << parameter_label(s)
         << ": edge-length error rms " << percent(s.method) << " (vertex LERP " << percent(s.lerp) << ")\n";
+  }
+  if(run.reduced_model) {
+    const CGAL::Isometric_interpolation::Reduced_model_report& r = *run.reduced_model;
+    double seconds = 0., worst = -1.;
+    std::size_t from_model = 0;
+    for(const Shape_record& s : run.shapes) {
+      seconds += s.blend_seconds;
+      if(s.blend.used_reduced_model) ++from_model;
+      if(s.reduced_deviation_max) worst = (std::max)(worst, *s.reduced_deviation_max);
+    }
+    out << "reduced model (" << run.reduced_domain << "): " << r.number_of_samples << " full in-betweens, " << r.number_of_modes
+        << " modes, precomputed in " << r.seconds << " s, estimated deviation " << r.estimated_max_deviation
+        << (r.reached_tolerance ? "" : " (above the tolerance: the sample budget ran out)") << "; " << from_model << " of "
+        << run.shapes.size() << " shapes from it, " << 1e3 * seconds / double(run.shapes.size()) << " ms per shape";
+    if(worst >= 0.) out << "; largest deviation from the full solve " << worst << " of the diagonal";
+    out << "\n";
   }
 }
 

@@ -44,6 +44,8 @@ struct Shape_record
   // attempt: its cost) and energies.
   CGAL::Isometric_interpolation::Report blend;
   Measured_errors method, lerp;
+  // With --reduced-check: rms and largest vertex distance to the full solve / bounding-box diagonal.
+  std::optional<double> reduced_deviation_rms, reduced_deviation_max;
   double blend_seconds = 0., measure_seconds = 0., write_seconds = 0.;
 };
 
@@ -60,6 +62,9 @@ struct Run_record
   unsigned int polish_iterations = 0;
   double bending_weight = 0.;
   bool self_intersections = true;
+  // With --reduced: what the precomputation reported, and the domain it covers.
+  std::optional<CGAL::Isometric_interpolation::Reduced_model_report> reduced_model;
+  std::string reduced_domain;
   double read_seconds = 0., set_up_seconds = 0., total_seconds = 0.;
   std::vector<Shape_record> shapes;
 };
@@ -124,7 +129,18 @@ inline std::string to_json(const Run_record& run)
       << ", \"solver\": " << in::string(run.solver) << ", \"frame_solver\": " << in::string(run.frame_solver)
       << ", \"polish\": " << (run.polish ? "true" : "false") << ", \"polish_iterations\": " << run.polish_iterations
       << ", \"bending_weight\": " << in::number(run.bending_weight)
-      << ", \"self_intersections\": " << (run.self_intersections ? "true" : "false") << "},\n"
+      << ", \"self_intersections\": " << (run.self_intersections ? "true" : "false") << "},\n";
+  if(run.reduced_model) {
+    const CGAL::Isometric_interpolation::Reduced_model_report& r = *run.reduced_model;
+    out << "  \"reduced_model\": {\"domain\": " << in::string(run.reduced_domain) << ", \"precompute_seconds\": "
+        << in::number(r.seconds) << ", \"samples\": " << r.number_of_samples << ", \"modes\": " << r.number_of_modes
+        << ", \"degrees\": [";
+    for(std::size_t i = 0; i < r.degrees.size(); ++i) out << (i ? ", " : "") << r.degrees[i];
+    out << "], \"estimated_max_deviation\": " << in::number(r.estimated_max_deviation)
+        << ", \"reached_tolerance\": " << (r.reached_tolerance ? "true" : "false") << ", \"memory_bytes\": " << r.memory_bytes
+        << "},\n";
+  }
+  out
       << "  \"timings\": {\"read\": " << in::number(run.read_seconds) << ", \"set_up\": " << in::number(run.set_up_seconds)
       << ", \"total\": " << in::number(run.total_seconds) << "},\n  \"shapes\": [";
   for(std::size_t i = 0; i < run.shapes.size(); ++i) {
@@ -146,6 +162,12 @@ inline std::string to_json(const Run_record& run)
         << in::string(s.blend.frame_solver_used == CGAL::Isometric_interpolation::Frame_solver::DIRECT ? "direct" : "cg")
         << ", \"frame_solver_choice\": " << in::string(s.blend.frame_solver_choice)
         << ", \"direct_frame_solver_fallback\": " << (s.blend.used_direct_frame_solver_fallback ? "true" : "false")
+        << ", \"reduced_model\": {\"used\": " << (s.blend.used_reduced_model ? "true" : "false")
+        << ", \"choice\": " << in::string(s.blend.reduced_model_choice) << ", \"deviation\": "
+        << (s.reduced_deviation_rms ? "{\"rms\": " + in::number(*s.reduced_deviation_rms) + ", \"max\": " +
+                                        in::number(*s.reduced_deviation_max) + "}"
+                                    : std::string("null"))
+        << "}"
         << ", \"polish\": {\"iterations\": " << s.blend.polish_iterations
         << ", \"factorizations\": " << s.blend.polish_factorizations << ", \"initial_energy\": "
         << in::number(s.blend.polish_initial_energy) << ", \"final_energy\": " << in::number(s.blend.polish_final_energy) << "}"

@@ -9,7 +9,9 @@
 #include "test_support.h"
 
 #include <array>
+#include <cmath>
 #include <functional>
+#include <limits>
 
 using namespace ISI_test;
 
@@ -557,4 +559,179 @@ TEST(Painted, Bad_painted_weights_are_refused_naming_the_vertex)
   w[v3] = {1.5, -0.5}; // extrapolating weights are fine
   EXPECT_NO_THROW(interpolation.blend_painted(w, out));
   EXPECT_TRUE(all_finite(positions(out)));
+}
+
+// =============================================================================================
+// The reduced model (manual section isi_reduced): its in-betweens against the full solve's
+
+namespace {
+
+/// rms and largest vertex distance between A and B, and the difference of their rms
+/// edge-length errors against `target` (A's minus B's), as fractions of `diagonal`.
+struct Deviation
+{
+  double rms = 0., max = 0., edge_rms_excess = 0.;
+};
+
+Deviation deviation(const Mesh& reduced, const Mesh& full, const Coordinates& target, double diagonal)
+{
+  const Positions A = positions(reduced), B = positions(full);
+  Deviation d;
+  d.rms = std::sqrt((A - B).colwise().squaredNorm().mean()) / diagonal;
+  d.max = max_distance(A, B) / diagonal;
+  d.edge_rms_excess = distortion(reduced, target).edge_length_rms - distortion(full, target).edge_length_rms;
+  return d;
+}
+
+/// Checks the in-between of the reduced model `r` at time t (or weights w) against the full
+/// solve of `full`: the targets of the interactive mode (rms 1e-3, max 5e-3 of the diagonal,
+/// edge-length error at most 0.1 percentage point above the full solve's).
+void expect_within_targets(Interpolation& r, Interpolation& full, const Mesh& reference, const std::vector<double>& w,
+                           double max_bound, const std::string& what)
+{
+  SCOPED_TRACE(what);
+  Mesh a(reference), b(reference);
+  const Report report = r.blend(w, a);
+  EXPECT_TRUE(report.used_reduced_model) << report.reduced_model_choice;
+  full.blend(w, b);
+  const Deviation d = deviation(a, b, blended_coordinates(full, reference, w), bbox_diagonal(positions(reference)));
+  EXPECT_LE(d.rms, 1e-3);
+  EXPECT_LE(d.max, (std::min)(5e-3, max_bound));
+  EXPECT_LE(d.edge_rms_excess, 1e-3);
+}
+
+} // namespace
+
+TEST(Reduced, Two_key_frames_reproduce_the_key_frames_and_the_full_solve_between_the_samples)
+{
+  const Mesh k0 = ISI_support::to_mesh<Mesh>(ISI_support::bent_tube(24, 48, 0.5, 6., 0.));
+  const Mesh k1 = ISI_support::to_mesh<Mesh>(ISI_support::bent_tube(24, 48, 0.5, 6., PI));
+  Interpolation reduced(k0), full(k0);
+  for(const Mesh* k : {&k0, &k1}) {
+    reduced.add_key_frame(*k);
+    full.add_key_frame(*k);
+  }
+  EXPECT_FALSE(reduced.has_reduced_model());
+  const ISI::Reduced_model_report report = reduced.precompute_reduced_model();
+  ASSERT_TRUE(reduced.has_reduced_model());
+  EXPECT_TRUE(report.reached_tolerance) << report.estimated_max_deviation;
+  EXPECT_LE(report.estimated_max_deviation, ISI::Reduced_model_options().tolerance);
+  EXPECT_LE(report.number_of_samples, ISI::Reduced_model_options().max_samples);
+  EXPECT_GE(report.number_of_modes, 2u);
+  ASSERT_EQ(report.degrees.size(), 1u);
+  const double diagonal = bbox_diagonal(positions(k0));
+  Mesh out(k0);
+  // The key-frames are samples: reproduced up to the float basis and its truncation.
+  for(int key = 0; key < 2; ++key) {
+    const Report r = reduced.interpolate(double(key), out);
+    EXPECT_TRUE(r.used_reduced_model);
+    EXPECT_LE(max_distance(positions(out), positions(key == 0 ? k0 : k1)), 1e-5 * diagonal) << "key-frame " << key;
+  }
+  // A sample: a Chebyshev-Lobatto node of the finest degree.
+  const double node = 0.5 * (1. - std::cos(PI / double(report.degrees.front())));
+  expect_within_targets(reduced, full, k0, {1. - node, node}, 1e-5, "a sample");
+  // Between the samples, where the interpolation approximates.
+  for(double s = 0.1; s < 0.95; s += 0.1) expect_within_targets(reduced, full, k0, {1. - s, s}, 1e-4, "s = " + std::to_string(s));
+  // Outside the convex hull the full solve runs, and says why.
+  const Report outside = reduced.blend({-0.25, 1.25}, out);
+  EXPECT_FALSE(outside.used_reduced_model);
+  EXPECT_NE(outside.reduced_model_choice.find("does not cover"), std::string::npos) << outside.reduced_model_choice;
+  Mesh expected(k0);
+  full.blend({-0.25, 1.25}, expected);
+  EXPECT_LE(max_distance(positions(out), positions(expected)), 1e-9 * diagonal);
+  // A new key-frame invalidates the model.
+  reduced.add_key_frame(k0);
+  EXPECT_FALSE(reduced.has_reduced_model());
+  EXPECT_FALSE(reduced.interpolate(0.5, out).used_reduced_model);
+}
+
+TEST(Reduced, Three_key_frames_on_the_time_curve_and_over_the_convex_hull)
+{
+  const Mesh k0 = ISI_support::to_mesh<Mesh>(ISI_support::bent_tube(16, 32, 0.5, 6., 0.));
+  const Mesh k1 = ISI_support::to_mesh<Mesh>(ISI_support::bent_tube(16, 32, 0.5, 6., 0.5 * PI));
+  const Mesh k2 = ISI_support::to_mesh<Mesh>(ISI_support::bent_tube(16, 32, 0.5, 6., 0.5 * PI, 0.6 * PI));
+  Interpolation curve(k0), hull(k0), full(k0);
+  for(const Mesh* k : {&k0, &k1, &k2})
+    for(Interpolation* i : {&curve, &hull, &full}) i->add_key_frame(*k);
+  const ISI::Reduced_model_report on_curve = curve.precompute_reduced_model();
+  EXPECT_EQ(on_curve.degrees.size(), 2u); // a piece per key-frame segment
+  EXPECT_TRUE(on_curve.reached_tolerance) << on_curve.estimated_max_deviation;
+  ISI::Reduced_model_options hull_options;
+  hull_options.domain = ISI::Reduced_domain::CONVEX_HULL;
+  const ISI::Reduced_model_report on_hull = hull.precompute_reduced_model(hull_options);
+  EXPECT_EQ(on_hull.degrees.size(), 1u);
+  EXPECT_LE(on_hull.number_of_samples, hull_options.max_samples);
+  for(double s = 0.1; s < 0.95; s += 0.1) {
+    const std::vector<double> w = full.time_weights(2. * s);
+    expect_within_targets(curve, full, k0, w, 1e-3, "time curve, s = " + std::to_string(s));
+    expect_within_targets(hull, full, k0, w, 5e-3, "convex hull, s = " + std::to_string(s));
+  }
+  // Inside the hull, off the time curve: only the hull's model covers them.
+  std::mt19937 rng(20261216);
+  std::gamma_distribution<double> gamma(1.);
+  for(int trial = 0; trial < 5; ++trial) {
+    std::vector<double> w(3);
+    for(double& x : w) x = gamma(rng);
+    const double sum = w[0] + w[1] + w[2];
+    for(double& x : w) x /= sum;
+    expect_within_targets(hull, full, k0, w, 5e-3, "random weights " + std::to_string(trial));
+    Mesh out(k0);
+    EXPECT_FALSE(curve.blend(w, out).used_reduced_model);
+  }
+  Mesh out(k0);
+  for(int key = 0; key < 3; ++key) {
+    const Mesh& k = key == 0 ? k0 : (key == 1 ? k1 : k2);
+    for(Interpolation* i : {&curve, &hull}) {
+      i->interpolate(double(key), out);
+      EXPECT_LE(max_distance(positions(out), positions(k)), 1e-5 * bbox_diagonal(positions(k0))) << "key-frame " << key;
+    }
+  }
+}
+
+TEST(Reduced, Open_mesh_with_several_components_and_an_isolated_vertex)
+{
+  Triangle_soup hinge;
+  hinge.points = {{0., 0., 0.}, {1., 0., 0.}, {0.3, std::cos(1.), std::sin(1.)}, {0.7, -1.2, 0.}};
+  hinge.triangles = {{0, 1, 2}, {1, 0, 3}};
+  Triangle_soup several = concatenated(ISI_support::rolled_strip(12, 3, 3., 1., 0.),
+                                       translated(ISI_support::bent_tube(8, 12, 0.4, 2., 0., 0., false), 0., 4., 0.));
+  several = concatenated(several, translated(hinge, 4., 0., 0.));
+  several.points.push_back({9., 9., 9.});
+  Triangle_soup bent = concatenated(ISI_support::rolled_strip(12, 3, 3., 1., 1.5 * PI),
+                                    translated(ISI_support::bent_tube(8, 12, 0.4, 2., 0.5 * PI, 0., false), 0., 4., 0.));
+  bent = concatenated(bent, translated(ISI_support::rotated(hinge, 0., 0., 1., 1.), 4., 0., 1.));
+  bent.points.push_back({8., 9., 10.});
+  const Mesh k0 = ISI_support::to_mesh<Mesh>(several), k1 = ISI_support::to_mesh<Mesh>(bent);
+  Interpolation reduced(k0), full(k0);
+  EXPECT_EQ(reduced.number_of_connected_components(), 3u);
+  for(const Mesh* k : {&k0, &k1}) {
+    reduced.add_key_frame(*k);
+    full.add_key_frame(*k);
+  }
+  const ISI::Reduced_model_report report = reduced.precompute_reduced_model();
+  EXPECT_TRUE(report.reached_tolerance) << report.estimated_max_deviation;
+  for(double s = 0.1; s < 0.95; s += 0.2) expect_within_targets(reduced, full, k0, {1. - s, s}, 1e-3, "s = " + std::to_string(s));
+}
+
+TEST(Reduced, Bad_settings_are_refused)
+{
+  const Mesh k0 = strip_mesh();
+  Interpolation interpolation(k0);
+  interpolation.add_key_frame(k0);
+  EXPECT_THROW(interpolation.precompute_reduced_model(), ISI::Invalid_input); // one key-frame
+  interpolation.add_key_frame(k0);
+  ISI::Reduced_model_options options;
+  options.tolerance = 0.;
+  EXPECT_THROW(interpolation.precompute_reduced_model(options), ISI::Invalid_input);
+  options.tolerance = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(interpolation.precompute_reduced_model(options), ISI::Invalid_input);
+  options = ISI::Reduced_model_options();
+  options.max_samples = 2; // the coarsest interpolation of a segment needs three
+  try {
+    interpolation.precompute_reduced_model(options);
+    ADD_FAILURE() << "no exception";
+  } catch(const ISI::Invalid_input& e) {
+    EXPECT_NE(std::string(e.what()).find("max_samples"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(interpolation.has_reduced_model());
 }

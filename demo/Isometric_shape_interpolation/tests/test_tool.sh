@@ -558,6 +558,36 @@ EOF
   json_check seq.json "[s['painted']['scale'] for s in r['shapes']] == [0, 0.25, 0.5, 0.75, 1]" \
     "all(s['time'] is None and s['weights'] is None for s in r['shapes'])"
   ;;
+reduced)
+  # The interactive mode on the demo's key-frames: a sequence and a blend from the reduced model,
+  # each shape checked against the full solve, the precomputation reported.
+  run -n 9 --reduced-check --no-self-intersections -o seq --report r.json "$k0" "$k1"
+  expect_status 0
+  { [ -s seq/frame_0008.off ] && [ ! -e seq/frame_0009.off ]; } || fail "-n 9 --reduced did not write 9 frames"
+  json_check r.json "r['reduced_model']['domain'] == 'time_curve'" \
+    "3 <= r['reduced_model']['samples'] <= 30" "r['reduced_model']['modes'] >= 1" \
+    "r['reduced_model']['reached_tolerance'] is True" "r['reduced_model']['precompute_seconds'] > 0" \
+    "all(s['reduced_model']['used'] for s in r['shapes'])" \
+    "all(s['reduced_model']['deviation']['max'] <= 5e-3 and s['reduced_model']['deviation']['rms'] <= 1e-3 for s in r['shapes'])" \
+    "max(s['reduced_model']['deviation']['max'] for s in r['shapes']) > 0"
+  grep -q "reduced model (time_curve)" err.txt || fail "no summary of the reduced model on stderr"
+  run -w 0.3,0.7 --reduced -o blend.off --report w.json "$k0" "$k1"
+  expect_status 0
+  json_check w.json "r['reduced_model']['domain'] == 'convex_hull'" "r['shapes'][0]['reduced_model']['used'] is True" \
+    "r['shapes'][0]['reduced_model']['deviation'] is None"
+  # Weights outside the hull: the full solve, and the report says why.
+  run -w -0.25,1.25 --reduced -o outside.off --report o.json "$k0" "$k1"
+  expect_status 0
+  json_check o.json "r['shapes'][0]['reduced_model']['used'] is False" \
+    "'does not cover' in r['shapes'][0]['reduced_model']['choice']"
+  # What it does not cover is refused before anything is computed.
+  run --reduced --polish -o x.off "$k0" "$k1"
+  expect_error "--reduced" "polish"
+  printf '0.5 0.5\n%.0s' $(seq 1 2000) > uniform.txt
+  run --reduced --vertex-weights uniform.txt -o x.off "$k0" "$k1"
+  expect_error "--reduced" "--vertex-weights"
+  [ ! -e x.off ] || fail "a refused run wrote its output"
+  ;;
 painted_weights_errors)
   nv=$(sed -n 2p "$k0" | awk '{print $1}')
   good() { python3 -c "import sys; print(''.join('0.25 0.75\n' for _ in range(int(sys.argv[1]))), end='')" "$1"; }

@@ -160,17 +160,20 @@ inline Matrix3 rotation_exp(const Vector3& w)
   return Eigen::AngleAxisd(angle, w / angle).toRotationMatrix();
 }
 
-/// The weighted mean of the rotations R_i (weights summing to one, negative ones extrapolate):
-/// the fixed point of R <- R exp(sum_i w_i log(R^T R_i)), started from the rotation of largest
-/// weight. For two rotations with weights (1-t, t) it is the slerp, reached in one step; a
-/// rotation of weight zero plays no part. A blend around one fixed reference rotation instead
-/// would depend on that reference, and jump wherever the reference is unstable (the alignment
-/// of an in-between onto a key-frame of weight zero far from it).
+/// The weighted mean of the rotations R_i (weights summing to one): the fixed point of
+/// R <- R exp(sum_i w_i log(R^T R_i)), started from the rotation of largest weight. For two
+/// rotations with weights (1-t, t) it is the slerp, reached in one step; a rotation of weight
+/// zero plays no part. A blend around one fixed reference rotation instead would depend on that
+/// reference, and jump wherever the reference is unstable (the alignment of an in-between onto
+/// a key-frame of weight zero far from it). With a negative weight (extrapolation) the result
+/// is that first step only: the geodesic extension for two rotations, where the iteration could
+/// wrap past a half turn and leave it.
 inline Matrix3 blend_rotations(const std::vector<Matrix3>& rotations, const std::vector<double>& weights)
 {
   const std::size_t start = std::size_t(std::max_element(weights.begin(), weights.end()) - weights.begin());
+  const bool extrapolates = *std::min_element(weights.begin(), weights.end()) < 0.;
   Matrix3 R = rotations[start];
-  for(int iteration = 0; iteration < 50; ++iteration) {
+  for(int iteration = 0; iteration < (extrapolates ? 1 : 50); ++iteration) {
     Vector3 step = Vector3::Zero();
     for(std::size_t i = 0; i < rotations.size(); ++i)
       if(weights[i] != 0.) step += weights[i] * rotation_log(R.transpose() * rotations[i]);
