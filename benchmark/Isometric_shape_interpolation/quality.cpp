@@ -7,7 +7,7 @@
 // key-frame sequence (t = s (K - 1) for K key-frames).
 //
 //   quality [--quick] [--check] [--data DIR] [--out DIR] [--repeat N] [--case SUBSTRING] [--s LIST]
-//           [--proportioned LIST]
+//           [--proportioned LIST] [--methods LIST] [--no-solver-comparison]
 //
 // Every method is judged against the same target: the blended coordinates of our method with
 // the default options (`blended_coordinates()`), measured by `measure_distortion()`.
@@ -16,6 +16,9 @@
 // and exits 1 when one fails. --s 0.1,0.2,... evaluates other parameters (the summaries are at
 // s = 0.5). --proportioned 10k,100k (the default; "" for none, 400k also possible) gives the
 // sizes of the large non-isometric cases (key_frame_families.h), left out by --quick.
+// --methods ISI,ISI-reduced,... keeps these columns only (ISI, the reference of the others, always);
+// --no-solver-comparison leaves the frame-solver comparison out. With --methods the energy race
+// runs only if both polish methods are listed, and the painted cases are left out.
 // Every case also gets the frame-solver comparison (frame_solver_comparison.h).
 
 #include "frame_solver_comparison.h"
@@ -218,6 +221,7 @@ struct Solver_row
 /// (at most 15); one on the cases where a round takes more than a minute. --quick (ctest) stops
 /// after 3 rounds once they took a quarter of a second.
 Round_budget solver_rounds = {3, 15, 1., 60.};
+bool compares_solvers = true; // --no-solver-comparison
 
 std::vector<Row> evaluate(const Case& c, const std::vector<Method>& methods, int repeat, Solver_row& solvers)
 {
@@ -243,7 +247,8 @@ std::vector<Row> evaluate(const Case& c, const std::vector<Method>& methods, int
   solvers.faces = num_faces(c.keys.front());
   const double comparison_start = cpu_seconds();
   try {
-    solvers.comparison = compare_frame_solvers(c.keys, weights, solver_rounds);
+    if(compares_solvers) solvers.comparison = compare_frame_solvers(c.keys, weights, solver_rounds);
+    else solvers.status = "not run (--no-solver-comparison)";
   } catch(const std::exception& e) {
     solvers.status = std::string("failed: ") + e.what();
   }
@@ -848,6 +853,7 @@ int main(int argc, char* argv[])
   std::string data_dir = std::string(ISI_SOURCE_DIR) + "/../shared/data", out_dir = ".", only;
   std::string command = "quality";
   std::string proportioned_sizes = "10k,100k";
+  std::string method_list; // --methods; empty: all
   for(int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     command += " " + a;
@@ -869,6 +875,8 @@ int main(int argc, char* argv[])
     else if(a == "--repeat") repeat = (std::max)(1, std::atoi(value().c_str()));
     else if(a == "--case") only = value();
     else if(a == "--proportioned") proportioned_sizes = value();
+    else if(a == "--methods") method_list = value();
+    else if(a == "--no-solver-comparison") compares_solvers = false;
     else if(a == "--s") {
       SEQUENCE_PARAMETERS.clear();
       std::stringstream in(value());
@@ -882,15 +890,18 @@ int main(int argc, char* argv[])
     else {
       std::cerr << "usage: " << argv[0]
                 << " [--quick] [--check] [--data DIR] [--out DIR] [--repeat N] [--case SUBSTRING] [--s LIST]"
-                   " [--proportioned LIST]\n";
+                   " [--proportioned LIST] [--methods LIST] [--no-solver-comparison]\n";
       return 2;
     }
   }
   ::mkdir(out_dir.c_str(), 0755);
 
   std::vector<Method> methods;
+  const std::vector<std::string> wanted = split_list(method_list);
   for(const Method& m : interpolation_methods())
-    if(m.use & IN_QUALITY) methods.push_back(m);
+    if((m.use & IN_QUALITY) &&
+       (wanted.empty() || m.name == "ISI" || std::find(wanted.begin(), wanted.end(), m.name) != wanted.end()))
+      methods.push_back(m);
 
   std::vector<Case> cases = generated_cases();
   for(Case& c : data_cases(data_dir, quick)) cases.push_back(std::move(c));
@@ -921,9 +932,13 @@ int main(int argc, char* argv[])
     }
   }
 
+  auto has_method = [&](const std::string& name) {
+    return std::any_of(methods.begin(), methods.end(), [&](const Method& m) { return m.name == name; });
+  };
   std::vector<Energy_race> races;
   for(const Case& c : cases)
-    if(num_faces(c.keys.front()) <= RACE_MAX_FACES && c.runs("ISI-polish") && c.runs("GN-key0")) {
+    if(num_faces(c.keys.front()) <= RACE_MAX_FACES && c.runs("ISI-polish") && c.runs("GN-key0") &&
+       has_method("ISI-polish") && has_method("GN-key0")) {
       std::cout << "energy race " << c.name << " ..." << std::flush;
       races.push_back(race(c, repeat));
       std::cout << " " << races.back().status << "\n";
@@ -931,7 +946,8 @@ int main(int argc, char* argv[])
 
   std::vector<Painted_case> painted;
   for(Painted_case& c : painted_cases())
-    if((only.empty() || c.name.find(only) != std::string::npos) && !(quick && num_faces(c.keys.front()) > 10000))
+    if(wanted.empty() && (only.empty() || c.name.find(only) != std::string::npos) &&
+       !(quick && num_faces(c.keys.front()) > 10000))
       painted.push_back(std::move(c));
   std::vector<Painted_row> painted_rows;
   for(const Painted_case& c : painted) {

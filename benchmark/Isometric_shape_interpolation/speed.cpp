@@ -256,10 +256,9 @@ void register_benchmarks(const std::vector<Size>& sizes, const std::vector<Metho
         // (streaming as many bytes as the model holds) and writing the output points.
         benchmark::RegisterBenchmark((size.prefix() + "floor/read_basis" + suffix).c_str(), [size, m](benchmark::State& state) {
           auto& reduced = dynamic_cast<Reduced_isometric_method&>(cache.set_up(size, m));
-          const std::vector<float> bytes(reduced.precomputation().memory_bytes / sizeof(float), 1.f);
+          const Eigen::VectorXf bytes = Eigen::VectorXf::Ones(Eigen::Index(reduced.precomputation().memory_bytes / sizeof(float)));
           for(auto _ : state) {
-            float sum = 0.f;
-            for(float x : bytes) sum += x;
+            const float sum = bytes.sum(); // vectorized: the memory traffic is the cost
             benchmark::DoNotOptimize(sum);
           }
           state.counters["basis_MB"] = double(reduced.precomputation().memory_bytes) / 1e6;

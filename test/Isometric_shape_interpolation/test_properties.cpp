@@ -726,7 +726,7 @@ TEST(Reduced, Bad_settings_are_refused)
   options.tolerance = std::numeric_limits<double>::quiet_NaN();
   EXPECT_THROW(interpolation.precompute_reduced_model(options), ISI::Invalid_input);
   options = ISI::Reduced_model_options();
-  options.max_samples = 2; // the coarsest interpolation of a segment needs three
+  options.max_samples = 3; // the coarsest interpolation of a segment needs four
   try {
     interpolation.precompute_reduced_model(options);
     ADD_FAILURE() << "no exception";

@@ -26,8 +26,9 @@ enum class Reduced_domain {
   TIME_CURVE,
   /// Every blend of the key-frames with non-negative weights (their convex hull), for `blend()`
   /// and `interpolate()`. Its sample count grows with the dimension of the hull, `K-1`: within
-  /// the default sample budget the interpolation is of degree 16 for two key-frames, 4 for three,
-  /// 2 for four to seven and 1 (vertex interpolation of the key-frames) for eight.
+  /// the default sample budget the interpolation is of degree at most 4 for three key-frames, 2
+  /// for four to seven and 1 (vertex interpolation of the key-frames) for eight; for two
+  /// key-frames it is the time curve's.
   CONVEX_HULL
 };
 
@@ -41,9 +42,10 @@ struct Reduced_model_options
   /// from the full in-between, as a fraction of the bounding-box diagonal of key-frame 0, is
   /// at most this, or the sample budget is spent. Positive.
   double tolerance = 2e-4;
-  /// The most full in-betweens the precomputation computes (its cost); at least 3 for
-  /// `Reduced_domain::TIME_CURVE` and two key-frames, and enough for the coarsest
-  /// interpolation of the domain in general (`3K-2` samples for `TIME_CURVE`, `K` for `CONVEX_HULL`).
+  /// The most full in-betweens the precomputation computes (its cost): at least the coarsest
+  /// interpolation of the domain, `3K-2` samples for `Reduced_domain::TIME_CURVE` (degree 3 on
+  /// every segment) and `K` for `Reduced_domain::CONVEX_HULL` of three or more key-frames. With
+  /// the default, a segment of the time curve reaches degree 24 at most (25 samples).
   std::size_t max_samples = 30;
 };
 

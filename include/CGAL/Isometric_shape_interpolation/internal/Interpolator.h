@@ -147,7 +147,7 @@ public:
       throw Invalid_input(out.str());
     }
     const bool on_curve = options.domain == Reduced_domain::TIME_CURVE || K == 2;
-    const std::size_t minimum = on_curve ? 2 * K - 1 : K;
+    const std::size_t minimum = on_curve ? 3 * K - 2 : K; // the coarsest level of every piece
     if(options.max_samples < minimum) {
       std::ostringstream out;
       out << "invalid reduced model options: max_samples must be at least " << minimum << " for " << K

@@ -12,8 +12,9 @@
 // a few Lagrange weights, one small matrix-vector product and the expansion of the positions.
 //
 // Pieces: along the time curve, one Chebyshev-Lobatto interpolation per key-frame segment, in
-// the segment's parameter; over the convex hull of K >= 3 key-frames, one interpolation of
-// total degree L on the principal lattice of the simplex. Both refine by doubling the degree,
+// the segment's parameter, of degree 3, 6, 12, 24...; over the convex hull of K >= 3 key-frames,
+// one interpolation of total degree L = 1, 2, 4... on the principal lattice of the simplex. Both
+// refine by doubling the degree,
 // which keeps every node of the coarser level, so that the full in-betweens at the new nodes
 // both extend the model and measure the error of the coarser one.
 
@@ -186,7 +187,7 @@ public:
   }
 
 private:
-  typedef Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> Basis;
+  typedef Eigen::MatrixXf Basis;
 
   bool is_time_curve() const { return m_domain == Reduced_domain::TIME_CURVE || m_K == 2; }
 
@@ -249,7 +250,7 @@ private:
     m_pieces.resize(segments);
     for(std::size_t i = 0; i < segments; ++i) {
       m_pieces[i].segment = i;
-      set_segment_level(m_pieces[i], 2, full);
+      set_segment_level(m_pieces[i], 3, full);
     }
     // Refine the segment of largest (first: unknown) error while the budget allows.
     while(true) {
@@ -396,19 +397,14 @@ private:
     for(std::size_t j = 0; j < piece.nodes.size(); ++j)
       a += (m_lagrange[j] * m_coefficients.col(Eigen::Index(piece.nodes[j]))).cast<float>();
     P.resize(3, m_mean.size() / 3);
-    double* out = P.data();
-    const double* mean = m_mean.data();
-    const float* basis = m_basis.data();
-    const float* coefficients = a.data();
-    const std::size_t rows = std::size_t(m_mean.size()), block = 4096;
-    parallel_for<ConcurrencyTag>((rows + block - 1) / block, [&](std::size_t b) {
-      const std::size_t end = (std::min)(rows, (b + 1) * block);
-      for(std::size_t i = b * block; i < end; ++i) {
-        const float* u = basis + i * std::size_t(r);
-        float sum = 0.f;
-        for(Eigen::Index c = 0; c < r; ++c) sum += u[c] * coefficients[c];
-        out[i] = mean[i] + double(sum);
-      }
+    // By blocks of rows small enough to stay in cache: one pass over the basis, vectorized over
+    // the rows of each column.
+    const Eigen::Index rows = m_mean.size(), block = 4096;
+    parallel_for<ConcurrencyTag>(std::size_t((rows + block - 1) / block), [&](std::size_t b) {
+      const Eigen::Index begin = Eigen::Index(b) * block, length = (std::min)(block, rows - begin);
+      Eigen::VectorXf sum = Eigen::VectorXf::Zero(length);
+      for(Eigen::Index c = 0; c < r; ++c) sum += a[c] * m_basis.col(c).segment(begin, length);
+      Eigen::Map<Eigen::VectorXd>(P.data() + begin, length) = m_mean.segment(begin, length) + sum.cast<double>();
     });
   }
 
