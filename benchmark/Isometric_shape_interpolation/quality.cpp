@@ -103,7 +103,8 @@ bool file_exists(const std::string& name)
 }
 
 /// The large non-isometric cases: the proportioned tube of the speed ladder at the named sizes.
-/// Only our method (the frame-solver comparison times it with both solvers forced), DG and LERP:
+/// Only our method (the frame-solver comparison times it with both solvers forced), its
+/// interactive mode, DG and LERP:
 /// the direct and nonlinear columns would take minutes per in-between at 100k faces.
 std::vector<Case> proportioned_cases(const std::vector<std::string>& sizes)
 {
@@ -115,7 +116,7 @@ std::vector<Case> proportioned_cases(const std::vector<std::string>& sizes)
                      "tube " + std::to_string(n) + "x" + std::to_string(2 * n) +
                        " (r 1, L 4 pi), straight to a pose of other proportions bent by 3 radians (far from isometric)",
                      family_key_frames("proportioned", n),
-                     {"ISI", "DG", "LERP"}});
+                     {"ISI", "ISI-reduced", "DG", "LERP"}});
   }
   return cases;
 }
@@ -483,11 +484,19 @@ void write_reduced_markdown(const std::vector<Row>& rows, const std::vector<Case
       << fmt(REDUCED_RMS_TARGET) << " and " << fmt(REDUCED_MAX_TARGET)
       << "). Edge excess: ISI-reduced's rms edge-length error minus ISI's, in percentage points (target <= "
       << fmt(100. * REDUCED_EDGE_EXCESS_TARGET)
-      << "). Precompute: ISI-reduced's set-up minus ISI's, in ISI in-betweens at that s (target <= "
+      << "). Precompute: ISI-reduced's set-up minus ISI's, in ISI in-betweens (their mean over the case's parameters; target <= "
       << fmt(REDUCED_PRECOMPUTE_TARGET) << "). Speed-up: ISI's in-between time over ISI-reduced's (CPU, best of the repeats).\n\n"
          "| case | faces | keys | s | deviation rms | deviation max | edge excess (pp) | precompute (in-betweens) | speed-up | within targets |\n"
          "|---|---|---|---|---|---|---|---|---|---|\n";
-  for(const Case& c : cases)
+  for(const Case& c : cases) {
+    double isi_ms = 0.;
+    int isi_rows = 0;
+    for(const Row& r : rows)
+      if(r.case_name == c.name && r.method == "ISI" && r.ok()) {
+        isi_ms += r.time_ms;
+        ++isi_rows;
+      }
+    isi_ms /= double(isi_rows);
     for(const Row& r : rows) {
       if(r.case_name != c.name || r.method != "ISI-reduced") continue;
       const Row* isi = find_row(rows, c.name, "ISI", r.s);
@@ -496,13 +505,14 @@ void write_reduced_markdown(const std::vector<Row>& rows, const std::vector<Case
         continue;
       }
       const double excess = r.distortion.edge_length_rms - isi->distortion.edge_length_rms;
-      const double precompute = (r.setup_ms - isi->setup_ms) / isi->time_ms;
+      const double precompute = (r.setup_ms - isi->setup_ms) / isi_ms;
       const bool ok = r.deviation_rms <= REDUCED_RMS_TARGET && r.deviation_max <= REDUCED_MAX_TARGET &&
                       excess <= REDUCED_EDGE_EXCESS_TARGET && precompute <= REDUCED_PRECOMPUTE_TARGET;
       out << "| " << c.name << " | " << r.faces << " | " << r.keys << " | " << r.s << " | " << fmt(r.deviation_rms) << " | "
           << fmt(r.deviation_max) << " | " << fmt(100. * excess, "%.2g") << " | " << fmt(precompute, "%.3g") << " | "
           << fmt(isi->time_ms / r.time_ms, "%.3g") << " | " << (ok ? "yes" : "**no**") << " |\n";
     }
+  }
 }
 
 /// The target of the default frame solver: at most this much slower than the faster of the two.

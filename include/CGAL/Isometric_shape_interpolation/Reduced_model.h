@@ -27,7 +27,7 @@ enum class Reduced_domain {
   /// Every blend of the key-frames with non-negative weights (their convex hull), for `blend()`
   /// and `interpolate()`. Its sample count grows with the dimension of the hull, `K-1`: within
   /// the default sample budget the interpolation is of degree at most 4 for three key-frames, 2
-  /// for four to seven and 1 (vertex interpolation of the key-frames) for eight; for two
+  /// for four to six and 1 (vertex interpolation of the key-frames) for seven and eight; for two
   /// key-frames it is the time curve's.
   CONVEX_HULL
 };
@@ -42,11 +42,12 @@ struct Reduced_model_options
   /// from the full in-between, as a fraction of the bounding-box diagonal of key-frame 0, is
   /// at most this, or the sample budget is spent. Positive.
   double tolerance = 2e-4;
-  /// The most full in-betweens the precomputation computes (its cost): at least the coarsest
+  /// The most full in-betweens the precomputation computes (its cost; the default keeps the
+  /// precomputation, compression included, within the time of about 30 in-betweens): at least the coarsest
   /// interpolation of the domain, `3K-2` samples for `Reduced_domain::TIME_CURVE` (degree 3 on
   /// every segment) and `K` for `Reduced_domain::CONVEX_HULL` of three or more key-frames. With
   /// the default, a segment of the time curve reaches degree 24 at most (25 samples).
-  std::size_t max_samples = 30;
+  std::size_t max_samples = 27;
 };
 
 /// \ingroup PkgIsometricShapeInterpolationRef
@@ -63,7 +64,9 @@ struct Reduced_model_report
   /// The estimated largest vertex deviation from the full in-between, as a fraction of the
   /// bounding-box diagonal of key-frame 0: the deviation, at the samples of the finest level,
   /// of the interpolation of the level before it (which the finest level refines, so this
-  /// overestimates its error where the interpolation converges). NaN with a single level.
+  /// overestimates its error where the interpolation converges); for a segment of the time curve
+  /// left at its first level, the size of its last two Chebyshev coefficients (an overestimate
+  /// too). NaN for a convex hull left at its first level (the key-frames only).
   double estimated_max_deviation = 0.;
   /// Whether `estimated_max_deviation` is at most `Reduced_model_options::tolerance`; if not,
   /// the sample budget was spent first.

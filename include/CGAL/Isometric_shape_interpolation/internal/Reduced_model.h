@@ -98,7 +98,8 @@ struct Reduced_piece
   std::vector<std::size_t> nodes;                   // sample of every node
   std::vector<std::vector<unsigned int>> exponents; // convex hull: the monomials, in w_1 ... w_{K-1}
   Eigen::MatrixXd inverse_vandermonde;              // convex hull: monomial coefficients of the Lagrange polynomials
-  double estimated_deviation = std::numeric_limits<double>::quiet_NaN(); // of the level before this one
+  // Of the level before this one; for the first level of a segment, from its Chebyshev coefficients.
+  double estimated_deviation = std::numeric_limits<double>::quiet_NaN();
 
   bool on_lattice() const { return !exponents.empty(); }
 };
@@ -251,8 +252,9 @@ private:
     for(std::size_t i = 0; i < segments; ++i) {
       m_pieces[i].segment = i;
       set_segment_level(m_pieces[i], 3, full);
+      m_pieces[i].estimated_deviation = chebyshev_tail(m_pieces[i]);
     }
-    // Refine the segment of largest (first: unknown) error while the budget allows.
+    // Refine the segment of largest error while the budget allows.
     while(true) {
       Reduced_piece* worst = nullptr;
       double worst_error = -1.;
@@ -273,6 +275,26 @@ private:
       }
       worst->estimated_deviation = error;
     }
+  }
+
+  /// The error estimate of a segment's first level, which has no coarser level to compare
+  /// with: the size of its last two Chebyshev coefficients (largest vertex norm / diagonal),
+  /// which bounds the error of the interpolation of one degree less where the coefficients
+  /// decay (two, because a path symmetric about the middle of the segment has no odd ones).
+  double chebyshev_tail(const Reduced_piece& piece) const
+  {
+    const unsigned int d = piece.degree;
+    const Eigen::Index n3 = m_samples[piece.nodes.front()].size();
+    Eigen::VectorXd last = Eigen::VectorXd::Zero(n3), before_last = Eigen::VectorXd::Zero(n3);
+    for(unsigned int j = 0; j <= d; ++j) {
+      const double end = (j == 0 || j == d) ? 0.5 : 1.; // the halved end terms of the Lobatto sums
+      last += (end * std::cos(CGAL_PI * double(j)) / double(d)) * m_samples[piece.nodes[j]];
+      before_last += (2. * end * std::cos(CGAL_PI * double((d - 1) * j) / double(d)) / double(d)) * m_samples[piece.nodes[j]];
+    }
+    double worst = 0.;
+    for(Eigen::Index v = 0; v < n3 / 3; ++v)
+      worst = (std::max)({worst, last.segment<3>(3 * v).norm(), before_last.segment<3>(3 * v).norm()});
+    return worst / m_diagonal;
   }
 
   // --- convex hull ----------------------------------------------------------------------------
