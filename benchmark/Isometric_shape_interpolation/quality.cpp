@@ -7,7 +7,7 @@
 // key-frame sequence (t = s (K - 1) for K key-frames).
 //
 //   quality [--quick] [--check] [--data DIR] [--out DIR] [--repeat N] [--case SUBSTRING] [--s LIST]
-//           [--proportioned LIST]
+//           [--proportioned LIST] [--frame-solvers-only]
 //
 // Every method is judged against the same target: the blended coordinates of our method with
 // the default options (`blended_coordinates()`), measured by `measure_distortion()`.
@@ -16,7 +16,9 @@
 // and exits 1 when one fails. --s 0.1,0.2,... evaluates other parameters (the summaries are at
 // s = 0.5). --proportioned 10k,100k (the default; "" for none, 400k also possible) gives the
 // sizes of the large non-isometric cases (key_frame_families.h), left out by --quick.
-// Every case also gets the frame-solver comparison (frame_solver_comparison.h).
+// Every case also gets the frame-solver comparison (frame_solver_comparison.h);
+// --frame-solvers-only runs that comparison alone (no method rows, energy races or painted rows:
+// minutes instead of an hour when only the frame solvers changed).
 
 #include "frame_solver_comparison.h"
 #include "key_frame_families.h"
@@ -215,6 +217,7 @@ struct Solver_row
 /// (at most 15); one on the cases where a round takes more than a minute. --quick (ctest) stops
 /// after 3 rounds once they took a quarter of a second.
 Round_budget solver_rounds = {3, 15, 1., 60.};
+bool frame_solvers_only = false; // --frame-solvers-only
 
 std::vector<Row> evaluate(const Case& c, const std::vector<Method>& methods, int repeat, Solver_row& solvers)
 {
@@ -246,6 +249,7 @@ std::vector<Row> evaluate(const Case& c, const std::vector<Method>& methods, int
   }
   std::cout << "  " << c.name << " / frame solvers done (" << solvers.comparison.rounds << " rounds, "
             << (cpu_seconds() - comparison_start) << " s CPU)\n" << std::flush;
+  if(frame_solvers_only) return rows;
   for(const Method& method : methods) {
     if(!c.runs(method.name)) continue;
     Row proto;
@@ -811,6 +815,7 @@ int main(int argc, char* argv[])
     else if(a == "--repeat") repeat = (std::max)(1, std::atoi(value().c_str()));
     else if(a == "--case") only = value();
     else if(a == "--proportioned") proportioned_sizes = value();
+    else if(a == "--frame-solvers-only") frame_solvers_only = true;
     else if(a == "--s") {
       SEQUENCE_PARAMETERS.clear();
       std::stringstream in(value());
@@ -824,7 +829,7 @@ int main(int argc, char* argv[])
     else {
       std::cerr << "usage: " << argv[0]
                 << " [--quick] [--check] [--data DIR] [--out DIR] [--repeat N] [--case SUBSTRING] [--s LIST]"
-                   " [--proportioned LIST]\n";
+                   " [--proportioned LIST] [--frame-solvers-only]\n";
       return 2;
     }
   }
@@ -865,7 +870,7 @@ int main(int argc, char* argv[])
 
   std::vector<Energy_race> races;
   for(const Case& c : cases)
-    if(num_faces(c.keys.front()) <= RACE_MAX_FACES && c.runs("ISI-polish") && c.runs("GN-key0")) {
+    if(!frame_solvers_only && num_faces(c.keys.front()) <= RACE_MAX_FACES && c.runs("ISI-polish") && c.runs("GN-key0")) {
       std::cout << "energy race " << c.name << " ..." << std::flush;
       races.push_back(race(c, repeat));
       std::cout << " " << races.back().status << "\n";
@@ -873,7 +878,8 @@ int main(int argc, char* argv[])
 
   std::vector<Painted_case> painted;
   for(Painted_case& c : painted_cases())
-    if((only.empty() || c.name.find(only) != std::string::npos) && !(quick && num_faces(c.keys.front()) > 10000))
+    if(!frame_solvers_only && (only.empty() || c.name.find(only) != std::string::npos) &&
+       !(quick && num_faces(c.keys.front()) > 10000))
       painted.push_back(std::move(c));
   std::vector<Painted_row> painted_rows;
   for(const Painted_case& c : painted) {

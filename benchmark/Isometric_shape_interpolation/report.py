@@ -53,21 +53,8 @@ def save(fig, plt, directory, name, dpi):
 
 # ---------------------------------------------------------------- quality
 
-def quality(directory):
-    rows = list(csv.DictReader(open(os.path.join(directory, "quality.csv"))))
-    cases = list(OrderedDict.fromkeys(r["case"] for r in rows))
-    methods = list(OrderedDict.fromkeys(r["method"] for r in rows))
-    def value(r, key):
-        try:
-            v = float(r[key])
-        except (TypeError, ValueError):
-            return float("nan")
-        return v
-    table = {(r["case"], r["method"], float(r["s"])): r for r in rows}
-
-    plt = load_pyplot()
-    if plt is None:
-        return
+def method_plots(plt, directory, rows, cases, methods, table, value):
+    """The plots of the methods' rows (quality.csv)."""
     floor = 1e-14  # exact results are drawn at this floor of the log axis
 
     def bars(key, scale, ylabel, name, title):
@@ -125,6 +112,25 @@ def quality(directory):
     axes[0][0].legend(fontsize=7)
     fig.tight_layout()
     save(fig, plt, directory, "quality_along_t.png", 110)
+
+
+def quality(directory):
+    rows = list(csv.DictReader(open(os.path.join(directory, "quality.csv"))))
+    cases = list(OrderedDict.fromkeys(r["case"] for r in rows))
+    methods = list(OrderedDict.fromkeys(r["method"] for r in rows))
+    def value(r, key):
+        try:
+            v = float(r[key])
+        except (TypeError, ValueError):
+            return float("nan")
+        return v
+    table = {(r["case"], r["method"], float(r["s"])): r for r in rows}
+
+    plt = load_pyplot()
+    if plt is None:
+        return
+    if rows:  # none with --frame-solvers-only
+        method_plots(plt, directory, rows, cases, methods, table, value)
 
     # The frame solvers: CPU time per in-between of the default and of both forced solvers.
     solvers_name = os.path.join(directory, "frame_solvers.csv")

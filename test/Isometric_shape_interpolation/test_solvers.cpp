@@ -91,7 +91,7 @@ TEST(Frame_solvers, Conjugate_gradients_agree_with_the_direct_solve)
 TEST(Frame_solvers, Automatic_choice_keeps_the_accuracy_of_the_direct_solve_far_from_isometry)
 {
   // Poses that differ in proportions: conjugate gradients converge slowly there, and the
-  // automatic choice gives up on them for the direct solve; near isometry it keeps them.
+  // automatic choice solves directly; near isometry it keeps them.
   const Mesh a = ISI_support::to_mesh<Mesh>(ISI_support::proportioned_tube(16, 64, 0.3, 4., 3., 0.));
   const Mesh b = ISI_support::to_mesh<Mesh>(ISI_support::proportioned_tube(16, 64, 0.3, 4., 3., 1.));
   Options direct;
@@ -109,10 +109,58 @@ TEST(Frame_solvers, Automatic_choice_keeps_the_accuracy_of_the_direct_solve_far_
   }
   report_figure("automatic_vs_direct_far_from_isometry_relative_distance", worst);
 
+  // Near isometry the conjugate gradients give the frames, within the tolerance of the direct solve.
   const Key_frame_pair tube = cases()[0];
+  const Mesh ta = ISI_support::to_mesh<Mesh>(tube.a), tb = ISI_support::to_mesh<Mesh>(tube.b);
   Report report;
-  in_between<Interpolation>(ISI_support::to_mesh<Mesh>(tube.a), ISI_support::to_mesh<Mesh>(tube.b), Options(), 0.5, &report);
+  const Positions P = in_between<Interpolation>(ta, tb, Options(), 0.5, &report);
   EXPECT_EQ(report.frame_solver_used, ISI::Frame_solver::CONJUGATE_GRADIENT) << report.frame_solver_choice;
+  EXPECT_LE(max_distance(P, in_between<Interpolation>(ta, tb, direct, 0.5)) / bbox_diagonal(positions(tb)), 1e-7);
+  std::cout << tube.name << ": " << report.frame_solver_choice << std::endl;
+}
+
+TEST(Frame_solvers, Automatic_choice_on_small_meshes_wastes_no_iterations)
+{
+  // A few hundred faces: a direct solve costs a few conjugate-gradient iterations there, so
+  // every iteration given up is a large share of the in-between.
+  Options direct;
+  direct.frame_solver = ISI::Frame_solver::DIRECT;
+  {
+    // Far from isometry: the gauge frames' residual says so before any iteration.
+    const Mesh a = ISI_support::to_mesh<Mesh>(ISI_support::proportioned_tube(8, 24, 0.3, 4., 3., 0.));
+    const Mesh b = ISI_support::to_mesh<Mesh>(ISI_support::proportioned_tube(8, 24, 0.3, 4., 3., 1.));
+    ASSERT_EQ(a.number_of_faces(), 384u);
+    for(double t : {0.25, 0.5, 0.75}) {
+      Report report;
+      const Positions P = in_between<Interpolation>(a, b, Options(), t, &report);
+      EXPECT_EQ(report.frame_solver_used, ISI::Frame_solver::DIRECT) << report.frame_solver_choice;
+      EXPECT_EQ(report.frame_solver_iterations, 0u) << report.frame_solver_choice;
+      EXPECT_EQ(max_distance(P, in_between<Interpolation>(a, b, direct, t)), 0.);
+      if(t == 0.5) std::cout << "proportioned tube, 384 faces: " << report.frame_solver_choice << std::endl;
+    }
+  }
+  {
+    // Nearly isometric but slow to converge (twelve iterations and more): the rate of the
+    // first iteration already predicts more than the direct solve costs.
+    const Key_frame_pair bar = cases()[1];
+    const Mesh a = ISI_support::to_mesh<Mesh>(bar.a), b = ISI_support::to_mesh<Mesh>(bar.b);
+    Report report;
+    const Positions P = in_between<Interpolation>(a, b, Options(), 0.5, &report);
+    EXPECT_EQ(report.frame_solver_used, ISI::Frame_solver::DIRECT) << report.frame_solver_choice;
+    EXPECT_LE(report.frame_solver_iterations, 1u) << report.frame_solver_choice;
+    EXPECT_EQ(max_distance(P, in_between<Interpolation>(a, b, direct, 0.5)), 0.);
+    std::cout << bar.name << ", " << a.number_of_faces() << " faces: " << report.frame_solver_choice << std::endl;
+  }
+  {
+    // A rigid motion: the gauge is exact, one iteration converges, far cheaper than a direct solve.
+    const Triangle_soup s = ISI_support::bent_tube(8, 24, 0.5, 4., 1.);
+    const Mesh a = ISI_support::to_mesh<Mesh>(s);
+    const Mesh b = ISI_support::to_mesh<Mesh>(ISI_support::rotated(s, 0., 0., 1., 1.));
+    Report report;
+    in_between<Interpolation>(a, b, Options(), 0.5, &report);
+    EXPECT_EQ(report.frame_solver_used, ISI::Frame_solver::CONJUGATE_GRADIENT) << report.frame_solver_choice;
+    std::cout << "rigid motion, " << a.number_of_faces() << " faces: " << report.frame_solver_choice << std::endl;
+  }
 }
 
 TEST(Frame_solvers, Refinement_iterations_agree_across_frame_solvers)

@@ -33,24 +33,41 @@ public:
   double tolerance = 1e-10; // set from the options
   std::size_t maximum_iterations = 1000;
 
-  enum Status { CONVERGED, NOT_CONVERGED, PREDICTED_SLOWER };
+  /// The relative residual of the gauge frames (the initial guess, see `solve()`) above which
+  /// the conjugate gradients are not started: above 1 the frames propagated along the tree are
+  /// a worse guess than none, and the preconditioner, built in their gauge, is a poor
+  /// approximation. Measured on the benchmark cases from 80 to 100k faces: at most 0.66 where
+  /// they converged in at most 19 iterations, 1.4 to 28 where they needed 34 to 840.
+  static constexpr double DEFAULT_DEFECT_LIMIT = 1.;
+
+  enum Status {
+    CONVERGED,
+    NOT_CONVERGED,
+    PREDICTED_SLOWER, // given up: their rate predicted more iterations than the budget
+    BUDGET_SPENT,     // given up: as many iterations as the budget, not converged
+    TOO_FAR           // not started: the gauge defect is above the limit
+  };
   struct Result
   {
     Status status = CONVERGED;
     std::size_t iterations = 0;
     double predicted_remaining_iterations = 0.; // when PREDICTED_SLOWER
+    double gauge_defect = 0.; // relative residual of the gauge frames, |b - M G| / |b|
   };
 
-  /// The number of iterations that cost as much as one direct solve of the frame system (a
-  /// numerical factorization of M and a solve with three right-hand sides), estimated from
+  /// The number of iterations that, with the constant work of a solve by conjugate gradients
+  /// (gauge, right-hand side, initial residual, first preconditioner: about one iteration and a
+  /// half), cost as much as one direct solve of the frame system (assembly, numerical
+  /// factorization of M, a solve with three right-hand sides, projection). Estimated from
   /// operation counts of the factor of the dual Laplacian, never from timings, so that the
   /// choice it drives is reproducible. M has the dual Laplacian's pattern with 3 x 3 blocks:
-  /// its factorization has about 27 times the multiply-adds. The two constants were fitted to
-  /// the measured ratio of the two costs on this package's systems from 1k to 32k faces (manual
-  /// section isi_frame_solve): a multiply-add of the factorization costs about twice one of a
-  /// solve, and assembling, factoring and projecting add a per-face overhead. Without the
-  /// factor's statistics (solver traits other than Eigen's SimplicialLDLT) the estimate
-  /// assumes the growth of the factor of a surface mesh's graph.
+  /// its factorization has about 27 times the multiply-adds. The constants were fitted to the
+  /// measured ratio of the two costs on this package's benchmark cases from 80 to 100k faces
+  /// (manual section isi_frame_solve), where it is 4 to 270: the per-face terms (assembly and
+  /// projection in the direct solve, the 3 x 3 block products of an iteration) dominate on
+  /// small meshes, the factorization on large ones. Without the factor's statistics (solver
+  /// traits other than Eigen's SimplicialLDLT) the estimate assumes the growth of the factor of
+  /// a surface mesh's graph.
   double direct_solve_in_iterations() const
   {
     const double n = double(m_unknowns->size);
@@ -60,9 +77,9 @@ public:
       nonzeros = 12. * n * std::log2(n + 2.);
       factor_flops = 4. * n * std::sqrt(n);
     }
-    const double solve = 4. * nonzeros + 2. * n;    // operations of one right-hand side
-    const double iteration = 9. * solve + 450. * n; // preconditioner, product with M, updates
-    const double direct = 2. * 27. * factor_flops + 3. * 9. * solve + 15000. * n;
+    const double solve = 4. * nonzeros + 2. * n;     // operations of one right-hand side
+    const double iteration = 9. * solve + 1200. * n; // preconditioner, product with M, updates
+    const double direct = 100. * factor_flops + 27. * solve + 8000. * n;
     return direct / iteration;
   }
 
@@ -114,11 +131,15 @@ public:
   }
 
   /// Solves and projects; `frames` receives every face's frame unless the status is not
-  /// CONVERGED. With a finite `iteration_budget` the iterations stop early (PREDICTED_SLOWER)
-  /// as soon as the observed rate of convergence predicts that more than that many iterations
-  /// remain: the caller has a cheaper way to the answer (manual section isi_frame_solve).
+  /// CONVERGED. A finite `iteration_budget` means that the caller has a cheaper way to the
+  /// answer than that many iterations (manual section isi_frame_solve): the iterations stop
+  /// (PREDICTED_SLOWER) as soon as the observed rate of convergence predicts that more than that
+  /// many remain, and (BUDGET_SPENT) once that many were made. Without a soft target, the
+  /// relative residual of the gauge frames (the initial guess) measures how far the blended
+  /// rotations are from those of a shape; above `defect_limit` no iteration is made (TOO_FAR).
   Result solve(const Frame_problem& problem, std::vector<Matrix3>& frames,
-               double iteration_budget = std::numeric_limits<double>::infinity())
+               double iteration_budget = std::numeric_limits<double>::infinity(),
+               double defect_limit = std::numeric_limits<double>::infinity())
   {
     Result result;
     const Frame_unknowns& unknowns = *m_unknowns;
@@ -144,6 +165,15 @@ public:
     apply_matrix(problem, m_x, m_ax);
     m_r = m_b - m_ax;
     const double r0 = m_r.norm();
+    // Decided before the first preconditioner: it costs as much as half an iteration. The
+    // right-hand side comes from the anchors' frames only (soft targets excepted, where the
+    // limit is not applied): |b| is the coupling of the anchors, a few rotations' worth.
+    const double b_norm = m_b.norm();
+    result.gauge_defect = b_norm > 0. ? r0 / b_norm : 0.;
+    if(problem.soft_weight == 0. && result.gauge_defect > defect_limit) {
+      result.status = TOO_FAR;
+      return result;
+    }
     const double stop = tolerance * (std::max)(r0, 1e-300);
     std::size_t& iterations = result.iterations;
     if(r0 > 0.) {
@@ -152,7 +182,8 @@ public:
       double rz = dot(m_r, m_z);
       bool is_converged = false;
       m_residuals.assign(1, r0);
-      // Judged late enough that erratic first residuals do not mislead, early enough that the
+      // Judged again late enough that erratic early residuals do not mislead (the second and
+      // third iterations predict up to four times the iterations needed), early enough that the
       // iterations given up cost little against the budget (a seventh of it at most, from 4 to 8).
       const std::size_t first_checkpoint =
         std::size_t(std::clamp(iteration_budget / 7., double(MIN_CHECKPOINT), double(MAX_CHECKPOINT)));
@@ -165,9 +196,18 @@ public:
         const double r = m_r.norm();
         m_residuals.push_back(r);
         if(r <= stop) { is_converged = true; break; }
-        if(iterations >= first_checkpoint && (iterations - first_checkpoint) % CHECKPOINT_STEP == 0) {
+        if(double(iterations) >= iteration_budget) {
+          // Not converged after what a direct solve costs: the loss is bounded by that cost.
+          result.status = BUDGET_SPENT;
+          return result;
+        }
+        // The first iteration's rate is judged too: it overestimates the later rates (the first
+        // step removes the bulk of the initial residual), so a finite prediction above the
+        // budget there is one the later iterations would confirm, at a higher price.
+        const bool is_first = iterations == 1;
+        if(is_first || (iterations >= first_checkpoint && (iterations - first_checkpoint) % CHECKPOINT_STEP == 0)) {
           const double remaining = predicted_remaining_iterations(stop);
-          if(remaining > iteration_budget) {
+          if(remaining > iteration_budget && (!is_first || std::isfinite(remaining))) {
             result.status = PREDICTED_SLOWER;
             result.predicted_remaining_iterations = remaining;
             return result;

@@ -10,7 +10,6 @@
 // isi_frame_solve, isi_vertex_solve and isi_refinement). Placement and polish are left to the caller.
 
 #include <CGAL/Isometric_shape_interpolation/Report.h>
-#include <CGAL/Isometric_shape_interpolation/internal/Coordinates.h>
 #include <CGAL/Isometric_shape_interpolation/Options.h>
 #include <CGAL/Isometric_shape_interpolation/internal/Coordinates.h>
 #include <CGAL/Isometric_shape_interpolation/internal/Direct_frame_solver.h>
@@ -23,7 +22,8 @@
 #include <cmath>
 #include <limits>
 #include <memory>
-#include <sstream>
+#include <cstdio>
+#include <string>
 #include <vector>
 
 namespace CGAL {
@@ -88,43 +88,66 @@ private:
   {
     typedef Gauge_preconditioned_frame_solver<SolverTraits, ConcurrencyTag> Cg;
     const Frame_solver choice = m_options.frame_solver;
-    std::ostringstream why;
+    const bool is_automatic = choice == Frame_solver::AUTOMATIC;
+    std::string why; // built only on the path taken
     if(choice == Frame_solver::DIRECT) {
-      why << "the direct solve, as the options ask";
-    } else if(choice == Frame_solver::AUTOMATIC && m_direct_in_iterations < SMALL_MESH_ITERATIONS) {
-      why << "the direct solve: on this mesh it costs as much as " << rounded(m_direct_in_iterations)
-          << " conjugate-gradient iterations, fewer than even a fast convergence needs";
+      why = "the direct solve, as the options ask";
+    } else if(is_automatic && m_direct_in_iterations < SMALL_MESH_ITERATIONS) {
+      why = "the direct solve: on this mesh it costs as much as the set-up of the conjugate gradients and " +
+            rounded(m_direct_in_iterations) + " iterations, too few to converge";
     } else {
-      const double budget = choice == Frame_solver::AUTOMATIC ? m_direct_in_iterations
-                                                               : std::numeric_limits<double>::infinity();
-      const typename Cg::Result result = m_cg.solve(problem, m_frames, budget);
+      const double budget = is_automatic ? m_direct_in_iterations : std::numeric_limits<double>::infinity();
+      const double defect_limit = is_automatic ? Cg::DEFAULT_DEFECT_LIMIT : std::numeric_limits<double>::infinity();
+      const typename Cg::Result result = m_cg.solve(problem, m_frames, budget, defect_limit);
       report.frame_solver_iterations += result.iterations;
-      if(result.status == Cg::CONVERGED) {
+      auto direct_cost = [&] {
+        return "gauge defect " + scientific(result.gauge_defect) + ", a direct solve costs as much as " +
+               rounded(m_direct_in_iterations);
+      };
+      switch(result.status) {
+      case Cg::CONVERGED:
         report.frame_solver_used = Frame_solver::CONJUGATE_GRADIENT;
-        std::ostringstream converged;
-        converged << "conjugate gradients, converged in " << result.iterations << " iterations";
-        if(choice == Frame_solver::AUTOMATIC)
-          converged << " (a direct solve costs as much as " << rounded(m_direct_in_iterations) << ")";
-        report.frame_solver_choice = converged.str();
+        report.frame_solver_choice = "conjugate gradients, converged in " + iterations(result.iterations) +
+                                     (is_automatic ? " (" + direct_cost() + ")" : std::string());
         return;
-      }
-      if(result.status == Cg::PREDICTED_SLOWER) {
-        why << "the direct solve: after " << result.iterations << " conjugate-gradient iterations their rate predicted "
-            << rounded(result.predicted_remaining_iterations) << " more, and a direct solve costs as much as "
-            << rounded(m_direct_in_iterations);
-      } else {
+      case Cg::TOO_FAR:
+        why = "the direct solve: the gauge defect " + scientific(result.gauge_defect) + " is above " +
+              scientific(Cg::DEFAULT_DEFECT_LIMIT) + ", where conjugate gradients need many iterations (" +
+              rounded(m_direct_in_iterations) + " cost as much as a direct solve)";
+        break;
+      case Cg::PREDICTED_SLOWER:
+        why = "the direct solve: after " + iterations(result.iterations, "conjugate-gradient ") +
+              " their rate predicted " + rounded(result.predicted_remaining_iterations) +
+              " more (" + direct_cost() + ")";
+        break;
+      case Cg::BUDGET_SPENT:
+        why = "the direct solve: the conjugate gradients did not converge in " + iterations(result.iterations) +
+              " (" + direct_cost() + ")";
+        break;
+      case Cg::NOT_CONVERGED:
         // Not converged (a strongly non-integrable blend): the direct solve always answers.
         report.used_direct_frame_solver_fallback = true;
-        why << "the direct solve: the conjugate gradients did not converge in " << result.iterations << " iterations";
+        why = "the direct solve: the conjugate gradients did not converge in " + iterations(result.iterations);
+        break;
       }
     }
     if(!m_direct) set_up_direct();
     m_direct->solve(problem, m_frames);
     report.frame_solver_used = Frame_solver::DIRECT;
-    report.frame_solver_choice = why.str();
+    report.frame_solver_choice = why;
   }
 
-  static long rounded(double x) { return std::isfinite(x) ? std::lround(x) : -1; }
+  static std::string iterations(std::size_t k, const char* kind = "")
+  {
+    return std::to_string(k) + " " + kind + (k == 1 ? "iteration" : "iterations");
+  }
+  static std::string rounded(double x) { return std::to_string(std::isfinite(x) ? std::lround(x) : -1L); }
+  static std::string scientific(double x)
+  {
+    char s[32];
+    std::snprintf(s, sizeof(s), "%.2g", x);
+    return s;
+  }
 
   /// The soft targets of the refinement: per face, the rotation that best maps the target
   /// local triangle onto the face of P (its edge vectors, plus the normal onto z so that the
@@ -155,9 +178,9 @@ private:
   std::unique_ptr<Direct_frame_solver<SolverTraits, ConcurrencyTag>> m_direct; // set up when chosen or needed
   // What a direct frame solve costs in conjugate-gradient iterations (AUTOMATIC's budget).
   double m_direct_in_iterations = 0.;
-  // Below this budget AUTOMATIC does not try conjugate gradients: nearly isometric blends take
-  // about ten iterations, and the rate is first judged after eight.
-  static constexpr double SMALL_MESH_ITERATIONS = 12.;
+  // Below this budget AUTOMATIC does not try conjugate gradients: their set-up and a single
+  // iteration would cost more than the direct solve (only on meshes of a few dozen faces).
+  static constexpr double SMALL_MESH_ITERATIONS = 1.5;
   Vertex_system<SolverTraits, ConcurrencyTag> m_vertex_system;
   // Per in-between work arrays, kept to avoid reallocations.
   std::vector<Matrix3> m_Q, m_frames, m_current_frames;
