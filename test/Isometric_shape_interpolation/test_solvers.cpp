@@ -140,8 +140,8 @@ TEST(Frame_solvers, Automatic_choice_on_small_meshes_wastes_no_iterations)
     }
   }
   {
-    // Nearly isometric but slow to converge (twelve iterations and more): the rate of the
-    // first iteration already predicts more than the direct solve costs.
+    // Nearly isometric but slow to converge (ten iterations and more): the gauge defect, or
+    // the rate of the first iteration, already predicts more than the direct solve costs.
     const Key_frame_pair bar = cases()[1];
     const Mesh a = ISI_support::to_mesh<Mesh>(bar.a), b = ISI_support::to_mesh<Mesh>(bar.b);
     Report report;

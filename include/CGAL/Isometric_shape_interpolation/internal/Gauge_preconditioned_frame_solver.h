@@ -40,12 +40,21 @@ public:
   /// they converged in at most 19 iterations, 1.4 to 28 where they needed 34 to 840.
   static constexpr double DEFAULT_DEFECT_LIMIT = 1.;
 
+  /// A lower bound of the iterations needed at a given gauge defect: the lower envelope of the
+  /// benchmark cases from 80 to 100k faces (3 iterations at 7e-4, 6 at 0.02, 8 at 0.05, 11 at
+  /// 0.15, 15 at 0.5: about three more per decade). Below 1 it decides alone only where the
+  /// budget is smaller, on meshes of a few hundred faces.
+  static double minimum_iterations(double gauge_defect)
+  {
+    return gauge_defect > 0. ? (std::max)(0., 8. + 3. * std::log10(10. * gauge_defect)) : 0.;
+  }
+
   enum Status {
     CONVERGED,
     NOT_CONVERGED,
     PREDICTED_SLOWER, // given up: their rate predicted more iterations than the budget
     BUDGET_SPENT,     // given up: as many iterations as the budget, not converged
-    TOO_FAR           // not started: the gauge defect is above the limit
+    TOO_FAR           // not started: the gauge defect is above the limit, or predicts more than the budget
   };
   struct Result
   {
@@ -136,7 +145,9 @@ public:
   /// (PREDICTED_SLOWER) as soon as the observed rate of convergence predicts that more than that
   /// many remain, and (BUDGET_SPENT) once that many were made. Without a soft target, the
   /// relative residual of the gauge frames (the initial guess) measures how far the blended
-  /// rotations are from those of a shape; above `defect_limit` no iteration is made (TOO_FAR).
+  /// rotations are from those of a shape; above `defect_limit`, or where even the lower bound
+  /// of the iterations it implies (`minimum_iterations()`) exceeds the budget, no iteration is
+  /// made (TOO_FAR).
   Result solve(const Frame_problem& problem, std::vector<Matrix3>& frames,
                double iteration_budget = std::numeric_limits<double>::infinity(),
                double defect_limit = std::numeric_limits<double>::infinity())
@@ -170,7 +181,8 @@ public:
     // limit is not applied): |b| is the coupling of the anchors, a few rotations' worth.
     const double b_norm = m_b.norm();
     result.gauge_defect = b_norm > 0. ? r0 / b_norm : 0.;
-    if(problem.soft_weight == 0. && result.gauge_defect > defect_limit) {
+    if(problem.soft_weight == 0. && (result.gauge_defect > defect_limit ||
+                                     minimum_iterations(result.gauge_defect) > iteration_budget)) {
       result.status = TOO_FAR;
       return result;
     }

@@ -111,9 +111,14 @@ private:
                                      (is_automatic ? " (" + direct_cost() + ")" : std::string());
         return;
       case Cg::TOO_FAR:
-        why = "the direct solve: the gauge defect " + scientific(result.gauge_defect) + " is above " +
-              scientific(Cg::DEFAULT_DEFECT_LIMIT) + ", where conjugate gradients need many iterations (" +
-              rounded(m_direct_in_iterations) + " cost as much as a direct solve)";
+        if(result.gauge_defect > Cg::DEFAULT_DEFECT_LIMIT)
+          why = "the direct solve: the gauge defect " + scientific(result.gauge_defect) + " is above " +
+                scientific(Cg::DEFAULT_DEFECT_LIMIT) + ", where conjugate gradients need many iterations (" +
+                rounded(m_direct_in_iterations) + " cost as much as a direct solve)";
+        else
+          why = "the direct solve: the gauge defect " + scientific(result.gauge_defect) + " means at least " +
+                decimal(Cg::minimum_iterations(result.gauge_defect)) +
+                " conjugate-gradient iterations, and a direct solve costs as much as " + decimal(m_direct_in_iterations);
         break;
       case Cg::PREDICTED_SLOWER:
         why = "the direct solve: after " + iterations(result.iterations, "conjugate-gradient ") +
@@ -142,12 +147,14 @@ private:
     return std::to_string(k) + " " + kind + (k == 1 ? "iteration" : "iterations");
   }
   static std::string rounded(double x) { return std::to_string(std::isfinite(x) ? std::lround(x) : -1L); }
-  static std::string scientific(double x)
+  static std::string formatted(const char* format, double x)
   {
     char s[32];
-    std::snprintf(s, sizeof(s), "%.2g", x);
+    std::snprintf(s, sizeof(s), format, x);
     return s;
   }
+  static std::string scientific(double x) { return formatted("%.2g", x); }
+  static std::string decimal(double x) { return formatted("%.1f", x); }
 
   /// The soft targets of the refinement: per face, the rotation that best maps the target
   /// local triangle onto the face of P (its edge vectors, plus the normal onto z so that the
