@@ -152,6 +152,20 @@ TEST(Frame_solvers, Automatic_choice_on_small_meshes_wastes_no_iterations)
     std::cout << bar.name << ", " << a.number_of_faces() << " faces: " << report.frame_solver_choice << std::endl;
   }
   {
+    // Nearly isometric at 1k faces (the speed ladder's smallest bent tube): the defect's lower
+    // bound of the iterations stays below the budget, and the conjugate gradients, twice as fast
+    // as the direct solve there, run.
+    const Mesh a = ISI_support::to_mesh<Mesh>(ISI_support::bent_tube(16, 32, 1., 4. * PI, 0.));
+    const Mesh b = ISI_support::to_mesh<Mesh>(ISI_support::bent_tube(16, 32, 1., 4. * PI, 1.5 * PI));
+    for(double t : {0.25, 0.5, 0.75}) {
+      Report report;
+      in_between<Interpolation>(a, b, Options(), t, &report);
+      EXPECT_EQ(report.frame_solver_used, ISI::Frame_solver::CONJUGATE_GRADIENT) << report.frame_solver_choice;
+      std::cout << "bent tube, " << a.number_of_faces() << " faces, t = " << t << ": " << report.frame_solver_choice
+                << std::endl;
+    }
+  }
+  {
     // A rigid motion: the gauge is exact, one iteration converges, far cheaper than a direct solve.
     const Triangle_soup s = ISI_support::bent_tube(8, 24, 0.5, 4., 1.);
     const Mesh a = ISI_support::to_mesh<Mesh>(s);
