@@ -7,7 +7,7 @@
 // key-frame sequence (t = s (K - 1) for K key-frames).
 //
 //   quality [--quick] [--check] [--data DIR] [--out DIR] [--repeat N] [--case SUBSTRING] [--s LIST]
-//           [--proportioned LIST] [--methods LIST] [--no-solver-comparison]
+//           [--proportioned LIST] [--methods LIST] [--no-solver-comparison] [--frame-solvers-only]
 //
 // Every method is judged against the same target: the blended coordinates of our method with
 // the default options (`blended_coordinates()`), measured by `measure_distortion()`.
@@ -19,7 +19,9 @@
 // --methods ISI,ISI-reduced,... keeps these columns only (ISI, the reference of the others, always);
 // --no-solver-comparison leaves the frame-solver comparison out. With --methods the energy race
 // runs only if both polish methods are listed, and the painted cases are left out.
-// Every case also gets the frame-solver comparison (frame_solver_comparison.h).
+// Every case also gets the frame-solver comparison (frame_solver_comparison.h);
+// --frame-solvers-only runs that comparison alone (no method rows, energy races or painted rows:
+// minutes instead of an hour when only the frame solvers changed).
 
 #include "frame_solver_comparison.h"
 #include "key_frame_families.h"
@@ -222,7 +224,8 @@ struct Solver_row
 /// (at most 15); one on the cases where a round takes more than a minute. --quick (ctest) stops
 /// after 3 rounds once they took a quarter of a second.
 Round_budget solver_rounds = {3, 15, 1., 60.};
-bool compares_solvers = true; // --no-solver-comparison
+bool compares_solvers = true;    // --no-solver-comparison
+bool frame_solvers_only = false; // --frame-solvers-only
 
 std::vector<Row> evaluate(const Case& c, const std::vector<Method>& methods, int repeat, Solver_row& solvers)
 {
@@ -255,6 +258,7 @@ std::vector<Row> evaluate(const Case& c, const std::vector<Method>& methods, int
   }
   std::cout << "  " << c.name << " / frame solvers done (" << solvers.comparison.rounds << " rounds, "
             << (cpu_seconds() - comparison_start) << " s CPU)\n" << std::flush;
+  if(frame_solvers_only) return rows;
   // ISI's in-betweens, which ISI-reduced (a later column) is compared with.
   std::vector<Positions> isi_positions(SEQUENCE_PARAMETERS.size());
   const Positions key0 = read_positions(c.keys.front(), get(CGAL::vertex_point, c.keys.front()));
@@ -887,6 +891,7 @@ int main(int argc, char* argv[])
     else if(a == "--proportioned") proportioned_sizes = value();
     else if(a == "--methods") method_list = value();
     else if(a == "--no-solver-comparison") compares_solvers = false;
+    else if(a == "--frame-solvers-only") frame_solvers_only = true;
     else if(a == "--s") {
       SEQUENCE_PARAMETERS.clear();
       std::stringstream in(value());
@@ -900,7 +905,7 @@ int main(int argc, char* argv[])
     else {
       std::cerr << "usage: " << argv[0]
                 << " [--quick] [--check] [--data DIR] [--out DIR] [--repeat N] [--case SUBSTRING] [--s LIST]"
-                   " [--proportioned LIST] [--methods LIST] [--no-solver-comparison]\n";
+                   " [--proportioned LIST] [--methods LIST] [--no-solver-comparison] [--frame-solvers-only]\n";
       return 2;
     }
   }
@@ -947,7 +952,7 @@ int main(int argc, char* argv[])
   };
   std::vector<Energy_race> races;
   for(const Case& c : cases)
-    if(num_faces(c.keys.front()) <= RACE_MAX_FACES && c.runs("ISI-polish") && c.runs("GN-key0") &&
+    if(!frame_solvers_only && num_faces(c.keys.front()) <= RACE_MAX_FACES && c.runs("ISI-polish") && c.runs("GN-key0") &&
        has_method("ISI-polish") && has_method("GN-key0")) {
       std::cout << "energy race " << c.name << " ..." << std::flush;
       races.push_back(race(c, repeat));
@@ -956,7 +961,7 @@ int main(int argc, char* argv[])
 
   std::vector<Painted_case> painted;
   for(Painted_case& c : painted_cases())
-    if(wanted.empty() && (only.empty() || c.name.find(only) != std::string::npos) &&
+    if(!frame_solvers_only && wanted.empty() && (only.empty() || c.name.find(only) != std::string::npos) &&
        !(quick && num_faces(c.keys.front()) > 10000))
       painted.push_back(std::move(c));
   std::vector<Painted_row> painted_rows;
