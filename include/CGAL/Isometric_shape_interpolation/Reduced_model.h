@@ -41,7 +41,7 @@ struct Reduced_model_options
   /// The precomputation refines the interpolation until its estimated largest vertex deviation
   /// from the full in-between, as a fraction of the bounding-box diagonal of key-frame 0, is
   /// at most this, or the sample budget is spent. Positive.
-  double tolerance = 2e-4;
+  double tolerance = 1e-3;
   /// The most full in-betweens the precomputation computes (its cost; the default keeps the
   /// precomputation, compression included, within the time of about 30 in-betweens): at least the coarsest
   /// interpolation of the domain, `3K-2` samples for `Reduced_domain::TIME_CURVE` (degree 3 on
