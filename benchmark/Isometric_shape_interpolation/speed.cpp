@@ -225,11 +225,24 @@ void register_benchmarks(const std::vector<Size>& sizes, const std::vector<Metho
         Interpolation_method& object = cache.set_up(size, m);
         const std::vector<double> w[3] = {weights_at(0.25), weights_at(0.5), weights_at(0.75)};
         std::size_t i = 0;
+        double polish_iterations = 0., polish_factorizations = 0., polish_energy = 0.;
+        bool is_supernodal = false;
         for(auto _ : state) {
-          object.blend(w[i++ % 3], *cache.out);
+          const Report report = object.blend(w[i++ % 3], *cache.out);
           benchmark::ClobberMemory();
+          polish_iterations += double(report.polish_iterations);
+          polish_factorizations += double(report.polish_factorizations);
+          polish_energy += report.polish_final_energy;
+          is_supernodal = report.polish_solver_choice.find("supernodal") != std::string::npos;
         }
         set_counters(state, size);
+        if(polish_iterations > 0.) { // per in-between, over t = 0.25, 0.5, 0.75 in turn
+          const double n = double(i);
+          state.counters["polish_iterations"] = polish_iterations / n;
+          state.counters["polish_factorizations"] = polish_factorizations / n;
+          state.counters["polish_energy"] = polish_energy / n;
+          state.counters["polish_supernodal"] = is_supernodal ? 1. : 0.;
+        }
         if(const auto* reduced = dynamic_cast<const Reduced_isometric_method*>(&object)) {
           state.counters["samples"] = double(reduced->precomputation().number_of_samples);
           state.counters["modes"] = double(reduced->precomputation().number_of_modes);

@@ -40,8 +40,8 @@ struct Shape_record
   std::optional<double> painted_scale; // a painted blend: the painted weights' scale from key-frame 0's
   std::string file;            // where it was written ("" if nowhere)
   // What the blend reports: clamped faces, conjugate-gradient iterations of the frame solve
-  // (0: direct solve) and its fallback, the polish's iterations, factorizations and
-  // preconditioned step iterations (its cost), its choice of factorization and energies.
+  // (0: direct solve) and its fallback, the polish's iterations, factorizations (one per damping
+  // attempt: its cost), its choice of factorization and energies.
   CGAL::Isometric_interpolation::Report blend;
   Measured_errors method, lerp;
   // With --reduced-check: rms and largest vertex distance to the full solve / bounding-box diagonal.
@@ -170,7 +170,6 @@ inline std::string to_json(const Run_record& run)
         << "}"
         << ", \"polish\": {\"iterations\": " << s.blend.polish_iterations
         << ", \"factorizations\": " << s.blend.polish_factorizations
-        << ", \"step_iterations\": " << s.blend.polish_step_iterations
         << ", \"solver_choice\": " << in::string(s.blend.polish_solver_choice) << ", \"initial_energy\": "
         << in::number(s.blend.polish_initial_energy) << ", \"final_energy\": " << in::number(s.blend.polish_final_energy) << "}"
         << ",\n     \"method\": " << in::errors(s.method)

@@ -406,55 +406,6 @@ TEST(Polish, Keeps_key_frames_and_extrapolations_finite)
   }
 }
 
-TEST(Polish, Steps_solved_with_an_earlier_factorization_reach_the_energy_of_factored_steps)
-{
-  // Nearly isometric (a tube bent by 180 degrees, 2 304 faces): J^T J changes little from one
-  // iteration to the next, so the steps after the first need no factorization of their own.
-  const Mesh a = ISI_support::to_mesh<Mesh>(ISI_support::bent_tube(24, 48, 1., 4. * PI, 0.));
-  const Mesh b = ISI_support::to_mesh<Mesh>(ISI_support::bent_tube(24, 48, 1., 4. * PI, PI));
-  const double diagonal = bbox_diagonal(positions(a));
-  for(double t : {0.25, 0.5}) {
-    Options options;
-    options.polish = true;
-    options.polish_tolerance = 0.; // every iteration
-    options.polish_iterations = 4;
-    Report reused, factored;
-    options.polish_reuses_factorizations = true;
-    const Positions with_reuse = in_between<Interpolation>(a, b, options, t, &reused);
-    options.polish_reuses_factorizations = false;
-    const Positions without = in_between<Interpolation>(a, b, options, t, &factored);
-    SCOPED_TRACE("t = " + std::to_string(t));
-    ASSERT_EQ(factored.polish_iterations, 4u);
-    EXPECT_EQ(reused.polish_iterations, 4u);
-    EXPECT_EQ(factored.polish_step_iterations, 0u);
-    EXPECT_GE(factored.polish_factorizations, factored.polish_iterations);
-    EXPECT_LT(reused.polish_factorizations, reused.polish_iterations);
-    EXPECT_GT(reused.polish_step_iterations, 0u);
-    EXPECT_LT(reused.polish_final_energy, 0.1 * reused.polish_initial_energy);
-    EXPECT_NEAR(reused.polish_final_energy, factored.polish_final_energy, 1e-5 * factored.polish_final_energy);
-    EXPECT_LE(max_distance(with_reuse, without), 1e-5 * diagonal);
-    report_figure("polish_reuse_factorizations_" + std::to_string(t), double(reused.polish_factorizations));
-  }
-}
-
-TEST(Polish, Far_from_isometry_factors_when_the_earlier_factorization_does_not_precondition)
-{
-  // Poses that differ in proportions: the first steps move far, the conjugate gradients give up
-  // and the matrix is factored; the energy is that of factored steps all the same.
-  const Mesh a = ISI_support::to_mesh<Mesh>(ISI_support::proportioned_tube(16, 32, 1., 4. * PI, 3., 0.));
-  const Mesh b = ISI_support::to_mesh<Mesh>(ISI_support::proportioned_tube(16, 32, 1., 4. * PI, 3., 1.));
-  Options options;
-  options.polish = true;
-  Report reused, factored;
-  in_between<Interpolation>(a, b, options, 0.5, &reused);
-  options.polish_reuses_factorizations = false;
-  in_between<Interpolation>(a, b, options, 0.5, &factored);
-  EXPECT_EQ(reused.polish_iterations, factored.polish_iterations);
-  EXPECT_GE(reused.polish_factorizations, 2u);
-  EXPECT_LE(reused.polish_final_energy, factored.polish_final_energy * (1. + 1e-6));
-  EXPECT_LT(reused.polish_final_energy, 0.5 * reused.polish_initial_energy);
-}
-
 TEST(Polish, Chooses_the_factorization_by_the_work_it_predicts)
 {
   const Mesh small_a = ISI_support::to_mesh<Mesh>(rolled_square(12, 0.8 * PI, false));
@@ -463,7 +414,6 @@ TEST(Polish, Chooses_the_factorization_by_the_work_it_predicts)
   const Mesh large_b = ISI_support::to_mesh<Mesh>(ISI_support::bent_tube(24, 48, 1., 4. * PI, PI));
   Options options;
   options.polish = true;
-  options.polish_reuses_factorizations = false; // exact steps: the two factorizations must agree
   Report small, large;
   in_between<Interpolation>(small_a, small_b, options, 0.5, &small);
   const Positions by_default = in_between<Interpolation>(large_a, large_b, options, 0.5, &large);

@@ -443,12 +443,10 @@ s = pol['shapes'][0]
 assert pol['options']['polish'] is True and pol['options']['polish_iterations'] == 5
 assert 1 <= s['polish']['iterations'] <= 5, s['polish']
 assert s['polish']['final_energy'] <= s['polish']['initial_energy'], s['polish']
-# The first step is factored; later ones may be solved with that factorization as preconditioner.
-assert 1 <= s['polish']['factorizations'], s['polish']
-assert s['polish']['factorizations'] + s['polish']['step_iterations'] >= s['polish']['iterations'], s['polish']
+assert s['polish']['factorizations'] >= s['polish']['iterations'], s['polish']
 assert s['polish']['solver_choice'], s['polish']
-assert lin['polish'] == {'iterations': 0, 'factorizations': 0, 'step_iterations': 0, 'solver_choice': '',
-                         'initial_energy': 0, 'final_energy': 0}, lin['polish']
+assert lin['polish'] == {'iterations': 0, 'factorizations': 0, 'solver_choice': '', 'initial_energy': 0,
+                         'final_energy': 0}, lin['polish']
 assert s['method']['edge_length']['rms'] <= lin['method']['edge_length']['rms'], (s['method'], lin['method'])
 EOF
   run --bending-weight -1 "$k0" "$k1" -o x.off

@@ -120,11 +120,6 @@ struct Options
   unsigned int polish_iterations = 10;
   /// The polish stops when an iteration lowers the energy by less than this fraction. Default: 0.01.
   double polish_tolerance = 1e-2;
-  /// Whether a polish step after the first may be solved by conjugate gradients preconditioned
-  /// with the polish's last factorization, which costs a few triangular solves instead of a new
-  /// factorization (manual section \ref isi_polish); they give up, and the matrix is factored,
-  /// when they converge too slowly. `false` factors the matrix of every step. Default: `true`.
-  bool polish_reuses_factorizations = true;
   /// Weight of the bending term of the polish energy relative to the length term; smaller
   /// values favour lengths over bending. Default: 1e-3.
   double bending_weight = 1e-3;

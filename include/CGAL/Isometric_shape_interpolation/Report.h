@@ -37,12 +37,8 @@ struct Report
   bool used_direct_frame_solver_fallback = false;
   /// Iterations of the nonlinear polish (0 when it is off).
   std::size_t polish_iterations = 0;
-  /// Sparse factorizations the polish needed: one for the first step, then one for each step
-  /// that the conjugate gradients preconditioned with the last factorization did not solve.
+  /// Sparse factorizations the polish needed (one per iteration, more when a step was rejected).
   std::size_t polish_factorizations = 0;
-  /// Conjugate-gradient iterations of the polish steps solved with an earlier factorization as
-  /// preconditioner (each costs two triangular solves).
-  std::size_t polish_step_iterations = 0;
   /// Which factorization the polish used and why, in words: with the default solver traits and
   /// a build with CHOLMOD, CHOLMOD's supernodal Cholesky factorization replaces Eigen's simplicial
   /// one where its symbolic analysis predicts enough work (manual section \ref isi_polish).

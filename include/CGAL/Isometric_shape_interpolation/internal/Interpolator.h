@@ -256,7 +256,7 @@ private:
     else m_reconstructor.reconstruct(x, m_triangles, m_anchor_frames, m_anchor_positions, m_positions, report);
     if(polish)
       m_polish.polish(x, m_triangles, m_options.bending_weight, m_options.polish_iterations, m_options.polish_tolerance,
-                      m_options.polish_reuses_factorizations, m_positions, report);
+                      m_positions, report);
     if(has_key_frames) {
       if(m_options.placement == Placement::KEY_FRAME_ALIGNMENT) align_to_key_frames(topo, m_key_poses, placement, m_positions);
       place_isolated_vertices(topo, m_key_poses, placement, m_positions);

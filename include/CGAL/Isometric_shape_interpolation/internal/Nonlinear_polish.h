@@ -86,11 +86,9 @@ public:
   }
 
   /// Polishes P towards the target coordinates x; `triangles` are x's local triangles (for the
-  /// areas). With `reuse_factorizations`, steps after the first may be solved by conjugate
-  /// gradients preconditioned with the last factorization. Writes the polish's figures into `report`.
+  /// areas). Writes the polish's figures into `report`.
   void polish(const Coordinate_arrays& x, const std::vector<Local_triangle>& triangles, double bending_weight,
-              unsigned int maximum_iterations, double tolerance, bool reuse_factorizations, Positions& P,
-              Report& report)
+              unsigned int maximum_iterations, double tolerance, Positions& P, Report& report)
   {
     const Mesh_topology& topo = *m_topo;
     // Per-edge weights of the bending term: l*^2 / A_e, A_e a third of the two target areas.
@@ -105,9 +103,7 @@ public:
       m_bending[k] = bending_weight * l2 / (area > 1e-12 * l2 ? area : l2);
     }
 
-    report.polish_iterations = report.polish_factorizations = report.polish_step_iterations = 0;
-    m_is_factored = false; // an earlier in-between's factor would make this one depend on it
-    m_reuses_factorizations = reuse_factorizations;
+    report.polish_iterations = report.polish_factorizations = 0;
     report.polish_energies.clear();
     report.polish_solver_choice = m_solver.choice();
     double energy = evaluate(x, P, false);
@@ -125,9 +121,10 @@ public:
       save_diagonal();
       bool is_accepted = false;
       for(int attempt = 0; attempt < 12 && !is_accepted; ++attempt) {
-        if(!solve_step(damping, report)) { damping *= 10.; continue; }
+        ++report.polish_factorizations;
+        if(!solve_step(damping)) { damping *= 10.; continue; }
         // A step that raises the energy is shortened before the damping is raised: an energy
-        // costs one pass over the edges, a damping attempt a linear solve.
+        // costs one pass over the edges, a damping attempt a factorization.
         double trial_energy = energy + 1.;
         double scale = 2.;
         for(int halving = 0; halving <= STEP_HALVINGS && !(trial_energy < energy); ++halving) {
@@ -197,12 +194,6 @@ public:
 
 private:
   static constexpr int STEP_HALVINGS = 3;
-  // A step by conjugate gradients, each iteration two triangular solves, is worth it when it
-  // needs fewer iterations than a factorization costs solves: 20 to 25 from 1k to 10k faces with
-  // CHOLMOD, about 60 with the simplicial factorization. On the benchmark cases the energies
-  // with the tolerance 1e-3 agree with those of exact steps to 6 digits; 1e-2 changed the fifth.
-  static constexpr int STEP_ITERATIONS = 20;
-  static constexpr double STEP_TOLERANCE = 1e-3;
 
   struct Hinge
   {
@@ -284,58 +275,19 @@ private:
   /// same in-between, rotated, would be polished differently: on plate121 rolledA -> rolledB
   /// the rotational gauge went undamped and the polish stopped at E = 2.24 instead of 0.018.
   /// The mean of a vertex's three entries is the trace of its block / 3: rotation invariant.
-  bool solve_step(double damping, Report& report)
+  bool solve_step(double damping)
   {
     const Eigen::Index n = Eigen::Index(3 * m_size);
     for(std::size_t i = 0; i < m_diagonal.size(); ++i)
       m_matrix.valuePtr()[m_diagonal_slot[i]] = m_diagonal[i] + damping * m_damping_scale[i / 3];
-    m_rhs.resize(n, 1);
+    Dense_matrix rhs(n, 1), solution;
     for(std::size_t u = 0; u < m_size; ++u)
-      for(int a = 0; a < 3; ++a) m_rhs(Eigen::Index(3 * u + a), 0) = m_jtr(Eigen::Index(u), a);
-    if(!(m_reuses_factorizations && m_is_factored && preconditioned_solve(report))) {
-      ++report.polish_factorizations;
-      m_is_factored = m_solver.factor(m_matrix);
-      if(!m_is_factored || !m_solver.solve(m_rhs, m_solution)) return false;
-    }
+      for(int a = 0; a < 3; ++a) rhs(Eigen::Index(3 * u + a), 0) = m_jtr(Eigen::Index(u), a);
+    if(!m_solver.factor(m_matrix) || !m_solver.solve(rhs, solution)) return false;
     m_step.resize(Eigen::Index(m_size), 3);
     for(std::size_t u = 0; u < m_size; ++u)
-      for(int a = 0; a < 3; ++a) m_step(Eigen::Index(u), a) = m_solution(Eigen::Index(3 * u + a), 0);
+      for(int a = 0; a < 3; ++a) m_step(Eigen::Index(u), a) = solution(Eigen::Index(3 * u + a), 0);
     return m_step.allFinite();
-  }
-
-  /// The step by conjugate gradients preconditioned with the last factorization, that of an
-  /// earlier iteration's (or damping's) matrix: from one iteration to the next J^T J changes
-  /// little, so a few iterations, each two triangular solves, replace a factorization, which
-  /// costs 20 (800 faces) to 80 (10k faces) such iterations. An inexact step is still a descent
-  /// step (conjugate gradients from zero lower the quadratic model at every iteration); the
-  /// tolerance makes it as good as the exact one for the energy. False when it does not
-  /// converge within STEP_ITERATIONS: then the matrix is factored.
-  bool preconditioned_solve(Report& report)
-  {
-    const double initial = m_rhs.norm(), target = STEP_TOLERANCE * initial;
-    m_solution.setZero(m_rhs.rows(), 1);
-    m_residual = m_rhs;
-    double rz = 0.;
-    for(int it = 0; it < STEP_ITERATIONS; ++it) {
-      if(!m_solver.solve(m_residual, m_preconditioned)) return false;
-      const double rz_next = m_residual.col(0).dot(m_preconditioned.col(0));
-      if(it == 0) m_direction = m_preconditioned;
-      else m_direction = m_preconditioned + (rz_next / rz) * m_direction;
-      rz = rz_next;
-      m_product.noalias() = m_matrix * m_direction;
-      const double curvature = m_direction.col(0).dot(m_product.col(0));
-      if(!(curvature > 0.)) return false;
-      const double alpha = rz / curvature;
-      m_solution += alpha * m_direction;
-      m_residual -= alpha * m_product;
-      ++report.polish_step_iterations;
-      const double residual = m_residual.norm();
-      if(residual <= target) return m_solution.allFinite();
-      // Give up as soon as the mean rate so far predicts more than STEP_ITERATIONS.
-      if(it + 1 >= 4 && std::log(STEP_TOLERANCE) * double(it + 1) / std::log(residual / initial) > STEP_ITERATIONS)
-        return false;
-    }
-    return false;
   }
 
   const Mesh_topology* m_topo = nullptr;
@@ -350,9 +302,6 @@ private:
   std::vector<double> m_diagonal;
   std::vector<double> m_damping_scale; // per unknown vertex: see save_diagonal()
   Fill_adaptive_solver<SolverTraits> m_solver;
-  bool m_is_factored = false; // m_solver holds a factorization of this in-between's polish
-  bool m_reuses_factorizations = true;
-  Dense_matrix m_rhs, m_solution, m_residual, m_preconditioned, m_direction, m_product; // of a step
 };
 
 } // namespace internal
