@@ -37,8 +37,7 @@ inline double cpu_seconds()
 inline double relative_deviation(const Eigen::Ref<const Positions>& a, const Eigen::Ref<const Positions>& b)
 {
   if(a.cols() != b.cols() || a.cols() == 0) return std::numeric_limits<double>::infinity();
-  const double diagonal = (a.rowwise().maxCoeff() - a.rowwise().minCoeff()).norm();
-  return (a - b).colwise().norm().maxCoeff() / diagonal;
+  return (a - b).colwise().norm().maxCoeff() / ISI::internal::bounding_box_diagonal(a);
 }
 
 /// "automatic", "CG" or "direct".

@@ -262,7 +262,7 @@ std::vector<Row> evaluate(const Case& c, const std::vector<Method>& methods, int
   // ISI's in-betweens, which ISI-reduced (a later column) is compared with.
   std::vector<Positions> isi_positions(SEQUENCE_PARAMETERS.size());
   const Positions key0 = read_positions(c.keys.front(), get(CGAL::vertex_point, c.keys.front()));
-  const double diagonal = (key0.rowwise().maxCoeff() - key0.rowwise().minCoeff()).norm();
+  const double diagonal = ISI::internal::bounding_box_diagonal(key0);
   for(const Method& method : methods) {
     if(!c.runs(method.name)) continue;
     Row proto;

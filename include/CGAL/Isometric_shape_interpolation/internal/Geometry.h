@@ -195,6 +195,16 @@ inline Matrix3 kabsch_rotation(const Positions& X, const Vector3& cX,
   return nearest_rotation(H);
 }
 
+/// The length of the diagonal of the bounding box of the points P (one column per point), the
+/// length that deviations between shapes are measured against; 1 when there are no points or
+/// they all coincide, so that a deviation divided by it stays finite.
+inline double bounding_box_diagonal(const Eigen::Ref<const Positions>& P)
+{
+  if(P.cols() == 0) return 1.;
+  const double d = (P.rowwise().maxCoeff() - P.rowwise().minCoeff()).norm();
+  return d > 0. ? d : 1.;
+}
+
 /// Centroid of the points `X.col(idx)`.
 inline Vector3 centroid(const Positions& X, const std::vector<std::size_t>& idx)
 {

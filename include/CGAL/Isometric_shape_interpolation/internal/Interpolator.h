@@ -129,7 +129,7 @@ public:
   {
     const std::vector<double> weights = time_weights(t);
     if(m_reduced) {
-      if(m_reduced->interpolate(t, m_positions)) return reduced_report(weights);
+      if(m_reduced->interpolate(t, weights, m_positions)) return reduced_report(weights);
       return full_blend(weights, m_options.polish, "the full solve: the reduced model does not cover this time");
     }
     return full_blend(weights, m_options.polish, std::string());
@@ -159,7 +159,8 @@ public:
     const Reduced_model_report report = model->build(
       K, m_options.time_curve, options, bounding_box_diagonal(m_key_poses.front().positions),
       [&](const std::vector<double>& w) -> const Positions& {
-        full_blend(w, false, std::string()); // the polish is not part of the model
+        // The polish is not part of the model.
+        full_blend(w, false, std::string(), Reconstruction_use::REDUCED_MODEL_SAMPLE);
         return m_positions;
       });
     m_reduced = std::move(model);
@@ -197,13 +198,19 @@ public:
   }
 
 private:
-  Report full_blend(const std::vector<double>& weights, bool polish, const std::string& note)
+  /// What a reconstruction is for: an in-between, with its whole report, or a sample of the
+  /// reduced model, of which only the positions are kept (its flip count, a pass over the faces,
+  /// and its placement weights would be thrown away).
+  enum class Reconstruction_use { IN_BETWEEN, REDUCED_MODEL_SAMPLE };
+
+  Report full_blend(const std::vector<double>& weights, bool polish, const std::string& note,
+                    Reconstruction_use use = Reconstruction_use::IN_BETWEEN)
   {
     Report report;
     report.reduced_model_choice = note;
     report.number_of_clamped_faces = blend_coordinates(weights, m_blended, m_triangles);
     uniform_placement_weights(m_topology, weights, m_placement);
-    reconstruct_positions(m_blended, m_placement, polish, report);
+    reconstruct_positions(m_blended, m_placement, polish, report, use);
     return report;
   }
 
@@ -216,13 +223,6 @@ private:
     for(std::size_t c = 0; c < m_topology.number_of_components; ++c) report.placement_weights.push_back(weights);
     CGAL_postcondition(m_positions.allFinite());
     return report;
-  }
-
-  static double bounding_box_diagonal(const Positions& P)
-  {
-    if(P.cols() == 0) return 1.;
-    const double d = (P.rowwise().maxCoeff() - P.rowwise().minCoeff()).norm();
-    return d > 0. ? d : 1.;
   }
 
   void check_coordinates(const Coordinate_arrays& x) const
@@ -239,8 +239,9 @@ private:
 
   /// Reconstruction, polish (if `polish`) and placement of x, laid out in m_triangles; `placement` (rows of
   /// no weight without key-frames) holds the weights of each component's placement. Counts the
-  /// faces on a fold against x.
-  void reconstruct_positions(const Coordinate_arrays& x, const Placement_weights& placement, bool polish, Report& report)
+  /// faces on a fold against x, except for a sample of the reduced model.
+  void reconstruct_positions(const Coordinate_arrays& x, const Placement_weights& placement, bool polish, Report& report,
+                             Reconstruction_use use = Reconstruction_use::IN_BETWEEN)
   {
     const Mesh_topology& topo = m_topology;
     const bool has_key_frames = !m_key_coordinates.empty();
@@ -263,10 +264,11 @@ private:
     } else {
       for(std::size_t v : topo.isolated_vertices) m_positions.col(v).setZero();
     }
-    report.number_of_flipped_faces = count_flipped_faces<ConcurrencyTag>(topo, m_positions, x.dihedral_angles);
+    CGAL_postcondition(m_positions.allFinite());
+    if(use == Reconstruction_use::REDUCED_MODEL_SAMPLE) return;
+    report.number_of_flipped_faces = count_flipped_faces<ConcurrencyTag>(topo, m_positions, x.dihedral_angles, m_flip_count);
     for(std::size_t c = 0; c < placement.components.size(); ++c)
       report.placement_weights.push_back(placement.components.row_vector(c));
-    CGAL_postcondition(m_positions.allFinite());
   }
 
   const Options m_options;
@@ -285,6 +287,7 @@ private:
   Positions m_positions;
   Weight_rows m_edge_weights;   // of a painted blend
   Placement_weights m_placement;
+  Flip_count_arrays m_flip_count;
   std::unique_ptr<Reduced_model<ConcurrencyTag>> m_reduced; // of the current key-frames, if precomputed
 };
 

@@ -172,12 +172,13 @@ public:
     return evaluate_segment(segment, weights[segment + 1], P);
   }
 
-  /// The model's in-between at time t into P, if the model covers it.
-  bool interpolate(double t, Positions& P) const
+  /// The model's in-between at time t into P, if the model covers it; `weights` are those of t
+  /// (time_weights(t, K, curve)), which the caller has computed already.
+  bool interpolate(double t, const std::vector<double>& weights, Positions& P) const
   {
     const double last = double(m_K - 1);
     if(!(t >= 0. && t <= last)) return false;
-    if(!is_time_curve()) return blend(time_weights(t, m_K, m_curve), P);
+    if(!is_time_curve()) return blend(weights, P);
     const std::size_t segment = (std::min)(std::size_t(std::floor(t)), m_K - 2);
     return evaluate_segment(segment, t - double(segment), P);
   }
@@ -319,10 +320,10 @@ private:
 
   void lattice_weights(const Reduced_piece& piece, const std::vector<double>& w, std::vector<double>& l) const
   {
-    Eigen::VectorXd phi;
-    monomials(piece, w, phi);
-    const Eigen::VectorXd lv = piece.inverse_vandermonde.transpose() * phi;
-    l.assign(lv.data(), lv.data() + lv.size());
+    monomials(piece, w, m_monomials);
+    l.resize(std::size_t(piece.inverse_vandermonde.cols()));
+    Eigen::Map<Eigen::VectorXd>(l.data(), Eigen::Index(l.size())).noalias() =
+      piece.inverse_vandermonde.transpose() * m_monomials;
   }
 
   template <typename FullInBetween>
@@ -415,16 +416,20 @@ private:
   void expand(const Reduced_piece& piece, Positions& P) const
   {
     const Eigen::Index r = m_basis.cols();
-    Eigen::VectorXf a = Eigen::VectorXf::Zero(r);
+    Eigen::VectorXf& a = m_mode_coefficients;
+    a.setZero(r);
     for(std::size_t j = 0; j < piece.nodes.size(); ++j)
       a += (m_lagrange[j] * m_coefficients.col(Eigen::Index(piece.nodes[j]))).cast<float>();
     P.resize(3, m_mean.size() / 3);
     // By blocks of rows small enough to stay in cache: one pass over the basis, vectorized over
-    // the rows of each column.
+    // the rows of each column. Each block sums into its own rows of m_sum, so that the blocks
+    // may run in parallel and no in-between allocates.
     const Eigen::Index rows = m_mean.size(), block = 4096;
+    m_sum.resize(rows);
     parallel_for<ConcurrencyTag>(std::size_t((rows + block - 1) / block), [&](std::size_t b) {
       const Eigen::Index begin = Eigen::Index(b) * block, length = (std::min)(block, rows - begin);
-      Eigen::VectorXf sum = Eigen::VectorXf::Zero(length);
+      auto sum = m_sum.segment(begin, length);
+      sum.setZero();
       for(Eigen::Index c = 0; c < r; ++c) sum += a[c] * m_basis.col(c).segment(begin, length);
       Eigen::Map<Eigen::VectorXd>(P.data() + begin, length) = m_mean.segment(begin, length) + sum.cast<double>();
     });
@@ -443,7 +448,11 @@ private:
   Eigen::VectorXd m_mean;
   Basis m_basis;                 // 3 #V x modes, float: it is the memory traffic of every in-between
   Eigen::MatrixXd m_coefficients; // modes x samples
-  mutable std::vector<double> m_lagrange; // work array
+  // Work arrays of an in-between.
+  mutable std::vector<double> m_lagrange;
+  mutable Eigen::VectorXd m_monomials;        // convex hull: the monomials at the weights
+  mutable Eigen::VectorXf m_mode_coefficients; // the Lagrange-weighted coefficients of the nodes
+  mutable Eigen::VectorXf m_sum;               // basis * coefficients, 3 #V
 };
 
 } // namespace internal
