@@ -106,7 +106,7 @@ bool file_exists(const std::string& name)
 
 /// The large non-isometric cases: the proportioned tube of the speed ladder at the named sizes.
 /// Only our method (the frame-solver comparison times it with both solvers forced), its
-/// interactive mode, DG and LERP:
+/// interactive mode, DG and LERP, and up to 10k faces the polish:
 /// the direct and nonlinear columns would take minutes per in-between at 100k faces.
 std::vector<Case> proportioned_cases(const std::vector<std::string>& sizes)
 {
@@ -114,11 +114,12 @@ std::vector<Case> proportioned_cases(const std::vector<std::string>& sizes)
   for(const std::string& label : sizes) {
     const std::size_t n = named_size_n(label);
     if(n == 0) throw std::invalid_argument("--proportioned: unknown size '" + label + "' (10k, 100k, 400k, ...)");
+    std::vector<std::string> methods = {"ISI", "ISI-reduced", "DG", "LERP"};
+    if(4 * n * n <= 10000) methods.push_back("ISI-polish");
     cases.push_back({"proportioned_" + label, "generated",
                      "tube " + std::to_string(n) + "x" + std::to_string(2 * n) +
                        " (r 1, L 4 pi), straight to a pose of other proportions bent by 3 radians (far from isometric)",
-                     family_key_frames("proportioned", n),
-                     {"ISI", "ISI-reduced", "DG", "LERP"}});
+                     family_key_frames("proportioned", n), methods});
   }
   return cases;
 }
