@@ -48,24 +48,22 @@ public:
   /// The symbolic analysis of A's pattern, and the choice of factorization it implies.
   void analyze(const Sparse_matrix& A)
   {
+    m_choice = "the solver traits";
 #ifdef CGAL_ISI_HAS_CHOLMOD
     if constexpr(Is_default_solver_traits<SolverTraits>::value) {
       m_supernodal.reset(new Supernodal());
       m_supernodal->analyzePattern(A);
       const double flops = m_supernodal->cholmod().fl;
-      char text[160];
       const bool is_supernodal = m_supernodal->info() == Eigen::Success && flops >= SUPERNODAL_MIN_FLOPS;
+      char text[160];
       std::snprintf(text, sizeof(text), "%s: the symbolic analysis predicts %.2g multiply-adds per factorization (%s %.2g)",
                     is_supernodal ? "CHOLMOD's supernodal Cholesky" : "the solver traits",
                     flops, is_supernodal ? ">=" : "<", SUPERNODAL_MIN_FLOPS);
       m_choice = text;
       if(is_supernodal) return;
       m_supernodal.reset();
-      m_traits_solver.analyze(A);
-      return;
     }
 #endif
-    m_choice = "the solver traits";
     m_traits_solver.analyze(A);
   }
 

@@ -118,9 +118,9 @@ public:
     check_weights(weights, m_key_coordinates.size());
     if(m_reduced) {
       if(m_reduced->blend(weights, m_positions)) return reduced_report(weights);
-      return full_blend(weights, m_options.polish, "the full solve: the reduced model does not cover these weights");
+      return full_blend(weights, "the full solve: the reduced model does not cover these weights");
     }
-    return full_blend(weights, m_options.polish, std::string());
+    return full_blend(weights, std::string());
   }
 
   /// The in-between at time t into positions(), the reduced model's if there is one that
@@ -130,9 +130,9 @@ public:
     const std::vector<double> weights = time_weights(t);
     if(m_reduced) {
       if(m_reduced->interpolate(t, weights, m_positions)) return reduced_report(weights);
-      return full_blend(weights, m_options.polish, "the full solve: the reduced model does not cover this time");
+      return full_blend(weights, "the full solve: the reduced model does not cover this time");
     }
-    return full_blend(weights, m_options.polish, std::string());
+    return full_blend(weights, std::string());
   }
 
   /// Builds the reduced model of the in-betweens of the key-frames added so far (manual section
@@ -159,8 +159,8 @@ public:
     const Reduced_model_report report = model->build(
       K, m_options.time_curve, options, bounding_box_diagonal(m_key_poses.front().positions),
       [&](const std::vector<double>& w) -> const Positions& {
-        // The polish is not part of the model.
-        full_blend(w, false, std::string(), Reconstruction_use::REDUCED_MODEL_SAMPLE);
+        // Unpolished: the polish is not part of the model.
+        full_blend(w, std::string(), Reconstruction_use::REDUCED_MODEL_SAMPLE);
         return m_positions;
       });
     m_reduced = std::move(model);
@@ -203,9 +203,11 @@ private:
   /// and its placement weights would be thrown away).
   enum class Reconstruction_use { IN_BETWEEN, REDUCED_MODEL_SAMPLE };
 
-  Report full_blend(const std::vector<double>& weights, bool polish, const std::string& note,
+  /// A full solve at `weights`, polished if the options ask for it and it is an in-between.
+  Report full_blend(const std::vector<double>& weights, const std::string& note,
                     Reconstruction_use use = Reconstruction_use::IN_BETWEEN)
   {
+    const bool polish = m_options.polish && use == Reconstruction_use::IN_BETWEEN;
     Report report;
     report.reduced_model_choice = note;
     report.number_of_clamped_faces = blend_coordinates(weights, m_blended, m_triangles);

@@ -422,13 +422,13 @@ private:
       a += (m_lagrange[j] * m_coefficients.col(Eigen::Index(piece.nodes[j]))).cast<float>();
     P.resize(3, m_mean.size() / 3);
     // By blocks of rows small enough to stay in cache: one pass over the basis, vectorized over
-    // the rows of each column. Each block sums into its own rows of m_sum, so that the blocks
-    // may run in parallel and no in-between allocates.
-    const Eigen::Index rows = m_mean.size(), block = 4096;
-    m_sum.resize(rows);
+    // the rows of each column. A block's sum lives on the stack (its size is bounded), so that
+    // the blocks may run in parallel and no in-between allocates.
+    constexpr Eigen::Index block = 4096;
+    const Eigen::Index rows = m_mean.size();
     parallel_for<ConcurrencyTag>(std::size_t((rows + block - 1) / block), [&](std::size_t b) {
       const Eigen::Index begin = Eigen::Index(b) * block, length = (std::min)(block, rows - begin);
-      auto sum = m_sum.segment(begin, length);
+      Eigen::Matrix<float, Eigen::Dynamic, 1, Eigen::ColMajor, block, 1> sum(length);
       sum.setZero();
       for(Eigen::Index c = 0; c < r; ++c) sum += a[c] * m_basis.col(c).segment(begin, length);
       Eigen::Map<Eigen::VectorXd>(P.data() + begin, length) = m_mean.segment(begin, length) + sum.cast<double>();
@@ -452,7 +452,6 @@ private:
   mutable std::vector<double> m_lagrange;
   mutable Eigen::VectorXd m_monomials;        // convex hull: the monomials at the weights
   mutable Eigen::VectorXf m_mode_coefficients; // the Lagrange-weighted coefficients of the nodes
-  mutable Eigen::VectorXf m_sum;               // basis * coefficients, 3 #V
 };
 
 } // namespace internal
