@@ -13,6 +13,9 @@
 #include <CGAL/Isometric_shape_interpolation/Cholmod_solver_traits.h>
 #endif
 
+#include <iostream>
+#include <thread>
+
 using namespace ISI_test;
 
 namespace {
@@ -435,3 +438,57 @@ TEST(Polish, Chooses_the_factorization_by_the_work_it_predicts)
   EXPECT_EQ(llt.polish_iterations, large.polish_iterations);
   EXPECT_LE(max_distance(by_default, by_llt), 1e-9 * bbox_diagonal(positions(large_a)));
 }
+
+#if defined(CGAL_ISI_HAS_CHOLMOD) && defined(CGAL_ISI_CAN_LOOK_UP_THREAD_CONTROLS)
+// While CHOLMOD works, OpenMP's dynamic adjustment is on and OpenBLAS has no more threads than
+// free cores; whatever the caller had set is what it finds afterwards.
+TEST(Polish, Gives_the_callers_thread_settings_back)
+{
+  using CGAL::Isometric_interpolation::internal::Cholmod_thread_scope;
+  const auto get_dynamic = reinterpret_cast<int (*)()>(dlsym(RTLD_DEFAULT, "omp_get_dynamic"));
+  const auto set_dynamic = reinterpret_cast<void (*)(int)>(dlsym(RTLD_DEFAULT, "omp_set_dynamic"));
+  const auto get_blas = reinterpret_cast<int (*)()>(dlsym(RTLD_DEFAULT, "openblas_get_num_threads"));
+  const auto set_blas = reinterpret_cast<void (*)(int)>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"));
+  ASSERT_TRUE(get_dynamic != nullptr && set_dynamic != nullptr) << "CHOLMOD is linked but no OpenMP runtime is loaded";
+  EXPECT_TRUE(Cholmod_thread_scope::has_openmp());
+  EXPECT_EQ(Cholmod_thread_scope::has_openblas(), get_blas != nullptr && set_blas != nullptr);
+  if(get_blas == nullptr) std::cout << "[ INFO     ] the BLAS is not OpenBLAS: only the OpenMP setting is checked\n";
+  const int callers_dynamic = get_dynamic(), callers_blas = get_blas ? get_blas() : 0;
+  const int cores = int(std::thread::hardware_concurrency());
+
+  const Mesh a = ISI_support::to_mesh<Mesh>(ISI_support::bent_tube(24, 48, 1., 4. * PI, 0.));
+  const Mesh b = ISI_support::to_mesh<Mesh>(ISI_support::bent_tube(24, 48, 1., 4. * PI, PI));
+  Options options;
+  options.polish = true;
+  for(int setting : {0, 1}) {
+    set_dynamic(setting);
+    const int blas_setting = setting == 0 ? 1 : (std::max)(2, cores);
+    if(set_blas) set_blas(blas_setting);
+    {
+      Cholmod_thread_scope scope;
+      EXPECT_EQ(get_dynamic(), 1) << "inside the scope, the caller's setting " << setting;
+      if(get_blas) {
+        EXPECT_LE(get_blas(), blas_setting);
+        EXPECT_LE(get_blas(), Cholmod_thread_scope::free_cores());
+        {
+          Cholmod_thread_scope nested; // the inner one gives nothing back
+        }
+        EXPECT_LE(get_blas(), Cholmod_thread_scope::free_cores()) << "after a nested scope";
+      }
+    }
+    EXPECT_EQ(get_dynamic(), setting) << "after the scope";
+    if(get_blas) {
+      EXPECT_EQ(get_blas(), blas_setting) << "after the scope";
+    }
+    Report report;
+    in_between<Interpolation>(a, b, options, 0.5, &report);
+    EXPECT_NE(report.polish_solver_choice.find("CHOLMOD's supernodal Cholesky"), std::string::npos);
+    EXPECT_EQ(get_dynamic(), setting) << "after a polish on CHOLMOD";
+    if(get_blas) {
+      EXPECT_EQ(get_blas(), blas_setting) << "after a polish on CHOLMOD";
+    }
+  }
+  set_dynamic(callers_dynamic);
+  if(set_blas) set_blas(callers_blas);
+}
+#endif

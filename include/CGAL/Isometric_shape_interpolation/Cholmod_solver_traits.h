@@ -23,7 +23,8 @@ namespace Isometric_interpolation {
 /// (dense BLAS-3 blocks: its speed depends on the BLAS installed, e.g. OpenBLAS). The symbolic
 /// analysis is done once per matrix pattern. Pass it as the `SolverTraits` parameter of
 /// `CGAL::Isometric_shape_interpolation`; the default remains `Eigen::SimplicialLDLT` (the benchmarks
-/// compare both on this package's systems).
+/// compare both on this package's systems). While CHOLMOD works, its OpenMP threads and OpenBLAS's are
+/// kept to the free cores (manual section \ref isi_polish, "Threads").
 typedef CGAL::Eigen_solver_traits<Eigen::CholmodSupernodalLLT<CGAL::Eigen_sparse_matrix<double>::EigenType>>
   Cholmod_supernodal_solver_traits;
 

@@ -52,9 +52,10 @@ public:
 #ifdef CGAL_ISI_HAS_CHOLMOD
     if constexpr(Is_default_solver_traits<SolverTraits>::value) {
       m_supernodal.reset(new Supernodal());
-      m_supernodal->analyzePattern(A);
-      const double flops = m_supernodal->cholmod().fl;
-      const bool is_supernodal = m_supernodal->info() == Eigen::Success && flops >= SUPERNODAL_MIN_FLOPS;
+      m_supernodal->analyze(A);
+      const double flops = m_supernodal->eigen_solver().cholmod().fl;
+      const bool is_supernodal =
+        m_supernodal->eigen_solver().info() == Eigen::Success && flops >= SUPERNODAL_MIN_FLOPS;
       char text[160];
       std::snprintf(text, sizeof(text), "%s: the symbolic analysis predicts %.2g multiply-adds per factorization (%s %.2g)",
                     is_supernodal ? "CHOLMOD's supernodal Cholesky" : "the solver traits",
@@ -71,10 +72,7 @@ public:
   bool factor(const Sparse_matrix& A)
   {
 #ifdef CGAL_ISI_HAS_CHOLMOD
-    if(m_supernodal) {
-      m_supernodal->factorize(A);
-      return m_supernodal->info() == Eigen::Success;
-    }
+    if(m_supernodal) return m_supernodal->factor(A);
 #endif
     return m_traits_solver.factor(A);
   }
@@ -82,10 +80,7 @@ public:
   bool solve(const Dense_matrix& B, Dense_matrix& X)
   {
 #ifdef CGAL_ISI_HAS_CHOLMOD
-    if(m_supernodal) {
-      X = m_supernodal->solve(B);
-      return m_supernodal->info() == Eigen::Success && X.allFinite();
-    }
+    if(m_supernodal) return m_supernodal->solve(B, X);
 #endif
     return m_traits_solver.solve(B, X);
   }
@@ -96,7 +91,7 @@ public:
 private:
   Sparse_solver<SolverTraits> m_traits_solver;
 #ifdef CGAL_ISI_HAS_CHOLMOD
-  typedef Eigen::CholmodSupernodalLLT<Sparse_matrix> Supernodal;
+  typedef Sparse_solver<CGAL::Eigen_solver_traits<Eigen::CholmodSupernodalLLT<Sparse_matrix>>> Supernodal;
   std::unique_ptr<Supernodal> m_supernodal; // set when it was chosen
 #endif
   std::string m_choice;
