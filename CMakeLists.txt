@@ -43,8 +43,8 @@ target_compile_features(Isometric_shape_interpolation INTERFACE cxx_std_17)
 if(CHOLMOD_FOUND)
   add_library(Isometric_shape_interpolation_CHOLMOD INTERFACE)
   add_library(Isometric_shape_interpolation::Isometric_shape_interpolation_CHOLMOD ALIAS Isometric_shape_interpolation_CHOLMOD)
-  # The dynamic loader's lookup (dlsym) finds the OpenMP runtime CHOLMOD brings in; it is in
-  # libc from glibc 2.34, in libdl before (CMAKE_DL_LIBS).
+  # The dynamic loader's lookup (dlsym) finds the OpenMP runtime and the BLAS that CHOLMOD
+  # brings in, to bound their threads; it is in libc from glibc 2.34, in libdl before.
   target_link_libraries(Isometric_shape_interpolation_CHOLMOD INTERFACE Isometric_shape_interpolation CHOLMOD::CHOLMOD
                         ${CMAKE_DL_LIBS})
   target_compile_definitions(Isometric_shape_interpolation_CHOLMOD INTERFACE CGAL_ISI_HAS_CHOLMOD)

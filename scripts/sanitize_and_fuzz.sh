@@ -9,7 +9,8 @@
 # 147 s for the plain -O3 build), more than the CI budget allows.
 # FUZZ_SECONDS (default 60) bounds the fuzz run; run it longer by hand, e.g.
 #   FUZZ_SECONDS=3600 scripts/sanitize_and_fuzz.sh --fuzz-only
-# (--fuzz-only, as the first argument, skips part 1). Builds and ctest use $(nproc) jobs; GNU nproc
+# (--fuzz-only, as the first argument, skips part 1; otherwise the fuzzer is built in the
+# background beside part 1, its output shown when part 1 is done). Builds and ctest use $(nproc) jobs; GNU nproc
 # honours OMP_NUM_THREADS, so OMP_NUM_THREADS=1 makes it one job, and nice -n 10 leaves others the CPU.
 # The fuzzer reads the seeds in test/Isometric_shape_interpolation/fuzz/corpus (the first byte of an
 # input picks the format: 0 OFF, 1 OBJ, 2 PLY, 3 STL, modulo 4) and build-fuzz/corpus, where it keeps
@@ -24,7 +25,24 @@ jobs=$(nproc)
 fuzz_only=false
 [ "${1:-}" = "--fuzz-only" ] && fuzz_only=true
 
+build_fuzzer() {
+  if [ ! -f build-fuzz/CMakeCache.txt ]; then
+    CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+      -DISI_BUILD_TESTS=OFF -DISI_BUILD_EXAMPLES=OFF -DISI_BUILD_BENCHMARKS=OFF -DISI_BUILD_DOC=OFF \
+      -DISI_BUILD_FUZZER=ON
+  fi
+  cmake --build build-fuzz --parallel "$jobs" --target fuzz_key_frames
+}
+
+fuzz_build_pid=
+fuzz_build_log=
 if ! $fuzz_only; then
+  # The fuzzer is one translation unit: built beside the sanitizer build, it keeps every core
+  # busy instead of leaving all but one idle afterwards (2 cores: about 80 s less).
+  fuzz_build_log=$(mktemp)
+  build_fuzzer > "$fuzz_build_log" 2>&1 &
+  fuzz_build_pid=$!
+  trap '[ -n "$fuzz_build_pid" ] && kill "$fuzz_build_pid" 2>/dev/null; rm -f "$fuzz_build_log"' EXIT
   echo "== unit tests under AddressSanitizer (build-sanitize/)"
   if [ ! -f build-sanitize/CMakeCache.txt ]; then
     # -O1, assertions on, no debug information: the sanitizers need no more, and CGAL compiles faster.
@@ -50,12 +68,18 @@ if ! $fuzz_only; then
 fi
 
 echo "== bounded libFuzzer run over the key-frame readers (build-fuzz/)"
-if [ ! -f build-fuzz/CMakeCache.txt ]; then
-  CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DISI_BUILD_TESTS=OFF -DISI_BUILD_EXAMPLES=OFF -DISI_BUILD_BENCHMARKS=OFF -DISI_BUILD_DOC=OFF \
-    -DISI_BUILD_FUZZER=ON
+if [ -n "$fuzz_build_pid" ]; then
+  fuzz_build_status=0
+  wait "$fuzz_build_pid" || fuzz_build_status=$?
+  fuzz_build_pid=
+  cat "$fuzz_build_log"
+  if [ "$fuzz_build_status" != 0 ]; then
+    echo "the fuzzer's build failed (exit $fuzz_build_status)" >&2
+    exit "$fuzz_build_status"
+  fi
+else
+  build_fuzzer
 fi
-cmake --build build-fuzz --parallel "$jobs" --target fuzz_key_frames
 corpus=build-fuzz/corpus
 mkdir -p "$corpus" build-fuzz/findings
 seconds=${FUZZ_SECONDS:-60}
