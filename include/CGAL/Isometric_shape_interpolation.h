@@ -11,6 +11,7 @@
 /// every other public header but `Cholmod_solver_traits.h`.
 
 #include <CGAL/Isometric_shape_interpolation/Edge_coordinates.h>
+#include <CGAL/Isometric_shape_interpolation/Errors.h>
 #include <CGAL/Isometric_shape_interpolation/Options.h>
 #include <CGAL/Isometric_shape_interpolation/Reduced_model.h>
 #include <CGAL/Isometric_shape_interpolation/Report.h>
@@ -41,7 +42,7 @@
 
 namespace CGAL {
 
-/// \ingroup PkgIsometricShapeInterpolationRef
+/// \ingroup PkgIsometricShapeInterpolationClasses
 ///
 /// Isometric shape interpolation (Baek, Lim and Lee 2015) of key-frames that share the
 /// connectivity of a triangle mesh: every edge gets isometry-invariant intrinsic coordinates
@@ -530,7 +531,7 @@ private:
 
 namespace Isometric_interpolation {
 
-/// \ingroup PkgIsometricShapeInterpolationRef
+/// \ingroup PkgIsometricShapeInterpolationFunctions
 ///
 /// Checks blend weights as `CGAL::Isometric_shape_interpolation::blend()` does, for a caller
 /// that wants to refuse bad weights before it reads or computes anything.
@@ -540,7 +541,7 @@ inline void check_blend_weights(const std::vector<double>& weights, std::size_t 
   internal::check_weights(weights, number_of_key_frames);
 }
 
-/// \ingroup PkgIsometricShapeInterpolationRef
+/// \ingroup PkgIsometricShapeInterpolationFunctions
 ///
 /// The in-between of two key-frames in one call: `output` becomes a copy of `source` whose
 /// points are the isometric interpolation of `source` (at `t = 0`) and `target` (at `t = 1`);

@@ -18,7 +18,7 @@
 namespace CGAL {
 namespace Isometric_interpolation {
 
-/// \ingroup PkgIsometricShapeInterpolationRef
+/// \ingroup PkgIsometricShapeInterpolationSolverTraits
 /// A model of `SparseLinearAlgebraWithFactorTraits_d` on CHOLMOD's supernodal \f$LL^T\f$ factorization
 /// (dense BLAS-3 blocks: its speed depends on the BLAS installed, e.g. OpenBLAS). The symbolic
 /// analysis is done once per matrix pattern. Pass it as the `SolverTraits` parameter of

@@ -11,7 +11,7 @@
 namespace CGAL {
 namespace Isometric_interpolation {
 
-/// \ingroup PkgIsometricShapeInterpolationRef
+/// \ingroup PkgIsometricShapeInterpolationOptionsReports
 ///
 /// The isometry-invariant intrinsic coordinates of one edge of a triangle mesh: its length
 /// \f$l\f$, its signed dihedral angle \f$\theta \in (-\pi, \pi]\f$ and the in-plane angle

@@ -6,16 +6,17 @@
 #define CGAL_ISOMETRIC_SHAPE_INTERPOLATION_OPTIONS_H
 
 /// \file Options.h
-/// The package's own settings, their enumerations, and the exception thrown on bad input.
+/// The package's own settings and their enumerations.
+
+#include <CGAL/Isometric_shape_interpolation/Errors.h> // Invalid_input, which the settings' checks throw
 
 #include <cstddef>
-#include <stdexcept>
 #include <string>
 
 namespace CGAL {
 namespace Isometric_interpolation {
 
-/// \ingroup PkgIsometricShapeInterpolationRef
+/// \ingroup PkgIsometricShapeInterpolationOptionsReports
 /// How the in-plane angle \f$\varphi\f$ of a blend is obtained (manual section \ref isi_blending).
 enum class In_plane_angle {
   /// Recompute \f$\varphi\f$ from the blended edge lengths (the default). \f$\varphi\f$ is a
@@ -26,7 +27,7 @@ enum class In_plane_angle {
   BLENDED
 };
 
-/// \ingroup PkgIsometricShapeInterpolationRef
+/// \ingroup PkgIsometricShapeInterpolationOptionsReports
 /// How the rigid motion of an in-between (its placement in space) is chosen (manual section
 /// \ref isi_placement).
 enum class Placement {
@@ -39,7 +40,7 @@ enum class Placement {
   ANCHOR
 };
 
-/// \ingroup PkgIsometricShapeInterpolationRef
+/// \ingroup PkgIsometricShapeInterpolationOptionsReports
 /// The curve through the key-frames' coordinates that `Isometric_shape_interpolation::interpolate()`
 /// follows (manual section \ref isi_multi_time).
 enum class Time_curve {
@@ -51,7 +52,7 @@ enum class Time_curve {
   CATMULL_ROM
 };
 
-/// \ingroup PkgIsometricShapeInterpolationRef
+/// \ingroup PkgIsometricShapeInterpolationOptionsReports
 /// How the frame system (the first of the two least-squares solves) is solved (manual section
 /// \ref isi_frame_solve).
 enum class Frame_solver {
@@ -71,7 +72,7 @@ enum class Frame_solver {
   DIRECT
 };
 
-/// \ingroup PkgIsometricShapeInterpolationRef
+/// \ingroup PkgIsometricShapeInterpolationOptionsReports
 /// Where the nonlinear polish starts (manual section \ref isi_polish).
 enum class Polish_start {
   /// From the linear in-between (the default): the polish only corrects what the linear
@@ -82,7 +83,7 @@ enum class Polish_start {
   KEY_FRAME_0
 };
 
-/// \ingroup PkgIsometricShapeInterpolationRef
+/// \ingroup PkgIsometricShapeInterpolationOptionsReports
 /// The settings of the package that %CGAL's named parameters do not cover (%CGAL 5.5's list of
 /// named parameters cannot be extended outside %CGAL), given to
 /// `CGAL::Isometric_shape_interpolation` and `interpolate_isometrically()`.
@@ -136,19 +137,6 @@ struct Options
   /// half of an in-between on large meshes (manual section \ref isi_usage_certificate).
   /// Default: `false`.
   bool count_self_intersections = false;
-};
-
-/// \ingroup PkgIsometricShapeInterpolationRef
-/// The exception thrown on bad input: a mesh that is not a manifold triangle mesh, key-frames
-/// that do not match, non-finite or degenerate geometry, bad weights, coordinates or options.
-/// `what()` names the problem and where it is (which face, vertex, key-frame or weight).
-class Invalid_input : public std::invalid_argument
-{
-public:
-  /// Creates the exception; `what()` returns `message`.
-  explicit Invalid_input(const std::string& message)
-    : std::invalid_argument(message)
-  {}
 };
 
 } // namespace Isometric_interpolation

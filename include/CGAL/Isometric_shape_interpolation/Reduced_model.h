@@ -16,7 +16,7 @@
 namespace CGAL {
 namespace Isometric_interpolation {
 
-/// \ingroup PkgIsometricShapeInterpolationRef
+/// \ingroup PkgIsometricShapeInterpolationOptionsReports
 /// The blend weights a reduced model covers (manual section \ref isi_reduced).
 enum class Reduced_domain {
   /// The weights of the time curve of the options, `time_weights(t)` for `t` in `[0, K-1]`:
@@ -32,7 +32,7 @@ enum class Reduced_domain {
   CONVEX_HULL
 };
 
-/// \ingroup PkgIsometricShapeInterpolationRef
+/// \ingroup PkgIsometricShapeInterpolationOptionsReports
 /// The settings of `CGAL::Isometric_shape_interpolation::precompute_reduced_model()`.
 struct Reduced_model_options
 {
@@ -50,7 +50,7 @@ struct Reduced_model_options
   std::size_t max_samples = 27;
 };
 
-/// \ingroup PkgIsometricShapeInterpolationRef
+/// \ingroup PkgIsometricShapeInterpolationOptionsReports
 /// What `CGAL::Isometric_shape_interpolation::precompute_reduced_model()` reports.
 struct Reduced_model_report
 {

@@ -17,7 +17,7 @@
 namespace CGAL {
 namespace Isometric_interpolation {
 
-/// \ingroup PkgIsometricShapeInterpolationRef
+/// \ingroup PkgIsometricShapeInterpolationOptionsReports
 /// What every reconstruction of `CGAL::Isometric_shape_interpolation` reports besides the shape.
 struct Report
 {

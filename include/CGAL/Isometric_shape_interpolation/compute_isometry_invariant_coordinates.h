@@ -49,7 +49,7 @@ Mesh_with_coordinates<TriangleMesh> compute_coordinate_arrays(const TriangleMesh
 
 } // namespace internal
 
-/// \ingroup PkgIsometricShapeInterpolationRef
+/// \ingroup PkgIsometricShapeInterpolationFunctions
 ///
 /// Computes the isometry-invariant intrinsic coordinates of every edge of `tm` (manual
 /// section \ref isi_coordinates) and writes them through `ecm`.

@@ -29,7 +29,7 @@ struct Counting_function
 
 } // namespace internal
 
-/// \ingroup PkgIsometricShapeInterpolationRef
+/// \ingroup PkgIsometricShapeInterpolationFunctions
 ///
 /// The number of pairs of faces of `tm` that intersect other than along their common edge or
 /// vertex, as `CGAL::Polygon_mesh_processing::self_intersections()` reports them (a face of

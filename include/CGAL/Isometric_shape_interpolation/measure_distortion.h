@@ -21,7 +21,7 @@
 namespace CGAL {
 namespace Isometric_interpolation {
 
-/// \ingroup PkgIsometricShapeInterpolationRef
+/// \ingroup PkgIsometricShapeInterpolationFunctions
 /// How far a shape is from target coordinates, as `measure_distortion()` computes it: the
 /// relative edge-length errors \f$|l_k - l^*_k| / l^*_k\f$ over all edges and the dihedral
 /// errors \f$|\mathrm{wrap}(\theta_k - \theta^*_k)|\f$ (in radians) over interior edges, and
@@ -45,7 +45,7 @@ struct Distortion
   std::size_t number_of_flipped_faces = 0;
 };
 
-/// \ingroup PkgIsometricShapeInterpolationRef
+/// \ingroup PkgIsometricShapeInterpolationFunctions
 ///
 /// Measures the edge-length and dihedral errors of the shape `tm` against the coordinates
 /// read through `target` (typically the blended coordinates of an in-between, or a

@@ -235,10 +235,10 @@ private:
   Eigen::Index m_rows = 0, m_non_zeros = 0;
 };
 
-inline Invalid_input solver_error(const std::string& what)
+inline Numerical_failure solver_error(const std::string& what)
 {
-  return Invalid_input("the sparse solver failed on the " + what +
-                                             " (the system is singular or not positive definite)");
+  return Numerical_failure("the sparse solver failed on the " + what +
+                           " (the system is singular or not positive definite, or the solver ran out of memory)");
 }
 
 } // namespace internal
