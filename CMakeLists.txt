@@ -64,6 +64,8 @@ target_compile_options(isi_warnings INTERFACE
 if(ISI_BUILD_TESTS OR ISI_BUILD_EXAMPLES OR ISI_BUILD_BENCHMARKS OR ISI_BUILD_DOC)
   enable_testing()
 endif()
+# What the programs below share (not the library's, not installed).
+add_subdirectory(support)
 if(ISI_BUILD_EXAMPLES)
   add_subdirectory(examples/Isometric_shape_interpolation)
 endif()

@@ -4,10 +4,7 @@
 
 function(isi_add_benchmark name)
   add_executable(${name} ${name}.cpp)
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
-                                             ${PROJECT_SOURCE_DIR}/examples/Isometric_shape_interpolation
-                                             ${PROJECT_SOURCE_DIR}/demo/Isometric_shape_interpolation)
-  target_link_libraries(${name} PRIVATE Isometric_shape_interpolation isi_warnings)
+  target_link_libraries(${name} PRIVATE isi_support isi_warnings)
   # Measure what a user building with the optional back-ends would get.
   if(TARGET Isometric_shape_interpolation_CHOLMOD)
     target_link_libraries(${name} PRIVATE Isometric_shape_interpolation_CHOLMOD)

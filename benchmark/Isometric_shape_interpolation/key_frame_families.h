@@ -8,13 +8,13 @@
 // The generated families of key-frames of the speed ladder, also the large cases of the quality
 // report: tubes of n x 2n quads (4 n^2 faces) of radius 1 and length 4 pi (quads about square).
 //   tube          straight -> bent by 270 degrees: nearly isometric
-//   proportioned  `ISI_support::proportioned_tube()`: straight -> a pose that differs in
+//   proportioned  `isi_support::proportioned_tube()`: straight -> a pose that differs in
 //                 proportions (cross-section of the first half 1.5 x 0.7, second half 1.5 times
 //                 longer, waves on the skin) and is bent by 3 radians: far from isometric
 
 #include "methods.h"
 
-#include "support/generated_key_frames.h"
+#include <isi_support/generated_key_frames.h>
 
 #include <map>
 #include <sstream>
@@ -47,7 +47,7 @@ inline std::size_t named_size_n(const std::string& label)
 /// The two key-frames of a family at n; throws std::invalid_argument for an unknown family.
 inline Key_frames family_key_frames(const std::string& family, std::size_t n)
 {
-  using namespace ISI_support;
+  using namespace isi_support;
   Key_frames keys;
   if(family == "tube") {
     for(double bend : {0., 1.5 * PI}) keys.push_back(to_mesh<Mesh>(bent_tube(n, 2 * n, 1., 4. * PI, bend)));

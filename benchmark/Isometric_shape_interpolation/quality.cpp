@@ -27,9 +27,8 @@
 #include "key_frame_families.h"
 #include "methods.h"
 
-#include "support/generated_key_frames.h"
-
-#include "read_key_frame.h" // the command-line tool's strict readers (demo/Isometric_shape_interpolation/)
+#include <isi_support/generated_key_frames.h>
+#include <isi_support/read_key_frame.h>
 
 #include <algorithm>
 #include <cmath>
@@ -126,7 +125,7 @@ std::vector<Case> proportioned_cases(const std::vector<std::string>& sizes)
 
 std::vector<Case> generated_cases()
 {
-  using namespace ISI_support;
+  using namespace isi_support;
   std::vector<Case> cases;
   auto add = [&](const std::string& name, const std::string& description, const std::vector<Triangle_soup>& soups) {
     Case c{name, "generated", description, {}, {}};
@@ -191,7 +190,7 @@ std::vector<Case> data_cases(const std::string& data_dir, bool quick)
         const std::string path = data_dir + "/" + f;
         if(!file_exists(path)) throw std::runtime_error(path + " not found");
         Mesh m;
-        ISI_tool::read_key_frame(path, m);
+        isi_support::read_key_frame(path, m);
         c.keys.push_back(std::move(m));
       }
     } catch(const std::exception& e) {
@@ -701,7 +700,7 @@ double smooth_step(double a, double b, double x)
 
 std::vector<Painted_case> painted_cases()
 {
-  using namespace ISI_support;
+  using namespace isi_support;
   std::vector<Painted_case> cases;
   auto keys_of = [](const std::vector<Triangle_soup>& soups) {
     Key_frames keys;

@@ -1,11 +1,9 @@
 # The command-line tool isometric_interpolation (built to build/bin/) and its tests.
 
 # One translation unit (CGAL headers are slow to compile); every solver of --solver is an
-# instantiation in it, CHOLMOD when the package found it. The demo's key-frames come from the
-# examples' support header.
+# instantiation in it, CHOLMOD when the package found it.
 add_executable(isometric_interpolation isometric_interpolation.cpp)
-target_include_directories(isometric_interpolation PRIVATE ${PROJECT_SOURCE_DIR}/examples/Isometric_shape_interpolation)
-target_link_libraries(isometric_interpolation PRIVATE Isometric_shape_interpolation isi_warnings)
+target_link_libraries(isometric_interpolation PRIVATE isi_support isi_warnings)
 if(TARGET Isometric_shape_interpolation_CHOLMOD)
   target_link_libraries(isometric_interpolation PRIVATE Isometric_shape_interpolation_CHOLMOD)
 endif()

@@ -9,6 +9,9 @@
 // what it sets), from which both the parser and the help text are made, so that a new
 // option is one line of the table.
 
+#include <isi_support/errors.h>
+#include <isi_support/write_mesh.h>
+
 #include <CGAL/Isometric_shape_interpolation/Options.h>
 
 #include <cerrno>
@@ -25,10 +28,7 @@
 namespace ISI_tool {
 
 /// Bad usage or bad input: the tool prints "error: " + what() and exits with status 2.
-struct Usage_error : std::runtime_error
-{
-  using std::runtime_error::runtime_error;
-};
+using isi_support::Usage_error;
 
 /// The names `--solver` accepts in this build (the instantiations `solvers.h` dispatches to).
 inline std::vector<std::string> available_solvers()
@@ -38,13 +38,6 @@ inline std::vector<std::string> available_solvers()
   names.push_back("cholmod");
 #endif
   return names;
-}
-
-/// The mesh formats the tool writes (CGAL's writers choose them by extension).
-inline const std::vector<std::string>& output_formats()
-{
-  static const std::vector<std::string> formats{"off", "obj", "ply", "stl"};
-  return formats;
 }
 
 /// The library's options as the tool sets them before the command line: its report counts
@@ -176,7 +169,7 @@ inline const std::vector<Option_spec>& option_table()
     {nullptr, "--format", "EXT", "the format of the files written with -n: off (default), obj, ply or stl",
      [](Arguments& a, const std::string& o, const std::string& v) {
        std::vector<std::pair<std::string, std::string>> choices;
-       for(const std::string& f : output_formats()) choices.push_back({f, f});
+       for(const std::string& f : isi_support::mesh_file_formats()) choices.push_back({f, f});
        a.format = in::parse_choice(o, v, choices);
      }},
     {nullptr, "--curve", "linear|cubic", "time curve through the key-frames (default linear; cubic: Catmull-Rom)",

@@ -10,7 +10,7 @@
 // straight line, so its in-betweens shrink and squash the tube; the isometric in-betweens bend
 // it, keeping its lengths. The key-frames are generated in-process (nothing is downloaded).
 
-#include "support/generated_key_frames.h" // examples/Isometric_shape_interpolation/support/
+#include <isi_support/generated_key_frames.h>
 
 #include <string>
 #include <vector>
@@ -21,16 +21,16 @@ struct Demo
 {
   static constexpr const char* DIRECTORY = "isometric_interpolation_demo";
   static constexpr std::size_t FRAMES = 7; // t = 0, 1/6, ..., 1: the middle one is t = 0.5
-  static constexpr double BEND = 1.5 * ISI_support::PI;
+  static constexpr double BEND = 1.5 * isi_support::PI;
   static constexpr const char* DESCRIPTION = "a closed tube bending from straight to 270 degrees";
 
   /// The key-frames: same connectivity (16 x 40 quads and two caps: 1312 faces, small enough for the SVG).
-  static std::vector<ISI_support::Triangle_soup> key_frames()
+  static std::vector<isi_support::Triangle_soup> key_frames()
   {
     const std::size_t n_around = 16, n_along = 40;
     const double radius = 0.3, length = 4.;
-    return {ISI_support::bent_tube(n_around, n_along, radius, length, 0., 0., true),
-            ISI_support::bent_tube(n_around, n_along, radius, length, BEND, 0., true)};
+    return {isi_support::bent_tube(n_around, n_along, radius, length, 0., 0., true),
+            isi_support::bent_tube(n_around, n_along, radius, length, BEND, 0., true)};
   }
 
   /// The file names the demo gives its key-frames in its directory (the tests reuse them).

@@ -8,14 +8,16 @@
 // path are checked first, then the key-frames are read and validated, and only then is
 // anything computed or written; every file is written under a temporary name and renamed.
 
-#include "atomic_file.h"
 #include "command_line.h"
 #include "demo.h"
-#include "read_key_frame.h"
 #include "report.h"
 #include "solvers.h"
 #include "svg_preview.h"
 #include "vertex_weights_file.h"
+
+#include <isi_support/atomic_file.h>
+#include <isi_support/read_key_frame.h>
+#include <isi_support/write_mesh.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -25,7 +27,6 @@
 #include <CGAL/Isometric_shape_interpolation/count_self_intersecting_face_pairs.h>
 #include <CGAL/Isometric_shape_interpolation/measure_distortion.h>
 
-#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/version.h>
 
 #include <algorithm>
@@ -50,6 +51,16 @@
 #endif
 
 namespace ISI_tool {
+
+using isi_support::check_output_directory;
+using isi_support::check_output_file;
+using isi_support::extension_of;
+using isi_support::join_path;
+using isi_support::Key_frame_file_error;
+using isi_support::Output_directory;
+using isi_support::read_key_frame;
+using isi_support::write_mesh;
+using isi_support::write_text_atomically;
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel Kernel;
 typedef CGAL::Surface_mesh<Kernel::Point_3> Mesh;
@@ -161,9 +172,7 @@ inline Plan make_plan(const Arguments& a)
     s.file = a.output;
     if(!s.file.empty()) {
       check_output_file(s.file, "-o");
-      const std::string ext = extension_of(s.file);
-      if(std::find(output_formats().begin(), output_formats().end(), ext) == output_formats().end())
-        throw Usage_error("-o: " + s.file + ": unknown output format '" + ext + "' (use .off, .obj, .ply or .stl)");
+      isi_support::check_mesh_file_format(s.file, "-o");
     }
     plan.shapes.push_back(s);
   }
@@ -487,9 +496,7 @@ int run(const Arguments& a, const Plan& plan, const std::vector<Mesh>& key_frame
 
     if(!entry.file.empty()) {
       clock = Clock::now();
-      write_atomically(entry.file, [&](const std::string& temporary) {
-        return CGAL::IO::write_polygon_mesh(temporary, shape, CGAL::parameters::stream_precision(17));
-      });
+      write_mesh(entry.file, shape);
       s.file = entry.file;
       s.write_seconds = seconds_since(clock);
     }
@@ -591,7 +598,7 @@ inline int main_with_exit_codes(int argc, char* argv[])
     if(a.wants_help) { std::cout << help_text(program); return 0; }
     if(a.wants_version) { std::cout << version_text(); return 0; }
     const Plan plan = make_plan(a);
-    remove_temporaries_on_signals();
+    isi_support::remove_temporaries_on_signals();
 
     Run_record record;
     record.version = ISI_VERSION;
@@ -613,13 +620,11 @@ inline int main_with_exit_codes(int argc, char* argv[])
     std::vector<Mesh> key_frames(plan.key_frames.size());
     std::vector<std::vector<double>> painted_weights;
     if(plan.is_demo) {
-      const std::vector<ISI_support::Triangle_soup> soups = Demo::key_frames();
+      const std::vector<isi_support::Triangle_soup> soups = Demo::key_frames();
       output_directory.make();
       for(std::size_t i = 0; i < soups.size(); ++i) {
-        key_frames[i] = ISI_support::to_mesh<Mesh>(soups[i]);
-        write_atomically(plan.key_frames[i], [&](const std::string& temporary) {
-          return CGAL::IO::write_polygon_mesh(temporary, key_frames[i], CGAL::parameters::stream_precision(17));
-        });
+        key_frames[i] = isi_support::to_mesh<Mesh>(soups[i]);
+        write_mesh(plan.key_frames[i], key_frames[i]);
       }
     } else {
       for(std::size_t i = 0; i < key_frames.size(); ++i) read_key_frame(plan.key_frames[i], key_frames[i]);

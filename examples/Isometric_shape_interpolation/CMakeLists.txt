@@ -1,9 +1,10 @@
 # Examples of the package, each built to build/bin/ and run by ctest on data it makes or carries
 # (interpolate_two_meshes runs on the key-frames of the tool's demo: its test is in
 # demo/Isometric_shape_interpolation/CMakeLists.txt).
+# The generated key-frames of most of them come from the programs' support library.
 function(isi_add_example name)
   add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE Isometric_shape_interpolation isi_warnings)
+  target_link_libraries(${name} PRIVATE Isometric_shape_interpolation isi_support isi_warnings)
 endfunction()
 
 isi_add_example(interpolate_two_meshes)

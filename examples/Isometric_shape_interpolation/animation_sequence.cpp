@@ -16,7 +16,7 @@
 
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
-#include "support/generated_key_frames.h"
+#include <isi_support/generated_key_frames.h>
 
 #include <chrono>
 #include <cmath>
@@ -41,8 +41,8 @@ int main(int argc, char* argv[])
   std::filesystem::create_directories(directory);
 
   // A flat sheet that rolls into a half-pipe, then into a closed cylinder.
-  auto sheet = [](double roll) { return ISI_support::to_mesh<Mesh>(ISI_support::rolled_strip(48, 12, 6., 1.5, roll)); };
-  const Mesh key_frames[] = {sheet(0.), sheet(ISI_support::PI), sheet(2. * ISI_support::PI)};
+  auto sheet = [](double roll) { return isi_support::to_mesh<Mesh>(isi_support::rolled_strip(48, 12, 6., 1.5, roll)); };
+  const Mesh key_frames[] = {sheet(0.), sheet(isi_support::PI), sheet(2. * isi_support::PI)};
 
   CGAL::Isometric_interpolation::Options options;
   options.time_curve = CGAL::Isometric_interpolation::Time_curve::CATMULL_ROM;

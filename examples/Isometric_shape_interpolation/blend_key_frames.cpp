@@ -15,7 +15,7 @@
 
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
-#include "support/generated_key_frames.h"
+#include <isi_support/generated_key_frames.h>
 
 #include <cstdlib>
 #include <iostream>
@@ -30,13 +30,13 @@ namespace ISI = CGAL::Isometric_interpolation;
 // The finger in a pose: 12 x 32 quads, radius 0.25, length 3, closed at both ends.
 Mesh finger(double bend, double twist)
 {
-  return ISI_support::to_mesh<Mesh>(ISI_support::bent_tube(12, 32, 0.25, 3., bend, twist, true));
+  return isi_support::to_mesh<Mesh>(isi_support::bent_tube(12, 32, 0.25, 3., bend, twist, true));
 }
 
 int main(int argc, char* argv[])
 {
   const std::string directory = argc > 1 ? std::string(argv[1]) + "/" : "";
-  const double quarter = 0.5 * ISI_support::PI;
+  const double quarter = 0.5 * isi_support::PI;
   const Mesh straight = finger(0., 0.), bent = finger(quarter, 0.), twisted = finger(0., quarter);
 
   Interpolation interpolation(straight);

@@ -24,7 +24,7 @@
 
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
-#include "support/generated_key_frames.h"
+#include <isi_support/generated_key_frames.h>
 
 #include <chrono>
 #include <cmath>
@@ -67,8 +67,8 @@ int main(int argc, char* argv[])
 {
   const std::string output = argc > 1 ? argv[1] : "bent_tube.off";
   // A tube of 32 x 128 quads bending by 270 degrees (8192 faces).
-  const Mesh straight = ISI_support::to_mesh<Mesh>(ISI_support::bent_tube(32, 128, 0.3, 4., 0.));
-  const Mesh bent = ISI_support::to_mesh<Mesh>(ISI_support::bent_tube(32, 128, 0.3, 4., 1.5 * ISI_support::PI));
+  const Mesh straight = isi_support::to_mesh<Mesh>(isi_support::bent_tube(32, 128, 0.3, 4., 0.));
+  const Mesh bent = isi_support::to_mesh<Mesh>(isi_support::bent_tube(32, 128, 0.3, 4., 1.5 * isi_support::PI));
 
   const Mesh chosen = in_between<Interpolation>(straight, bent, solver_name);
   const Mesh reference = in_between<Ldlt_interpolation>(straight, bent, "Eigen SimplicialLDLT");

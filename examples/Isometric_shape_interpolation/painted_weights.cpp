@@ -18,7 +18,7 @@
 
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
-#include "support/generated_key_frames.h"
+#include <isi_support/generated_key_frames.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -36,8 +36,8 @@ int main(int argc, char* argv[])
 {
   const std::string directory = argc > 1 ? std::string(argv[1]) + "/" : "";
   // A tube of radius 0.25 and length 3 along z, 12 x 48 quads, open at both ends.
-  Mesh straight = ISI_support::to_mesh<Mesh>(ISI_support::bent_tube(12, 48, 0.25, 3., 0.));
-  const Mesh bent = ISI_support::to_mesh<Mesh>(ISI_support::bent_tube(12, 48, 0.25, 3., ISI_support::PI));
+  Mesh straight = isi_support::to_mesh<Mesh>(isi_support::bent_tube(12, 48, 0.25, 3., 0.));
+  const Mesh bent = isi_support::to_mesh<Mesh>(isi_support::bent_tube(12, 48, 0.25, 3., isi_support::PI));
 
   Interpolation interpolation(straight);
   interpolation.add_key_frame(straight);

@@ -17,7 +17,7 @@
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <boost/property_map/property_map.hpp>
 
-#include "support/generated_key_frames.h"
+#include <isi_support/generated_key_frames.h>
 
 #include <cstdlib>
 #include <iostream>
@@ -36,7 +36,7 @@ typedef boost::associative_property_map<Point_storage> Point_map;
 typedef CGAL::Isometric_shape_interpolation<Polyhedron, Point_map> Interpolation;
 
 // The points of a generated key-frame, vertex i of the soup for the i-th vertex of the mesh.
-Point_storage store(const Polyhedron& mesh, const ISI_support::Triangle_soup& soup)
+Point_storage store(const Polyhedron& mesh, const isi_support::Triangle_soup& soup)
 {
   Point_storage points;
   std::size_t i = 0;
@@ -53,11 +53,11 @@ int main(int argc, char* argv[])
 
   // A strip of 40 x 8 quads: flat, and rolled into a full cylinder (an exact isometry).
   const double width = 4., height = 0.8;
-  const ISI_support::Triangle_soup flat_soup = ISI_support::rolled_strip(40, 8, width, height, 0.);
-  const ISI_support::Triangle_soup rolled_soup = ISI_support::rolled_strip(40, 8, width, height, 2. * ISI_support::PI);
+  const isi_support::Triangle_soup flat_soup = isi_support::rolled_strip(40, 8, width, height, 0.);
+  const isi_support::Triangle_soup rolled_soup = isi_support::rolled_strip(40, 8, width, height, 2. * isi_support::PI);
 
   // The mesh gives the connectivity only; its own points are not used below.
-  const Polyhedron mesh = ISI_support::to_mesh<Polyhedron>(flat_soup);
+  const Polyhedron mesh = isi_support::to_mesh<Polyhedron>(flat_soup);
   Point_storage flat = store(mesh, flat_soup), rolled = store(mesh, rolled_soup);
 
   Interpolation interpolation(mesh);
@@ -70,7 +70,7 @@ int main(int argc, char* argv[])
 
   // Rolling is isometric, so the exact answer is known: the strip rolled by half a turn.
   // Compare coordinates (they ignore the rigid placement); a dynamic edge map holds them.
-  Point_storage expected = store(mesh, ISI_support::rolled_strip(40, 8, width, height, ISI_support::PI));
+  Point_storage expected = store(mesh, isi_support::rolled_strip(40, 8, width, height, isi_support::PI));
   auto expected_coordinates = get(CGAL::dynamic_edge_property_t<ISI::Edge_coordinates>(), mesh);
   ISI::compute_isometry_invariant_coordinates(mesh, expected_coordinates,
                                               CGAL::parameters::vertex_point_map(Point_map(expected)));

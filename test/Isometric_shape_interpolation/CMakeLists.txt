@@ -13,7 +13,7 @@ function(isi_add_test name)
     set(sources ${name}.cpp)
   endif()
   add_executable(${name} ${sources})
-  target_link_libraries(${name} PRIVATE Isometric_shape_interpolation isi_warnings GTest::gmock GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE Isometric_shape_interpolation isi_support isi_warnings GTest::gmock GTest::gtest_main)
   # One TU per executable at -O2: the numerics need optimisation, the CGAL headers dominate compile time.
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS unit)
 endfunction()
@@ -32,14 +32,12 @@ if(TARGET interpolate_two_meshes)
   add_dependencies(test_bad_input interpolate_two_meshes)
 endif()
 
-# The command-line tool's key-frame readers (demo/Isometric_shape_interpolation/read_key_frame.h),
-# apart from the library's tests: the sanitizer build leaves them to the fuzzer, which runs
+# The programs' key-frame readers (support/isi_support/read_key_frame.h), apart from the
+# library's tests: the sanitizer build leaves them to the fuzzer, which runs
 # them under AddressSanitizer and UndefinedBehaviorSanitizer.
 isi_add_test(test_key_frame_files)
-target_include_directories(test_key_frame_files PRIVATE ${PROJECT_SOURCE_DIR}/demo/Isometric_shape_interpolation)
 
 isi_add_test(test_real_data)
-target_include_directories(test_real_data PRIVATE ${PROJECT_SOURCE_DIR}/demo/Isometric_shape_interpolation) # its readers
 target_compile_definitions(test_real_data PRIVATE "ISI_DATA_DIR=\"${ISI_TEST_DATA_DIR}\"")
 
 # The interchangeable numerical paths (CG/direct, sequential/TBB, Eigen/CHOLMOD), the polish,

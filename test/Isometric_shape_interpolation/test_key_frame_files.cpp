@@ -2,9 +2,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Author(s): The Isometric_shape_interpolation authors
 
-// The key-frame files of the command-line tool: ISI_tool::read_key_frame
+// The key-frame files of the command-line tool: isi_support::read_key_frame
 // (demo/Isometric_shape_interpolation/read_key_frame.h) on small files written here. Every
-// refused file throws ISI_tool::Key_frame_file_error with a message that starts with the file
+// refused file throws isi_support::Key_frame_file_error with a message that starts with the file
 // name and names the problem, and leaves the mesh unchanged; what a good file holds is read
 // whole, isolated vertices included. The executable test_key_frame_files; test_bad_input.cpp
 // lists every bad input and its tests. What the readers guard against in
@@ -13,7 +13,7 @@
 
 #include "test_support.h"
 
-#include "read_key_frame.h"
+#include <isi_support/read_key_frame.h>
 
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
@@ -38,7 +38,7 @@ namespace {
 template <typename F>
 std::string error_message(F f)
 {
-  return message_of<ISI_tool::Key_frame_file_error>(f);
+  return message_of<isi_support::Key_frame_file_error>(f);
 }
 
 } // namespace
@@ -52,9 +52,9 @@ namespace {
 /// and leave the mesh unchanged.
 std::string refusal_of(const std::string& fname)
 {
-  Mesh tm = ISI_support::to_mesh<Mesh>(strip());
+  Mesh tm = isi_support::to_mesh<Mesh>(strip());
   const std::size_t before = num_vertices(tm);
-  const std::string m = error_message([&] { ISI_tool::read_key_frame(fname, tm); });
+  const std::string m = error_message([&] { isi_support::read_key_frame(fname, tm); });
   EXPECT_THAT(m, StartsWith(fname)) << "the message must start with the file name";
   EXPECT_EQ(num_vertices(tm), before) << "a refused file must leave the mesh unchanged";
   return m;
@@ -103,7 +103,7 @@ TEST(Bad_file, Missing_empty_not_a_mesh_no_faces)
   Temporary_directory dir;
   const std::string missing = dir.file("does_not_exist.off");
   Mesh tm;
-  EXPECT_THAT(error_message([&] { ISI_tool::read_key_frame(missing, tm); }),
+  EXPECT_THAT(error_message([&] { isi_support::read_key_frame(missing, tm); }),
               AllOf(StartsWith(missing), HasSubstr("cannot open")));
   EXPECT_THAT(read_error(dir, "empty.off", ""), HasSubstr("empty"));
   EXPECT_THAT(read_error(dir, "garbage.off", "this is not a mesh\n"), not_a_mesh());
@@ -120,7 +120,7 @@ TEST(Good_file, Read_key_frame_reads_a_valid_file)
   const std::string fname = dir.file("strip.off");
   ASSERT_TRUE(CGAL::IO::write_polygon_mesh(fname, k0, CGAL::parameters::stream_precision(17)));
   Mesh tm;
-  ISI_tool::read_key_frame(fname, tm);
+  isi_support::read_key_frame(fname, tm);
   EXPECT_EQ(num_vertices(tm), num_vertices(k0));
   EXPECT_EQ(num_faces(tm), num_faces(k0));
   EXPECT_EQ(max_distance(positions(tm), positions(k0)), 0.);
@@ -207,7 +207,7 @@ Mesh read_good(const Temporary_directory& dir, const std::string& name, const st
   write_bytes(fname, bytes);
   Mesh tm;
   try {
-    ISI_tool::read_key_frame(fname, tm);
+    isi_support::read_key_frame(fname, tm);
   } catch(const std::exception& e) {
     ADD_FAILURE() << name << " refused: " << e.what();
   }
@@ -406,8 +406,8 @@ TEST(Bad_file, Huge_declared_counts_are_refused_without_allocating)
       if(setrlimit(RLIMIT_AS, &r) != 0) _exit(5);
       Mesh tm;
       try {
-        ISI_tool::read_key_frame(fname, tm);
-      } catch(const ISI_tool::Key_frame_file_error&) {
+        isi_support::read_key_frame(fname, tm);
+      } catch(const isi_support::Key_frame_file_error&) {
         _exit(0);
       } catch(const std::bad_alloc&) {
         _exit(3);
@@ -659,7 +659,7 @@ TEST(Bad_file, More_data_than_the_header_declares_is_refused)
   const std::string fine = dir.file("trailing_blank.off");
   write_text(fine, "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n\n# end\n\n");
   Mesh tm;
-  EXPECT_NO_THROW(ISI_tool::read_key_frame(fine, tm));
+  EXPECT_NO_THROW(isi_support::read_key_frame(fine, tm));
   EXPECT_EQ(num_faces(tm), 1u);
 }
 
@@ -800,8 +800,8 @@ TEST(Robust_file, Ply_coordinates_of_either_type_read_into_float_and_double_mesh
       write_text(fname, text);
       Float_mesh float_mesh;
       Mesh double_mesh;
-      ASSERT_NO_THROW(ISI_tool::read_key_frame(fname, float_mesh)) << fname;
-      ASSERT_NO_THROW(ISI_tool::read_key_frame(fname, double_mesh)) << fname;
+      ASSERT_NO_THROW(isi_support::read_key_frame(fname, float_mesh)) << fname;
+      ASSERT_NO_THROW(isi_support::read_key_frame(fname, double_mesh)) << fname;
       ASSERT_EQ(num_faces(float_mesh), 4u) << fname;
       ASSERT_EQ(num_faces(double_mesh), 4u) << fname;
       std::size_t v = 0;
@@ -816,7 +816,7 @@ TEST(Robust_file, Ply_coordinates_of_either_type_read_into_float_and_double_mesh
                     "element face 1\nproperty list uchar int vertex_indices\nend_header\n"
                     "0 0 0\n1e300 0 0\n0 1 0\n3 0 1 2\n");
   Float_mesh float_mesh;
-  EXPECT_THAT(error_message([&] { ISI_tool::read_key_frame(fname, float_mesh); }),
+  EXPECT_THAT(error_message([&] { isi_support::read_key_frame(fname, float_mesh); }),
               AllOf(StartsWith(fname), HasSubstr("vertex 1 has a non-finite coordinate")));
   EXPECT_EQ(num_vertices(float_mesh), 0u);
 }
@@ -855,19 +855,19 @@ TEST(Robust_file, Isolated_vertices_are_carried_through_as_the_blend_of_their_po
       for(std::size_t& c : t) c += (c >= at);
     return s;
   };
-  const Triangle_soup s0 = strip(), s1 = ISI_support::rolled_strip(6, 3, 3., 1., 1.5);
+  const Triangle_soup s0 = strip(), s1 = isi_support::rolled_strip(6, 3, 3., 1., 1.5);
   const std::array<double, 3> a = {{2., 3., 4.}}, b = {{-1., 0.5, 8.}};
   write_text(dir.file("k0.off"), off_text(with_isolated_vertex(s0, a)));
   write_text(dir.file("k1.off"), off_text(with_isolated_vertex(s1, b)));
   Mesh k0, k1;
-  ISI_tool::read_key_frame(dir.file("k0.off"), k0);
-  ISI_tool::read_key_frame(dir.file("k1.off"), k1);
+  isi_support::read_key_frame(dir.file("k0.off"), k0);
+  isi_support::read_key_frame(dir.file("k1.off"), k1);
   ASSERT_EQ(num_vertices(k0), s0.points.size() + 1);
   Interpolation interpolation(k0);
   interpolation.add_key_frame(k0);
   interpolation.add_key_frame(k1);
   // The same key-frames without the isolated vertex: the other vertices must not notice it.
-  const Mesh plain0 = ISI_support::to_mesh<Mesh>(s0), plain1 = ISI_support::to_mesh<Mesh>(s1);
+  const Mesh plain0 = isi_support::to_mesh<Mesh>(s0), plain1 = isi_support::to_mesh<Mesh>(s1);
   Interpolation plain(plain0);
   plain.add_key_frame(plain0);
   plain.add_key_frame(plain1);

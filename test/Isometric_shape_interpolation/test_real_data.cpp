@@ -8,7 +8,7 @@
 
 #include "test_support.h"
 
-#include "read_key_frame.h" // the command-line tool's strict readers (demo/Isometric_shape_interpolation/)
+#include <isi_support/read_key_frame.h>
 
 using namespace ISI_test;
 
@@ -46,7 +46,7 @@ protected:
         return false;
       }
       meshes.emplace_back();
-      ISI_tool::read_key_frame(fname, meshes.back());
+      isi_support::read_key_frame(fname, meshes.back());
     }
     return true;
   }

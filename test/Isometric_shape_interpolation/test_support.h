@@ -7,13 +7,12 @@
 
 // Measurements shared by the test executables: positions of a mesh, distances between shapes
 // (plain and up to a rigid motion), vertex LERP, temporary files, the messages of refusals.
-// The procedural key-frames come from the examples' support header, shared with the demo and
-// the benchmarks.
+// The procedural key-frames come from the programs' support library (support/isi_support/).
 //
 // The rigid alignment here is written independently of the library's placement code on
 // purpose: a test oracle that shared the code under test could not catch its bugs.
 
-#include "../../examples/Isometric_shape_interpolation/support/generated_key_frames.h"
+#include <isi_support/generated_key_frames.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -38,6 +37,10 @@
 #include <string>
 #include <vector>
 
+// The test files that still spell the support library's namespace the old way (they belong to
+// the library's tests, which change on their own schedule).
+namespace ISI_support = isi_support;
+
 namespace ISI_test {
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel Kernel;
@@ -49,8 +52,8 @@ namespace ISI = CGAL::Isometric_interpolation;
 typedef ISI::Options Options;
 typedef ISI::Report Report;
 
-using ISI_support::PI;
-using ISI_support::Triangle_soup;
+using isi_support::PI;
+using isi_support::Triangle_soup;
 
 /// Positions of the vertices of `tm`, in `vertices(tm)` order.
 template <typename TriangleMesh>
@@ -338,8 +341,8 @@ inline void write_text(const std::string& fname, const std::string& text)
 }
 
 /// The small rolled strip of the bad-input tests (28 vertices, 36 faces), as a soup and a mesh.
-inline Triangle_soup strip() { return ISI_support::rolled_strip(6, 3, 3., 1., 0.5); }
-inline Mesh strip_mesh() { return ISI_support::to_mesh<Mesh>(strip()); }
+inline Triangle_soup strip() { return isi_support::rolled_strip(6, 3, 3., 1., 0.5); }
+inline Mesh strip_mesh() { return isi_support::to_mesh<Mesh>(strip()); }
 
 /// The message of the exception of type `Error` that `f` throws, also printed so that the log
 /// shows what a user would read; fails the test if `f` throws nothing or another type.

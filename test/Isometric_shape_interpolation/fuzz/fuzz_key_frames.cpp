@@ -6,7 +6,7 @@
 // validation behind them. The first byte picks the format; the rest is the file. A file that is
 // accepted becomes both key-frames of an interpolation (so the topology checks, the solves and
 // the placement run on it too). The only acceptable outcomes are success,
-// ISI_tool::Key_frame_file_error or CGAL::Isometric_interpolation::Invalid_input: any crash, sanitizer
+// isi_support::Key_frame_file_error or CGAL::Isometric_interpolation::Invalid_input: any crash, sanitizer
 // report, other exception or non-finite output is a finding.
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -14,7 +14,7 @@
 
 #include <CGAL/Isometric_shape_interpolation.h>
 
-#include "read_key_frame.h" // demo/Isometric_shape_interpolation/: the tool's strict readers
+#include <isi_support/read_key_frame.h>
 
 #include <cmath>
 #include <cstdint>
@@ -33,7 +33,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::istringstream in(std::string(reinterpret_cast<const char*>(data) + 1, size - 1), std::ios::binary);
   Mesh mesh;
   try {
-    ISI_tool::read_key_frame(in, format, mesh, "fuzz input");
+    isi_support::read_key_frame(in, format, mesh, "fuzz input");
     if(num_faces(mesh) > 5000) return 0; // keep each run fast
     CGAL::Isometric_shape_interpolation<Mesh> interpolation(mesh);
     interpolation.add_key_frame(mesh);
@@ -44,7 +44,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       const auto& p = out.point(v);
       if(!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z())) std::abort();
     }
-  } catch(const ISI_tool::Key_frame_file_error&) {
+  } catch(const isi_support::Key_frame_file_error&) {
     // a refusal of the file with a message: the expected outcome for bad input
   } catch(const CGAL::Isometric_interpolation::Invalid_input&) {
     // a refusal of the mesh by the library, with a message: expected too

@@ -2,13 +2,15 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Author(s): The Isometric_shape_interpolation authors
 
-#ifndef CGAL_ISOMETRIC_SHAPE_INTERPOLATION_TOOL_READ_KEY_FRAME_H
-#define CGAL_ISOMETRIC_SHAPE_INTERPOLATION_TOOL_READ_KEY_FRAME_H
+#ifndef ISI_SUPPORT_READ_KEY_FRAME_H
+#define ISI_SUPPORT_READ_KEY_FRAME_H
 
-// The strict key-frame readers of the command-line tool: a key-frame file is read with every
+// The strict key-frame readers of the programs (the command-line tool, the tests, the
+// benchmarks, the fuzzer, the Python module): a key-frame file is read with every
 // check a key-frame needs, so that a bad file is refused with a message naming the file and the
 // problem instead of being half-read, "repaired", or crashing CGAL's reader. What they guard
-// against in CGAL 5.5's readers, with the fuzz seeds and tests that show it: READER_NOTES.md.
+// against in CGAL 5.5's readers, with the fuzz seeds and tests that show it:
+// demo/Isometric_shape_interpolation/READER_NOTES.md.
 
 #include <CGAL/IO/PLY.h>
 #include <CGAL/Simple_cartesian.h>
@@ -34,7 +36,7 @@
 #include <utility>
 #include <vector>
 
-namespace ISI_tool {
+namespace isi_support {
 
 /// A key-frame file that is refused: what() starts with the file name and names the problem.
 struct Key_frame_file_error : std::runtime_error
@@ -905,6 +907,6 @@ void read_key_frame(const std::string& fname, TriangleMesh& tm)
   read_key_frame(in, format, tm, fname);
 }
 
-} // namespace ISI_tool
+} // namespace isi_support
 
-#endif // CGAL_ISOMETRIC_SHAPE_INTERPOLATION_TOOL_READ_KEY_FRAME_H
+#endif // ISI_SUPPORT_READ_KEY_FRAME_H

@@ -2,11 +2,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Author(s): The Isometric_shape_interpolation authors
 
-#ifndef CGAL_ISOMETRIC_SHAPE_INTERPOLATION_SUPPORT_GENERATED_KEY_FRAMES_H
-#define CGAL_ISOMETRIC_SHAPE_INTERPOLATION_SUPPORT_GENERATED_KEY_FRAMES_H
+#ifndef ISI_SUPPORT_GENERATED_KEY_FRAMES_H
+#define ISI_SUPPORT_GENERATED_KEY_FRAMES_H
 
-// Procedural key-frames with known answers, shared by the demo, the tests and the benchmarks
-// (not part of the library): every generator returns the same connectivity for any pose
+// Procedural key-frames with known answers, shared by the examples, the demo, the tests and the
+// benchmarks (not part of the library): every generator returns the same connectivity for any pose
 // parameter, so its outputs are key-frames of one another.
 
 #include <CGAL/boost/graph/Euler_operations.h>
@@ -18,7 +18,7 @@
 #include <cstddef>
 #include <vector>
 
-namespace ISI_support {
+namespace isi_support {
 
 constexpr double PI = 3.14159265358979323846;
 
@@ -174,6 +174,6 @@ TriangleMesh to_mesh(const Triangle_soup& s)
   return tm;
 }
 
-} // namespace ISI_support
+} // namespace isi_support
 
-#endif // CGAL_ISOMETRIC_SHAPE_INTERPOLATION_SUPPORT_GENERATED_KEY_FRAMES_H
+#endif // ISI_SUPPORT_GENERATED_KEY_FRAMES_H

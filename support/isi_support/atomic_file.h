@@ -2,16 +2,16 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Author(s): The Isometric_shape_interpolation authors
 
-#ifndef CGAL_ISOMETRIC_SHAPE_INTERPOLATION_TOOL_ATOMIC_FILE_H
-#define CGAL_ISOMETRIC_SHAPE_INTERPOLATION_TOOL_ATOMIC_FILE_H
+#ifndef ISI_SUPPORT_ATOMIC_FILE_H
+#define ISI_SUPPORT_ATOMIC_FILE_H
 
-// Output files of the tool: checked for writability before any computation, written under a
+// Output files of the programs: checked for writability before any computation, written under a
 // temporary name in the same directory and renamed into place, so that a failed or
 // interrupted run never leaves a partial file under the final name. The directory of a
 // sequence is made when it is first needed, and removed again if the run fails before
 // anything is written into it.
 
-#include "command_line.h" // Usage_error
+#include <isi_support/errors.h>
 
 #include <algorithm>
 #include <cctype>
@@ -37,13 +37,7 @@
 #include <unistd.h> // unlink, rmdir
 #endif
 
-namespace ISI_tool {
-
-/// A failure while writing an output that passed the checks (disk full, removed directory).
-struct Write_error : std::runtime_error
-{
-  using std::runtime_error::runtime_error;
-};
+namespace isi_support {
 
 /// The lower-case extension of the file name of `path` without the dot ("" if none).
 inline std::string extension_of(const std::string& path)
@@ -292,6 +286,6 @@ inline void write_text_atomically(const std::string& path, const std::string& co
   });
 }
 
-} // namespace ISI_tool
+} // namespace isi_support
 
-#endif // CGAL_ISOMETRIC_SHAPE_INTERPOLATION_TOOL_ATOMIC_FILE_H
+#endif // ISI_SUPPORT_ATOMIC_FILE_H
