@@ -8,6 +8,7 @@ option(ISI_BUILD_DEMO "Build the command-line tool isometric_interpolation" ON)
 option(ISI_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(ISI_BUILD_DOC "Add the documentation target and its test when doxygen is found" ON)
 option(ISI_BUILD_FUZZER "Build the libFuzzer target over the key-frame readers (needs clang)" OFF)
+option(ISI_BUILD_PYTHON "Build the Python module (needs pybind11, Python 3 development files and NumPy)" ON)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   # CGAL warns on an empty or Debug build type; tests are numerically heavy.
@@ -43,10 +44,7 @@ target_compile_features(Isometric_shape_interpolation INTERFACE cxx_std_17)
 if(CHOLMOD_FOUND)
   add_library(Isometric_shape_interpolation_CHOLMOD INTERFACE)
   add_library(Isometric_shape_interpolation::Isometric_shape_interpolation_CHOLMOD ALIAS Isometric_shape_interpolation_CHOLMOD)
-  # The dynamic loader's lookup (dlsym) finds the OpenMP runtime and the BLAS that CHOLMOD
-  # brings in, to bound their threads; it is in libc from glibc 2.34, in libdl before.
-  target_link_libraries(Isometric_shape_interpolation_CHOLMOD INTERFACE Isometric_shape_interpolation CHOLMOD::CHOLMOD
-                        ${CMAKE_DL_LIBS})
+  target_link_libraries(Isometric_shape_interpolation_CHOLMOD INTERFACE Isometric_shape_interpolation CHOLMOD::CHOLMOD)
   target_compile_definitions(Isometric_shape_interpolation_CHOLMOD INTERFACE CGAL_ISI_HAS_CHOLMOD)
 endif()
 if(TARGET CGAL::TBB_support)
@@ -71,6 +69,10 @@ if(ISI_BUILD_EXAMPLES)
 endif()
 if(ISI_BUILD_DEMO)
   add_subdirectory(demo/Isometric_shape_interpolation)
+endif()
+# python/CMakeLists.txt itself returns, with a message, when pybind11 or NumPy is not found.
+if(ISI_BUILD_PYTHON AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/python/CMakeLists.txt)
+  add_subdirectory(python)
 endif()
 if(ISI_BUILD_TESTS)
   add_subdirectory(test/Isometric_shape_interpolation)

@@ -3,7 +3,8 @@
 # Safe to re-run. Needs root (apt-get) when something is missing.
 set -euo pipefail
 packages=(cmake ninja-build g++ libcgal-dev libeigen3-dev libboost-dev libgmp-dev libmpfr-dev
-          libgtest-dev libbenchmark-dev libsuitesparse-dev libopenblas-dev libtbb-dev doxygen libjs-mathjax clang libclang-rt-14-dev "$@")
+          libgtest-dev libbenchmark-dev libsuitesparse-dev libopenblas-dev libtbb-dev doxygen libjs-mathjax clang libclang-rt-14-dev
+          pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib "$@")
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -32,12 +32,14 @@
 #include <CGAL/boost/graph/properties.h>
 #include <CGAL/tags.h>
 #include <Eigen/SparseCholesky>
+#include <boost/container_hash/hash.hpp>
 #include <boost/graph/graph_traits.hpp>
 
 #include <algorithm>
 #include <memory>
 #include <sstream>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace CGAL {
@@ -58,7 +60,14 @@ namespace CGAL {
 /// few back-substitutions.
 ///
 /// The object can be moved (returned from a function, stored in a container) but not copied: it
-/// holds sparse factorizations. Build a second object on the same mesh to have two.
+/// holds sparse factorizations. Build a second object on the same mesh to have two. An object
+/// that was moved from may only be assigned to or destroyed (\pre of every other member function).
+///
+/// Errors (manual section \ref isi_errors): what the caller passes is checked and refused with
+/// `Isometric_interpolation::Invalid_input`, which leaves the object as it was; a sparse
+/// factorization or solve that fails on valid input throws `Isometric_interpolation::Numerical_failure`,
+/// after which the object stays usable. Both derive from `Isometric_interpolation::Error`. The
+/// functions below name the checks they make.
 ///
 /// \tparam TriangleMesh a model of `FaceListGraph`, `HalfedgeListGraph`, `EdgeListGraph` and
 ///         `VertexListGraph` whose faces are triangles, e.g. `CGAL::Surface_mesh` or `CGAL::Polyhedron_3`
@@ -129,10 +138,10 @@ public:
   /// anchors (in each component its first face in `faces(tm)`), and does the set-up work. The
   /// positions of `tm` are not a key-frame: add them with `add_key_frame(tm)` if they are one.
   ///
-  /// \tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
+  /// \tparam NamedParameters a sequence of \ref isi_named_parameters "Named Parameters"
   /// \param tm the reference mesh: the connectivity of every key-frame
   /// \param options the package's settings
-  /// \param np an optional sequence of \ref bgl_namedparameters "Named Parameters" among the ones listed below
+  /// \param np an optional sequence of \ref isi_named_parameters "Named Parameters" among the ones listed below
   ///
   /// \cgalNamedParamsBegin
   ///   \cgalParamNBegin{vertex_index_map}
@@ -147,6 +156,7 @@ public:
   ///   \cgalParamNEnd
   /// \cgalNamedParamsEnd
   ///
+  /// \throws Isometric_interpolation::Numerical_failure if a factorization of the set-up fails
   /// \throws Isometric_interpolation::Invalid_input if `tm` has no face, a face that is not a
   ///         triangle, a non-manifold vertex, or `options` are invalid
   template <typename NamedParameters = parameters::Default_named_parameters>
@@ -227,6 +237,7 @@ public:
   /// Writes the coordinates of key-frame `i` through `ecm`, a model of `WritablePropertyMap`
   /// with `edge_descriptor` as key and `Edge_coordinates` as value type, for every edge of the
   /// reference mesh.
+  /// \pre `i < number_of_key_frames()`
   template <typename EdgeCoordinateMap>
   void key_frame_coordinates(std::size_t i, EdgeCoordinateMap ecm) const
   {
@@ -246,6 +257,7 @@ public:
 
   /// The in-between at time `t` (see `time_weights()`), written through `output_vpm`, a
   /// `WritablePropertyMap` on the vertices of the reference mesh.
+  /// \throws Isometric_interpolation::Numerical_failure if a factorization or solve fails
   /// \throws Isometric_interpolation::Invalid_input if `t` is not finite or there is no key-frame.
   template <typename OutputVertexPointMap>
   Report interpolate(double t, OutputVertexPointMap output_vpm)
@@ -269,6 +281,7 @@ public:
   /// The blend of the key-frames with `weights` (one per key-frame, summing to one; negative
   /// weights extrapolate), written through `output_vpm`, a `WritablePropertyMap` on the
   /// vertices of the reference mesh.
+  /// \throws Isometric_interpolation::Numerical_failure if a factorization or solve fails
   /// \throws Isometric_interpolation::Invalid_input on an empty, non-finite or wrongly sized
   ///         weight vector or weights that do not sum to one.
   template <typename OutputVertexPointMap>
@@ -311,6 +324,7 @@ public:
   /// `blended_coordinates()` or `Isometric_interpolation::compute_isometry_invariant_coordinates()`),
   /// and writes it through `output_vpm`. It is placed as key-frame 0 would be; without
   /// key-frames its anchor face gets the identity frame and its anchor vertex the origin.
+  /// \throws Isometric_interpolation::Numerical_failure if a factorization or solve fails
   /// \throws Isometric_interpolation::Invalid_input if a coordinate is not finite.
   template <typename EdgeCoordinateMap, typename OutputVertexPointMap>
   Report reconstruct(EdgeCoordinateMap ecm, OutputVertexPointMap output_vpm)
@@ -334,6 +348,7 @@ public:
 
   /// The painted blend of the key-frames with the vertex weights of `weights`, written through
   /// `output_vpm`, a `WritablePropertyMap` on the vertices of the reference mesh.
+  /// \throws Isometric_interpolation::Numerical_failure if a factorization or solve fails
   /// \throws Isometric_interpolation::Invalid_input naming the first vertex (its position in
   ///         `vertices(tm)`) whose weights are not one finite weight per key-frame summing to one
   ///         within 1e-9, or if there is no key-frame.
@@ -398,6 +413,7 @@ public:
   /// `reconstruct()` are always full solves. The polish (`Options::polish`) is not part of the
   /// model: the samples are unpolished in-betweens, and so are the model's.
   /// \returns what it cost and the estimated accuracy
+  /// \throws Isometric_interpolation::Numerical_failure if a factorization or solve of a sample fails
   /// \throws Isometric_interpolation::Invalid_input with fewer than two key-frames, a tolerance
   ///         that is not positive and finite, or fewer samples allowed than the coarsest
   ///         interpolation needs (see `Isometric_interpolation::Reduced_model_options::max_samples`).
@@ -442,11 +458,18 @@ private:
     Isometric_interpolation::internal::Mesh_topology topology;
     Isometric_interpolation::internal::build_topology(tm, np, topology, m_descriptors);
     std::vector<std::size_t> anchor_positions;
-    for(face_descriptor f : anchor_faces) {
-      const auto it = std::find(m_descriptors.faces.begin(), m_descriptors.faces.end(), f);
-      if(it == m_descriptors.faces.end())
-        throw Isometric_interpolation::Invalid_input("invalid anchor faces: a given face is not a face of the mesh");
-      anchor_positions.push_back(std::size_t(it - m_descriptors.faces.begin()));
+    if(!anchor_faces.empty()) {
+      // Positions looked up by hash (boost::hash finds the descriptors' hash_value, which
+      // CGAL's meshes provide): one pass over the faces, whatever the number of components.
+      std::unordered_map<face_descriptor, std::size_t, boost::hash<face_descriptor>> position;
+      position.reserve(m_descriptors.faces.size());
+      for(std::size_t i = 0; i < m_descriptors.faces.size(); ++i) position.emplace(m_descriptors.faces[i], i);
+      for(face_descriptor f : anchor_faces) {
+        const auto it = position.find(f);
+        if(it == position.end())
+          throw Isometric_interpolation::Invalid_input("invalid anchor faces: a given face is not a face of the mesh");
+        anchor_positions.push_back(it->second);
+      }
     }
     m_engine.reset(new Engine(std::move(topology), anchor_positions, options));
     if(options.count_self_intersections)
@@ -549,7 +572,7 @@ inline void check_blend_weights(const std::vector<double>& weights, std::size_t 
 ///
 /// \tparam TriangleMesh a model of `FaceListGraph`, `HalfedgeListGraph`, `EdgeListGraph` and
 ///         `VertexListGraph` that is copy-assignable
-/// \tparam NamedParameters1, NamedParameters2, NamedParameters3 sequences of \ref bgl_namedparameters "Named Parameters"
+/// \tparam NamedParameters1, NamedParameters2, NamedParameters3 sequences of \ref isi_named_parameters "Named Parameters"
 /// \param source, target the key-frames, with one connectivity
 /// \param t the time parameter
 /// \param output the result; untouched when an exception is thrown
@@ -561,6 +584,7 @@ inline void check_blend_weights(const std::vector<double>& weights, std::size_t 
 ///        `WritablePropertyMap` valid for `output` after it became a copy of `source`, which
 ///        receives the in-between too (by default only the points of `output` do)
 ///
+/// \throws Numerical_failure if a factorization or solve fails
 /// \throws Invalid_input on bad input (see `CGAL::Isometric_shape_interpolation`)
 template <typename TriangleMesh,
           typename NamedParameters1 = parameters::Default_named_parameters,

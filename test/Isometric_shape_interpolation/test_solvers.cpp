@@ -16,6 +16,16 @@
 #include <iostream>
 #include <thread>
 
+#if defined(__has_include)
+#if __has_include(<dlfcn.h>)
+#include <dlfcn.h>
+#define ISI_TEST_CAN_LOOK_UP_THREAD_CONTROLS 1
+#endif
+#endif
+#ifndef ISI_TEST_CAN_LOOK_UP_THREAD_CONTROLS
+#define ISI_TEST_CAN_LOOK_UP_THREAD_CONTROLS 0
+#endif
+
 using namespace ISI_test;
 
 namespace {
@@ -439,47 +449,29 @@ TEST(Polish, Chooses_the_factorization_by_the_work_it_predicts)
   EXPECT_LE(max_distance(by_default, by_llt), 1e-9 * bbox_diagonal(positions(large_a)));
 }
 
-#if defined(CGAL_ISI_HAS_CHOLMOD) && defined(CGAL_ISI_CAN_LOOK_UP_THREAD_CONTROLS)
-// While CHOLMOD works, OpenMP's dynamic adjustment is on and OpenBLAS has no more threads than
-// free cores; whatever the caller had set is what it finds afterwards.
-TEST(Polish, Gives_the_callers_thread_settings_back)
+#if defined(CGAL_ISI_HAS_CHOLMOD) && ISI_TEST_CAN_LOOK_UP_THREAD_CONTROLS
+// A library lives in its host's process: the polish on CHOLMOD leaves the threads of OpenMP and
+// OpenBLAS as the caller set them (observed through the libraries' own functions, found among
+// those CHOLMOD brought in).
+TEST(Polish, Leaves_the_callers_thread_settings_alone)
 {
-  using CGAL::Isometric_interpolation::internal::Cholmod_thread_scope;
   const auto get_dynamic = reinterpret_cast<int (*)()>(dlsym(RTLD_DEFAULT, "omp_get_dynamic"));
   const auto set_dynamic = reinterpret_cast<void (*)(int)>(dlsym(RTLD_DEFAULT, "omp_set_dynamic"));
   const auto get_blas = reinterpret_cast<int (*)()>(dlsym(RTLD_DEFAULT, "openblas_get_num_threads"));
   const auto set_blas = reinterpret_cast<void (*)(int)>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"));
   ASSERT_TRUE(get_dynamic != nullptr && set_dynamic != nullptr) << "CHOLMOD is linked but no OpenMP runtime is loaded";
-  EXPECT_TRUE(Cholmod_thread_scope::has_openmp());
-  EXPECT_EQ(Cholmod_thread_scope::has_openblas(), get_blas != nullptr && set_blas != nullptr);
   if(get_blas == nullptr) std::cout << "[ INFO     ] the BLAS is not OpenBLAS: only the OpenMP setting is checked\n";
   const int callers_dynamic = get_dynamic(), callers_blas = get_blas ? get_blas() : 0;
   const int cores = int(std::thread::hardware_concurrency());
 
-  const Mesh a = ISI_support::to_mesh<Mesh>(ISI_support::bent_tube(24, 48, 1., 4. * PI, 0.));
-  const Mesh b = ISI_support::to_mesh<Mesh>(ISI_support::bent_tube(24, 48, 1., 4. * PI, PI));
+  const Mesh a = ISI_support::to_mesh<Mesh>(ISI_support::bent_tube(24, 48, 1., 4. * CGAL_PI, 0.));
+  const Mesh b = ISI_support::to_mesh<Mesh>(ISI_support::bent_tube(24, 48, 1., 4. * CGAL_PI, CGAL_PI));
   Options options;
   options.polish = true;
   for(int setting : {0, 1}) {
     set_dynamic(setting);
-    const int blas_setting = setting == 0 ? 1 : (std::max)(2, cores);
+    const int blas_setting = setting == 0 ? (std::max)(2, cores) : 1;
     if(set_blas) set_blas(blas_setting);
-    {
-      Cholmod_thread_scope scope;
-      EXPECT_EQ(get_dynamic(), 1) << "inside the scope, the caller's setting " << setting;
-      if(get_blas) {
-        EXPECT_LE(get_blas(), blas_setting);
-        EXPECT_LE(get_blas(), Cholmod_thread_scope::free_cores());
-        {
-          Cholmod_thread_scope nested; // the inner one gives nothing back
-        }
-        EXPECT_LE(get_blas(), Cholmod_thread_scope::free_cores()) << "after a nested scope";
-      }
-    }
-    EXPECT_EQ(get_dynamic(), setting) << "after the scope";
-    if(get_blas) {
-      EXPECT_EQ(get_blas(), blas_setting) << "after the scope";
-    }
     Report report;
     in_between<Interpolation>(a, b, options, 0.5, &report);
     EXPECT_NE(report.polish_solver_choice.find("CHOLMOD's supernodal Cholesky"), std::string::npos);
@@ -492,3 +484,65 @@ TEST(Polish, Gives_the_callers_thread_settings_back)
   if(set_blas) set_blas(callers_blas);
 }
 #endif
+
+namespace {
+
+/// The default factorization, made to fail on demand: a stand-in for a solver that meets a
+/// singular matrix or runs out of memory on input the package accepted. It goes through the
+/// generic path of the concept (it is not an Eigen_solver_traits).
+struct Failing_solver_traits
+  : CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<CGAL::Eigen_sparse_matrix<double>::EigenType>>
+{
+  typedef CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<CGAL::Eigen_sparse_matrix<double>::EigenType>> Base;
+  static int failures_left; // the next factorizations that fail, in all objects
+
+  bool factor(const Matrix& A, NT& D)
+  {
+    if(failures_left > 0) {
+      --failures_left;
+      return false;
+    }
+    return Base::factor(A, D);
+  }
+};
+int Failing_solver_traits::failures_left = 0;
+
+} // namespace
+
+// A factorization that fails on valid input is a numerical failure, not the caller's bad
+// input; the object that threw gives the right in-between at the next call.
+TEST(Errors, A_failed_factorization_is_a_numerical_failure_and_the_object_stays_usable)
+{
+  typedef CGAL::Isometric_shape_interpolation<Mesh, CGAL::Default, Failing_solver_traits> Interpolation_type;
+  const Mesh a = ISI_support::to_mesh<Mesh>(ISI_support::bent_tube(8, 16, 0.5, 4., 0.));
+  const Mesh b = ISI_support::to_mesh<Mesh>(ISI_support::bent_tube(8, 16, 0.5, 4., 0.5 * CGAL_PI));
+  Options options;
+  options.frame_solver = ISI::Frame_solver::DIRECT; // one factorization per in-between
+
+  Failing_solver_traits::failures_left = 1; // the set-up's first factorization
+  EXPECT_THROW(Interpolation_type(a, options), ISI::Numerical_failure);
+  Failing_solver_traits::failures_left = 0;
+
+  Interpolation_type interpolation(a, options);
+  interpolation.add_key_frame(a);
+  interpolation.add_key_frame(b);
+  Mesh out(a);
+  Failing_solver_traits::failures_left = 1; // the frame system of the next in-between
+  try {
+    interpolation.interpolate(0.5, out);
+    ADD_FAILURE() << "no exception";
+  } catch(const ISI::Numerical_failure& e) {
+    EXPECT_NE(std::string(e.what()).find("the sparse solver failed on the frame system"), std::string::npos) << e.what();
+    const ISI::Error& base = e; // one base for all the package's errors
+    EXPECT_STREQ(base.what(), e.what());
+  } catch(const std::exception& e) {
+    ADD_FAILURE() << "not a numerical failure: " << e.what();
+  }
+  EXPECT_EQ(Failing_solver_traits::failures_left, 0);
+
+  const Positions after_failure = positions((interpolation.interpolate(0.5, out), out));
+  const Positions expected = in_between<Interpolation_type>(a, b, options, 0.5);
+  EXPECT_EQ(max_distance(after_failure, expected), 0.);
+  // Bad input is not a numerical failure.
+  EXPECT_THROW(interpolation.blend({0.4, 0.5}, out), ISI::Invalid_input);
+}

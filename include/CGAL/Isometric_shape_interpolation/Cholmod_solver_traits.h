@@ -7,8 +7,10 @@
 
 /// \file Cholmod_solver_traits.h
 /// Solver traits on SuiteSparse's CHOLMOD supernodal Cholesky factorization. Including this
-/// header needs SuiteSparse: link the CMake target `Isometric_shape_interpolation_CHOLMOD`
-/// (defined when CHOLMOD is found at configure time), which also defines `CGAL_ISI_HAS_CHOLMOD`.
+/// header needs SuiteSparse: link the CMake target
+/// `Isometric_shape_interpolation::Isometric_shape_interpolation_CHOLMOD` (it exists when CHOLMOD
+/// was found both where the package was configured and by your project), which also defines
+/// `CGAL_ISI_HAS_CHOLMOD`.
 
 #include <CGAL/Eigen_solver_traits.h>
 #include <CGAL/Eigen_sparse_matrix.h>
@@ -22,9 +24,14 @@ namespace Isometric_interpolation {
 /// A model of `SparseLinearAlgebraWithFactorTraits_d` on CHOLMOD's supernodal \f$LL^T\f$ factorization
 /// (dense BLAS-3 blocks: its speed depends on the BLAS installed, e.g. OpenBLAS). The symbolic
 /// analysis is done once per matrix pattern. Pass it as the `SolverTraits` parameter of
-/// `CGAL::Isometric_shape_interpolation`; the default remains `Eigen::SimplicialLDLT` (the benchmarks
-/// compare both on this package's systems). While CHOLMOD works, its OpenMP threads and OpenBLAS's are
-/// kept to the free cores (manual section \ref isi_polish, "Threads").
+/// `CGAL::Isometric_shape_interpolation`. It factors faster than the default
+/// `Eigen::SimplicialLDLT` but solves slower, and linear in-betweens are mostly solves: a full
+/// in-between of a tube took 11.6 to 12.5 ms with these traits against 3.6 to 3.7 ms with the
+/// default, which is why the default stays. Only the nonlinear polish gains (its factorizations
+/// fill in a lot), and it already factors with CHOLMOD where that pays, with the default traits
+/// (manual section \ref isi_solver). The package leaves CHOLMOD's OpenMP threads and the BLAS's
+/// to the program, which on a machine of few cores should limit them (manual section
+/// \ref isi_polish, "Threads").
 typedef CGAL::Eigen_solver_traits<Eigen::CholmodSupernodalLLT<CGAL::Eigen_sparse_matrix<double>::EigenType>>
   Cholmod_supernodal_solver_traits;
 

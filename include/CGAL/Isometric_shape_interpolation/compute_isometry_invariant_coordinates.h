@@ -57,11 +57,11 @@ Mesh_with_coordinates<TriangleMesh> compute_coordinate_arrays(const TriangleMesh
 /// \tparam TriangleMesh a model of `FaceListGraph`, `HalfedgeListGraph`, `EdgeListGraph` and `VertexListGraph`
 /// \tparam EdgeCoordinateMap a model of `WritablePropertyMap` with
 ///         `boost::graph_traits<TriangleMesh>::%edge_descriptor` as key type and `Edge_coordinates` as value type
-/// \tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
+/// \tparam NamedParameters a sequence of \ref isi_named_parameters "Named Parameters"
 ///
 /// \param tm a triangle mesh, manifold, possibly with boundaries and several components
 /// \param ecm the edge property map that receives the coordinates
-/// \param np an optional sequence of \ref bgl_namedparameters "Named Parameters" among the ones listed below
+/// \param np an optional sequence of \ref isi_named_parameters "Named Parameters" among the ones listed below
 ///
 /// \cgalNamedParamsBegin
 ///   \cgalParamNBegin{vertex_point_map}
@@ -91,6 +91,9 @@ template <typename TriangleMesh, typename EdgeCoordinateMap,
 void compute_isometry_invariant_coordinates(const TriangleMesh& tm, EdgeCoordinateMap ecm,
                                             const NamedParameters& np = parameters::default_values())
 {
+  static_assert(!internal::Is_named_parameters<EdgeCoordinateMap>::value,
+                "compute_isometry_invariant_coordinates(tm, ecm, np): the second argument is the edge property map "
+                "that receives the coordinates; the named parameters come third");
   const internal::Mesh_with_coordinates<TriangleMesh> m = internal::compute_coordinate_arrays(tm, np);
   internal::write_coordinates(m.coordinates, m.descriptors.edges, ecm);
 }

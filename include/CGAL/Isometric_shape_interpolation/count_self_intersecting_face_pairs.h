@@ -11,24 +11,12 @@
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/tags.h>
-#include <boost/iterator/function_output_iterator.hpp>
+#include <CGAL/iterator.h> // Counting_output_iterator
 
 #include <cstddef>
 
 namespace CGAL {
 namespace Isometric_interpolation {
-namespace internal {
-
-/// An output iterator's function that only counts what is written.
-struct Counting_function
-{
-  std::size_t* count;
-  template <typename T>
-  void operator()(const T&) const { ++*count; }
-};
-
-} // namespace internal
-
 /// \ingroup PkgIsometricShapeInterpolationFunctions
 ///
 /// The number of pairs of faces of `tm` that intersect other than along their common edge or
@@ -42,7 +30,7 @@ struct Counting_function
 ///
 /// \tparam ConcurrencyTag `CGAL::Sequential_tag` (the default) or `CGAL::Parallel_tag` (needs TBB)
 /// \tparam TriangleMesh a model of `FaceListGraph` whose faces are triangles
-/// \tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
+/// \tparam NamedParameters a sequence of \ref isi_named_parameters "Named Parameters"
 /// \param tm the shape to check
 /// \param np optional named parameters `vertex_point_map` and `geom_traits`, as in
 ///        `CGAL::Polygon_mesh_processing::self_intersections()`
@@ -53,7 +41,7 @@ std::size_t count_self_intersecting_face_pairs(const TriangleMesh& tm,
 {
   std::size_t count = 0;
   Polygon_mesh_processing::self_intersections<ConcurrencyTag>(
-    faces(tm), tm, boost::make_function_output_iterator(internal::Counting_function{&count}), np);
+    faces(tm), tm, CGAL::Counting_output_iterator(&count), np);
   return count;
 }
 

@@ -54,10 +54,10 @@ struct Distortion
 /// \tparam TriangleMesh a model of `FaceListGraph`, `HalfedgeListGraph`, `EdgeListGraph` and `VertexListGraph`
 /// \tparam EdgeCoordinateMap a model of `ReadablePropertyMap` with
 ///         `boost::graph_traits<TriangleMesh>::%edge_descriptor` as key type and `Edge_coordinates` as value type
-/// \tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
+/// \tparam NamedParameters a sequence of \ref isi_named_parameters "Named Parameters"
 /// \param tm the shape to measure
 /// \param target the target coordinates of the edges of `tm` (positive lengths)
-/// \param np an optional sequence of \ref bgl_namedparameters "Named Parameters": `vertex_point_map`,
+/// \param np an optional sequence of \ref isi_named_parameters "Named Parameters": `vertex_point_map`,
 ///        `vertex_index_map` and `face_index_map`, as in `compute_isometry_invariant_coordinates()`
 ///
 /// \throws Invalid_input if `tm` is not a manifold triangle mesh or is degenerate (see
@@ -67,6 +67,9 @@ template <typename TriangleMesh, typename EdgeCoordinateMap,
 Distortion measure_distortion(const TriangleMesh& tm, EdgeCoordinateMap target,
                               const NamedParameters& np = parameters::default_values())
 {
+  static_assert(!internal::Is_named_parameters<EdgeCoordinateMap>::value,
+                "measure_distortion(tm, target, np): the second argument is the edge property map of the target "
+                "coordinates; the named parameters come third");
   const internal::Mesh_with_coordinates<TriangleMesh> m = internal::compute_coordinate_arrays(tm, np);
   const internal::Mesh_topology& topo = m.topology;
   const internal::Coordinate_arrays& x = m.coordinates;

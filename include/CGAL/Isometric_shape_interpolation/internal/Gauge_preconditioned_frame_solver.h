@@ -154,21 +154,50 @@ public:
   {
     Result result;
     const Frame_unknowns& unknowns = *m_unknowns;
-    const std::size_t n = unknowns.size;
     unknowns.set_anchor_frames(problem, frames);
-    if(n == 0) return result;
-    if(problem.soft_weight != 0. && problem.soft_weight != m_soft_weight) {
-      // The refinement adds w I to M, hence to the preconditioner: one more constant factorization.
-      m_soft_weight = problem.soft_weight;
-      m_soft_laplacian = dual_laplacian(m_soft_weight);
-      if(!m_soft_solver.factor(m_soft_laplacian)) throw solver_error("dual Laplacian");
+    if(unknowns.size == 0) return result;
+    Sparse_solver<SolverTraits>& preconditioner = preconditioner_for(problem.soft_weight);
+    const double r0 = start_from_gauge_frames(problem, frames, result);
+    // Decided before the first preconditioner: it costs as much as half an iteration. The
+    // limit is not applied with soft targets, whose right-hand side is not the anchors' alone.
+    if(problem.soft_weight == 0. && (result.gauge_defect > defect_limit ||
+                                     minimum_iterations(result.gauge_defect) > iteration_budget)) {
+      result.status = TOO_FAR;
+      return result;
     }
-    Sparse_solver<SolverTraits>& preconditioner = problem.soft_weight != 0. ? m_soft_solver : m_dual_solver;
+    if(r0 > 0.) {
+      result.status = iterate(problem, preconditioner, r0, iteration_budget, result);
+      if(result.status != CONVERGED) return result;
+    }
+    unknowns.project<ConcurrencyTag>(m_x, frames);
+    return result;
+  }
 
+private:
+  /// The preconditioner of the frame matrix with the soft tie of weight `soft_weight`: the
+  /// refinement adds w I to M, hence to the preconditioner, one more constant factorization.
+  Sparse_solver<SolverTraits>& preconditioner_for(double soft_weight)
+  {
+    if(soft_weight == 0.) return m_dual_solver;
+    if(soft_weight != m_soft_weight) {
+      m_soft_weight = 0.; // none is factored until this factorization succeeds
+      m_soft_laplacian = dual_laplacian(soft_weight);
+      if(!m_soft_solver.factor(m_soft_laplacian)) throw solver_error("dual Laplacian");
+      m_soft_weight = soft_weight;
+    }
+    return m_soft_solver;
+  }
+
+  /// Sets the initial guess, the propagated frames themselves (exact when the blended
+  /// rotations are integrable), and its residual; records the gauge defect, the residual
+  /// relative to the right-hand side. The right-hand side comes from the anchors' frames only
+  /// (soft targets excepted): |b| is the coupling of the anchors, a few rotations' worth.
+  /// Returns the initial residual's norm.
+  double start_from_gauge_frames(const Frame_problem& problem, std::vector<Matrix3>& frames, Result& result)
+  {
+    const std::size_t n = m_unknowns->size;
     propagate_gauge(problem, frames);
-    unknowns.assemble_rhs<ConcurrencyTag>(problem, frames, m_b);
-
-    // Initial guess: the propagated frames themselves (exact when Q is integrable).
+    m_unknowns->assemble_rhs<ConcurrencyTag>(problem, frames, m_b);
     m_x.resize(Eigen::Index(3 * n), 3);
     parallel_for<ConcurrencyTag>(n, [&](std::size_t u) {
       m_x.block<3, 3>(Eigen::Index(3 * u), 0) = m_gauge[u].transpose();
@@ -176,70 +205,58 @@ public:
     apply_matrix(problem, m_x, m_ax);
     m_r = m_b - m_ax;
     const double r0 = m_r.norm();
-    // Decided before the first preconditioner: it costs as much as half an iteration. The
-    // right-hand side comes from the anchors' frames only (soft targets excepted, where the
-    // limit is not applied): |b| is the coupling of the anchors, a few rotations' worth.
     const double b_norm = m_b.norm();
     result.gauge_defect = b_norm > 0. ? r0 / b_norm : 0.;
-    if(problem.soft_weight == 0. && (result.gauge_defect > defect_limit ||
-                                     minimum_iterations(result.gauge_defect) > iteration_budget)) {
-      result.status = TOO_FAR;
-      return result;
-    }
-    const double stop = tolerance * (std::max)(r0, 1e-300);
-    std::size_t& iterations = result.iterations;
-    if(r0 > 0.) {
-      apply_preconditioner(preconditioner, m_r, m_z);
-      m_p = m_z;
-      double rz = dot(m_r, m_z);
-      bool is_converged = false;
-      m_residuals.assign(1, r0);
-      // Judged again late enough that erratic early residuals do not mislead (the second and
-      // third iterations predict up to four times the iterations needed), early enough that the
-      // iterations given up cost little against the budget (a seventh of it at most, from 4 to 8).
-      const std::size_t first_checkpoint =
-        std::size_t(std::clamp(iteration_budget / 7., double(MIN_CHECKPOINT), double(MAX_CHECKPOINT)));
-      while(iterations < maximum_iterations) {
-        ++iterations;
-        apply_matrix(problem, m_p, m_ax);
-        const double alpha = rz / dot(m_p, m_ax);
-        m_x += alpha * m_p;
-        m_r -= alpha * m_ax;
-        const double r = m_r.norm();
-        m_residuals.push_back(r);
-        if(r <= stop) { is_converged = true; break; }
-        if(double(iterations) >= iteration_budget) {
-          // Not converged after what a direct solve costs: the loss is bounded by that cost.
-          result.status = BUDGET_SPENT;
-          return result;
-        }
-        // The first iteration's rate is judged too: it overestimates the later rates (the first
-        // step removes the bulk of the initial residual), so a finite prediction above the
-        // budget there is one the later iterations would confirm, at a higher price.
-        const bool is_first = iterations == 1;
-        if(is_first || (iterations >= first_checkpoint && (iterations - first_checkpoint) % CHECKPOINT_STEP == 0)) {
-          const double remaining = predicted_remaining_iterations(stop);
-          if(remaining > iteration_budget && (!is_first || std::isfinite(remaining))) {
-            result.status = PREDICTED_SLOWER;
-            result.predicted_remaining_iterations = remaining;
-            return result;
-          }
-        }
-        apply_preconditioner(preconditioner, m_r, m_z);
-        const double rz_next = dot(m_r, m_z);
-        m_p = m_z + (rz_next / rz) * m_p;
-        rz = rz_next;
-      }
-      if(!is_converged || !m_x.allFinite()) {
-        result.status = NOT_CONVERGED;
-        return result;
-      }
-    }
-    unknowns.project<ConcurrencyTag>(m_x, frames);
-    return result;
+    return r0;
   }
 
-private:
+  /// Preconditioned conjugate gradients from the initial guess of residual norm r0, counting
+  /// into `result.iterations`; gives up when the budget or the observed rate says a direct
+  /// solve is cheaper (see solve()).
+  Status iterate(const Frame_problem& problem, Sparse_solver<SolverTraits>& preconditioner, double r0,
+                 double iteration_budget, Result& result)
+  {
+    const double stop = tolerance * (std::max)(r0, 1e-300);
+    std::size_t& iterations = result.iterations;
+    apply_preconditioner(preconditioner, m_r, m_z);
+    m_p = m_z;
+    double rz = dot(m_r, m_z);
+    m_residuals.assign(1, r0);
+    // Judged again late enough that erratic early residuals do not mislead (the second and
+    // third iterations predict up to four times the iterations needed), early enough that the
+    // iterations given up cost little against the budget (a seventh of it at most, from 4 to 8).
+    const std::size_t first_checkpoint =
+      std::size_t(std::clamp(iteration_budget / 7., double(MIN_CHECKPOINT), double(MAX_CHECKPOINT)));
+    while(iterations < maximum_iterations) {
+      ++iterations;
+      apply_matrix(problem, m_p, m_ax);
+      const double alpha = rz / dot(m_p, m_ax);
+      m_x += alpha * m_p;
+      m_r -= alpha * m_ax;
+      const double r = m_r.norm();
+      m_residuals.push_back(r);
+      if(r <= stop) return m_x.allFinite() ? CONVERGED : NOT_CONVERGED;
+      // Not converged after what a direct solve costs: the loss is bounded by that cost.
+      if(double(iterations) >= iteration_budget) return BUDGET_SPENT;
+      // The first iteration's rate is judged too: it overestimates the later rates (the first
+      // step removes the bulk of the initial residual), so a finite prediction above the
+      // budget there is one the later iterations would confirm, at a higher price.
+      const bool is_first = iterations == 1;
+      if(is_first || (iterations >= first_checkpoint && (iterations - first_checkpoint) % CHECKPOINT_STEP == 0)) {
+        const double remaining = predicted_remaining_iterations(stop);
+        if(remaining > iteration_budget && (!is_first || std::isfinite(remaining))) {
+          result.predicted_remaining_iterations = remaining;
+          return PREDICTED_SLOWER;
+        }
+      }
+      apply_preconditioner(preconditioner, m_r, m_z);
+      const double rz_next = dot(m_r, m_z);
+      m_p = m_z + (rz_next / rz) * m_p;
+      rz = rz_next;
+    }
+    return NOT_CONVERGED;
+  }
+
   // The rate of convergence is judged on the second half of the iterations so far, every
   // second iteration from a first checkpoint between these two.
   static constexpr std::size_t MIN_CHECKPOINT = 4, MAX_CHECKPOINT = 8, CHECKPOINT_STEP = 2;

@@ -7,6 +7,8 @@
 
 // Small dense kernels shared by every stage: angles, face frames, local triangles, rotations.
 
+#include <CGAL/number_type_config.h> // CGAL_PI
+
 #include <Eigen/Dense>
 
 #include <algorithm>
@@ -23,21 +25,19 @@ typedef Eigen::Matrix3d Matrix3;
 /// Positions of all vertices, one column per vertex (3 x #V).
 typedef Eigen::Matrix<double, 3, Eigen::Dynamic> Positions;
 
-constexpr double PI = 3.14159265358979323846;
-
 /// Wraps an angle to (-pi, pi].
 inline double wrap_angle(double a)
 {
-  a = std::remainder(a, 2. * PI); // in [-pi, pi]
-  return (a <= -PI) ? a + 2. * PI : a;
+  a = std::remainder(a, 2. * CGAL_PI); // in [-pi, pi]
+  return (a <= -CGAL_PI) ? a + 2. * CGAL_PI : a;
 }
 
 /// Wraps an angle to [0, 2pi).
 inline double wrap_angle_positive(double a)
 {
-  a = std::fmod(a, 2. * PI);
-  if(a < 0.) a += 2. * PI;
-  return (a >= 2. * PI) ? 0. : a;
+  a = std::fmod(a, 2. * CGAL_PI);
+  if(a < 0.) a += 2. * CGAL_PI;
+  return (a >= 2. * CGAL_PI) ? 0. : a;
 }
 
 /// The frame [a b n] of the triangle p0 p1 p2 (manual section isi_coordinates). The triangle must not be

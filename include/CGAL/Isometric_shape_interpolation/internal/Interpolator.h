@@ -266,7 +266,10 @@ private:
     } else {
       for(std::size_t v : topo.isolated_vertices) m_positions.col(v).setZero();
     }
-    CGAL_postcondition(m_positions.allFinite());
+    // A solver traits may report success and still return values that are not finite.
+    if(!m_positions.allFinite())
+      throw Numerical_failure("the reconstruction produced positions that are not finite (the sparse solver "
+                              "reported success on a system it did not solve)");
     if(use == Reconstruction_use::REDUCED_MODEL_SAMPLE) return;
     report.number_of_flipped_faces = count_flipped_faces<ConcurrencyTag>(topo, m_positions, x.dihedral_angles, m_flip_count);
     for(std::size_t c = 0; c < placement.components.size(); ++c)

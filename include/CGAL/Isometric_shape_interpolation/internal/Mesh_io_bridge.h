@@ -14,15 +14,24 @@
 #include <CGAL/Isometric_shape_interpolation/internal/Validation.h>
 #include <CGAL/Isometric_shape_interpolation/internal/Vertex_weights.h>
 
+#include <CGAL/Named_function_parameters.h>
 #include <CGAL/number_utils.h>
 #include <boost/property_map/property_map.hpp>
 
 #include <iterator>
+#include <type_traits>
 #include <vector>
 
 namespace CGAL {
 namespace Isometric_interpolation {
 namespace internal {
+
+/// Whether T is a sequence of named parameters, so that a public function can refuse one given
+/// where a property map belongs with a message of its own instead of an error deep inside.
+template <typename T>
+struct Is_named_parameters : std::false_type {};
+template <typename T, typename Tag, typename Base>
+struct Is_named_parameters<CGAL::Named_function_parameters<T, Tag, Base>> : std::true_type {};
 
 /// Reads the points of `vertex_order` through `vpm` into the columns of P.
 template <typename VertexRange, typename VertexPointMap>

@@ -24,6 +24,7 @@
 #include <numeric>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -89,42 +90,49 @@ struct Mesh_descriptors
   std::vector<typename GT::face_descriptor> faces;
 };
 
-/// Reads the connectivity of `tm`, validates it (triangles only, manifold vertices, at least
-/// one face) and fills the index arrays and the descriptors in iteration order. The vertex and
-/// face index maps come from `np` (`vertex_index_map`, `face_index_map`) or the mesh.
+/// The index maps of a mesh and the positions of its vertices and faces in iteration order,
+/// through which the connectivity is read.
 template <typename TriangleMesh, typename NamedParameters>
-void build_topology(const TriangleMesh& tm, const NamedParameters& np, Mesh_topology& topo,
-                    Mesh_descriptors<TriangleMesh>& descriptors)
+struct Mesh_indices
 {
   typedef boost::graph_traits<TriangleMesh> GT;
   typedef typename GT::halfedge_descriptor halfedge_descriptor;
 
-  const std::size_t nv = static_cast<std::size_t>(num_vertices(tm));
-  const std::size_t nf = static_cast<std::size_t>(num_faces(tm));
-  const std::size_t ne = static_cast<std::size_t>(num_edges(tm));
-  if(nf == 0) throw topology_error("it has no faces");
-
-  const auto vimap = CGAL::get_initialized_vertex_index_map(tm, np);
-  const auto fimap = CGAL::get_initialized_face_index_map(tm, np);
-  // Not get_initialized_edge_index_map(): on a Polyhedron_3 without ids it needs halfedge ids.
-  auto eimap = get(CGAL::dynamic_edge_property_t<std::size_t>(), tm);
+  Mesh_indices(const TriangleMesh& tm, const NamedParameters& np)
+    : tm(tm),
+      vimap(CGAL::get_initialized_vertex_index_map(tm, np)),
+      fimap(CGAL::get_initialized_face_index_map(tm, np)),
+      // Not get_initialized_edge_index_map(): on a Polyhedron_3 without ids it needs halfedge ids.
+      eimap(get(CGAL::dynamic_edge_property_t<std::size_t>(), tm))
   {
     std::size_t i = 0;
     for(auto e : edges(tm)) put(eimap, e, i++);
+    vpos = iteration_positions(vertices(tm), vimap, static_cast<std::size_t>(num_vertices(tm)));
+    fpos = iteration_positions(faces(tm), fimap, static_cast<std::size_t>(num_faces(tm)));
   }
-  const std::vector<std::size_t> vpos = iteration_positions(vertices(tm), vimap, nv);
-  const std::vector<std::size_t> fpos = iteration_positions(faces(tm), fimap, nf);
-  auto vid = [&](halfedge_descriptor h) { return vpos[get(vimap, target(h, tm))]; };
 
-  descriptors.vertices.assign(vertices(tm).begin(), vertices(tm).end());
-  descriptors.edges.assign(edges(tm).begin(), edges(tm).end());
-  descriptors.faces.assign(faces(tm).begin(), faces(tm).end());
-  topo = Mesh_topology();
-  topo.number_of_vertices = nv;
+  std::size_t target_vertex(halfedge_descriptor h) const { return vpos[get(vimap, target(h, tm))]; }
+  std::size_t vertex(typename GT::vertex_descriptor v) const { return vpos[get(vimap, v)]; }
+  std::size_t face(typename GT::face_descriptor f) const { return fpos[get(fimap, f)]; }
+  std::size_t edge(typename GT::edge_descriptor e) const { return get(eimap, e); }
+
+  const TriangleMesh& tm;
+  decltype(CGAL::get_initialized_vertex_index_map(std::declval<const TriangleMesh&>(),
+                                                  std::declval<const NamedParameters&>())) vimap;
+  decltype(CGAL::get_initialized_face_index_map(std::declval<const TriangleMesh&>(),
+                                                std::declval<const NamedParameters&>())) fimap;
+  decltype(get(CGAL::dynamic_edge_property_t<std::size_t>(), std::declval<const TriangleMesh&>())) eimap;
+  std::vector<std::size_t> vpos, fpos;
+};
+
+/// The corners and edges of every face, after checking that it is a triangle.
+template <typename TriangleMesh, typename Indices>
+void read_faces(const TriangleMesh& tm, const Indices& index, Mesh_topology& topo)
+{
+  typedef typename boost::graph_traits<TriangleMesh>::halfedge_descriptor halfedge_descriptor;
+  const std::size_t nf = static_cast<std::size_t>(num_faces(tm));
   topo.face_vertices.resize(nf);
   topo.face_edges.resize(nf);
-  topo.face_degree.assign(nf, 0);
-
   std::size_t f_index = 0;
   for(auto f : faces(tm)) {
     const halfedge_descriptor h0 = halfedge(f, tm);
@@ -139,12 +147,21 @@ void build_topology(const TriangleMesh& tm, const NamedParameters& np, Mesh_topo
     }
     halfedge_descriptor h = h0;
     for(int c = 0; c < 3; ++c, h = next(h, tm)) {
-      topo.face_vertices[f_index][c] = vid(prev(h, tm)); // source(h)
-      topo.face_edges[f_index][c] = get(eimap, edge(h, tm));
+      topo.face_vertices[f_index][c] = index.target_vertex(prev(h, tm)); // source(h)
+      topo.face_edges[f_index][c] = index.edge(edge(h, tm));
     }
     ++f_index;
   }
+}
 
+/// The endpoints, faces and corners of every edge, and the number of interior edges of every
+/// face, after checking that every edge has a face.
+template <typename TriangleMesh, typename Indices>
+void read_edges(const TriangleMesh& tm, const Indices& index, Mesh_topology& topo)
+{
+  typedef typename boost::graph_traits<TriangleMesh>::halfedge_descriptor halfedge_descriptor;
+  const std::size_t ne = static_cast<std::size_t>(num_edges(tm));
+  topo.face_degree.assign(topo.number_of_faces(), 0);
   topo.edge_vertices.resize(ne);
   topo.edge_left.assign(ne, NONE);
   topo.edge_right.assign(ne, NONE);
@@ -161,29 +178,36 @@ void build_topology(const TriangleMesh& tm, const NamedParameters& np, Mesh_topo
     if(is_border(h, tm))
       throw topology_error("an edge has no incident face (an isolated edge)");
     const halfedge_descriptor ho = opposite(h, tm);
-    topo.edge_vertices[k] = {vid(ho), vid(h)};
-    topo.edge_left[k] = fpos[get(fimap, face(h, tm))];
+    topo.edge_vertices[k] = {index.target_vertex(ho), index.target_vertex(h)};
+    topo.edge_left[k] = index.face(face(h, tm));
     topo.edge_left_corner[k] = static_cast<unsigned char>(corner_of(h));
     if(!is_border(ho, tm)) {
-      topo.edge_right[k] = fpos[get(fimap, face(ho, tm))];
+      topo.edge_right[k] = index.face(face(ho, tm));
       topo.edge_right_corner[k] = static_cast<unsigned char>(corner_of(ho));
       ++topo.face_degree[topo.edge_left[k]];
       ++topo.face_degree[topo.edge_right[k]];
     }
     ++k;
   }
+}
 
-  // Manifold vertices: the halfedges around a vertex must form a single cycle. In a halfedge
-  // data structure a non-manifold vertex shows up as more incoming halfedges than one cycle has.
-  std::vector<std::size_t> incoming(nv, 0);
-  for(halfedge_descriptor h : halfedges(tm)) ++incoming[vid(h)];
+/// Throws on the first non-manifold vertex. The halfedges around a vertex must form a single
+/// cycle; in a halfedge data structure a non-manifold vertex shows up as more incoming
+/// halfedges than one cycle has.
+template <typename TriangleMesh, typename Indices>
+void check_manifold_vertices(const TriangleMesh& tm, const Indices& index)
+{
+  typedef boost::graph_traits<TriangleMesh> GT;
+  typedef typename GT::halfedge_descriptor halfedge_descriptor;
+  std::vector<std::size_t> incoming(static_cast<std::size_t>(num_vertices(tm)), 0);
+  for(halfedge_descriptor h : halfedges(tm)) ++incoming[index.target_vertex(h)];
   std::size_t v_index = 0;
   for(auto v : vertices(tm)) {
     const halfedge_descriptor hv = halfedge(v, tm);
     if(hv != GT::null_halfedge()) {
       std::size_t cycle = 0;
       for(halfedge_descriptor h : halfedges_around_target(hv, tm)) { (void)h; ++cycle; }
-      if(cycle != incoming[vpos[get(vimap, v)]]) {
+      if(cycle != incoming[index.vertex(v)]) {
         std::ostringstream out;
         out << "vertex " << v_index << " is non-manifold (its faces form more than one fan)";
         throw topology_error(out.str());
@@ -191,6 +215,25 @@ void build_topology(const TriangleMesh& tm, const NamedParameters& np, Mesh_topo
     }
     ++v_index;
   }
+}
+
+/// Reads the connectivity of `tm`, validates it (triangles only, manifold vertices, at least
+/// one face) and fills the index arrays and the descriptors in iteration order. The vertex and
+/// face index maps come from `np` (`vertex_index_map`, `face_index_map`) or the mesh.
+template <typename TriangleMesh, typename NamedParameters>
+void build_topology(const TriangleMesh& tm, const NamedParameters& np, Mesh_topology& topo,
+                    Mesh_descriptors<TriangleMesh>& descriptors)
+{
+  if(num_faces(tm) == 0) throw topology_error("it has no faces");
+  const Mesh_indices<TriangleMesh, NamedParameters> index(tm, np);
+  descriptors.vertices.assign(vertices(tm).begin(), vertices(tm).end());
+  descriptors.edges.assign(edges(tm).begin(), edges(tm).end());
+  descriptors.faces.assign(faces(tm).begin(), faces(tm).end());
+  topo = Mesh_topology();
+  topo.number_of_vertices = static_cast<std::size_t>(num_vertices(tm));
+  read_faces(tm, index, topo);
+  read_edges(tm, index, topo);
+  check_manifold_vertices(tm, index);
 }
 
 /// Finds the connected components and their anchors. `anchor_faces` is empty (first face of

@@ -53,13 +53,11 @@ inline bool dihedral_gradient(const Vector3& pi, const Vector3& pj, const Vector
   return true;
 }
 
-/// Signed dihedral angle of the hinge (same convention as compute_coordinates).
+/// Signed dihedral angle of the hinge, by the formula of the coordinates (Coordinates.h).
 inline double dihedral_angle(const Vector3& pi, const Vector3& pj, const Vector3& pa, const Vector3& pb)
 {
-  const Vector3 e = (pj - pi).normalized();
-  const Vector3 nL = (pj - pi).cross(pa - pi).normalized();
-  const Vector3 nR = (pb - pi).cross(pj - pi).normalized();
-  return std::atan2(e.dot(nR.cross(nL)), nR.dot(nL));
+  return dihedral_angle((pj - pi).normalized(), (pj - pi).cross(pa - pi).normalized(),
+                        (pb - pi).cross(pj - pi).normalized());
 }
 
 template <typename SolverTraits>

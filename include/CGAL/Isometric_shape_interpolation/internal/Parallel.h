@@ -5,19 +5,17 @@
 #ifndef CGAL_ISOMETRIC_SHAPE_INTERPOLATION_INTERNAL_PARALLEL_H
 #define CGAL_ISOMETRIC_SHAPE_INTERPOLATION_INTERNAL_PARALLEL_H
 
-// Per-element loops that run on TBB with CGAL::Parallel_tag when CGAL is linked with TBB, and
-// sequentially otherwise. Bodies write disjoint outputs, so results are identical either way;
+// The package's per-element loops are over indices (faces, edges, vertices, unknowns): this
+// runs them through CGAL::for_each, on TBB with CGAL::Parallel_tag and sequentially with
+// CGAL::Sequential_tag. Bodies write disjoint outputs, so results are identical either way;
 // reductions stay sequential for the same reason.
 
+#include <CGAL/for_each.h>
 #include <CGAL/tags.h>
 
-#ifdef CGAL_LINKED_WITH_TBB
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-#endif
+#include <boost/range/irange.hpp>
 
 #include <cstddef>
-#include <type_traits>
 
 namespace CGAL {
 namespace Isometric_interpolation {
@@ -26,21 +24,10 @@ namespace internal {
 template <typename ConcurrencyTag, typename Body>
 void parallel_for(std::size_t n, const Body& body)
 {
-#ifdef CGAL_LINKED_WITH_TBB
-  if constexpr(std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value) {
-    if(n >= 1024) {
-      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 512),
-                        [&](const tbb::blocked_range<std::size_t>& r) {
-                          for(std::size_t i = r.begin(); i != r.end(); ++i) body(i);
-                        });
-      return;
-    }
-  }
-#else
-  static_assert(!std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value,
-                "CGAL::Parallel_tag needs TBB: link CGAL::TBB_support");
-#endif
-  for(std::size_t i = 0; i < n; ++i) body(i);
+  CGAL::for_each<ConcurrencyTag>(boost::irange<std::size_t>(0, n), [&body](std::size_t i) {
+    body(i);
+    return true; // CGAL::for_each stops at a false
+  });
 }
 
 } // namespace internal

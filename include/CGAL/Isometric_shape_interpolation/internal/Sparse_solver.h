@@ -11,7 +11,6 @@
 // done once and reused by every refactorization (only compute() is wrapped by CGAL).
 
 #include <CGAL/Isometric_shape_interpolation/Options.h>
-#include <CGAL/Isometric_shape_interpolation/internal/Cholmod_thread_scope.h>
 
 #include <CGAL/Eigen_solver_traits.h>
 #include <Eigen/Sparse>
@@ -36,12 +35,6 @@ template <typename S>
 struct Has_split_factorization<S, std::void_t<decltype(std::declval<S&>().analyzePattern(std::declval<const Sparse_matrix&>())),
                                               decltype(std::declval<S&>().factorize(std::declval<const Sparse_matrix&>()))>>
   : std::true_type {};
-
-/// Eigen's CHOLMOD wrappers, recognised by the cholmod_common they give access to.
-template <typename S, typename = void>
-struct Is_cholmod_solver : std::false_type {};
-template <typename S>
-struct Is_cholmod_solver<S, std::void_t<decltype(std::declval<S&>().cholmod())>> : std::true_type {};
 
 template <typename S>
 struct Is_simplicial_ldlt : std::false_type {};
@@ -142,19 +135,14 @@ private:
 };
 
 /// Eigen path: the Eigen solver works on the matrix directly, all right-hand sides at once.
-/// CHOLMOD runs with no more threads than free cores (Cholmod_thread_scope.h).
 template <typename EigenSolver>
 class Sparse_solver<CGAL::Eigen_solver_traits<EigenSolver>>
 {
-  struct No_scope {};
-  typedef std::conditional_t<Is_cholmod_solver<EigenSolver>::value, Cholmod_thread_scope, No_scope> Thread_scope;
-
 public:
   /// The symbolic analysis of A's pattern, which every later factor() of it reuses.
   void analyze(const Sparse_matrix& A)
   {
     if constexpr(Has_split_factorization<EigenSolver>::value) {
-      [[maybe_unused]] Thread_scope threads;
       m_traits.solver().analyzePattern(A);
       m_is_analyzed = true;
       m_rows = A.rows();
@@ -164,7 +152,6 @@ public:
 
   bool factor(const Sparse_matrix& A)
   {
-    [[maybe_unused]] Thread_scope threads;
     EigenSolver& solver = m_traits.solver();
     if constexpr(Has_split_factorization<EigenSolver>::value) {
       // The pattern of A never changes for a given object, so analyse it once.
@@ -179,7 +166,6 @@ public:
 
   bool solve(const Dense_matrix& B, Dense_matrix& X)
   {
-    [[maybe_unused]] Thread_scope threads;
     X = m_traits.solver().solve(B);
     return m_traits.solver().info() == Eigen::Success && X.allFinite();
   }

@@ -13,6 +13,7 @@
 #include <CGAL/Isometric_shape_interpolation/internal/Mesh_topology.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -52,6 +53,21 @@ inline void check_geometry(const Mesh_topology& topo, const Positions& P, const 
   }
 }
 
+/// The shortest decimal that reads back as x: 0.9 rather than 0.90000000000000002, and
+/// 0.99999999 rather than a rounded 1 that would contradict the message it is in.
+inline std::string shortest_decimal(double x)
+{
+  std::string text;
+  for(int digits = 1; digits <= 17; ++digits) {
+    std::ostringstream out;
+    out.precision(digits);
+    out << x;
+    text = out.str();
+    if(std::strtod(text.c_str(), nullptr) == x) break;
+  }
+  return text;
+}
+
 /// Throws unless the `n` weights at `weights` are one finite weight per key-frame summing to
 /// one; `what` starts the message ("invalid weights: ", or one that names a vertex).
 inline void check_weight_row(const double* weights, std::size_t n, std::size_t number_of_key_frames,
@@ -81,8 +97,7 @@ inline void check_weight_row(const double* weights, std::size_t n, std::size_t n
   // summing to one (negative weights extrapolate).
   if(std::abs(sum - 1.) > 1e-9 * (std::max)(1., magnitude)) {
     std::ostringstream out;
-    out.precision(17);
-    out << what << "they sum to " << sum << ", not to 1";
+    out << what << "they sum to " << shortest_decimal(sum) << ", not to 1";
     throw Invalid_input(out.str());
   }
 }
