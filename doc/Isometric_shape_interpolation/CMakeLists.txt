@@ -9,6 +9,11 @@ set(ISI_DOC_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 set(ISI_DOC_OUTPUT_DIR ${CMAKE_BINARY_DIR}/doc)
 set(ISI_DOC_LOG ${ISI_DOC_OUTPUT_DIR}/doxygen_warnings.log)
 
+# Needs no doxygen: the code of README.md and of the headers' \code blocks must be verbatim
+# regions of the examples, which their own tests compile and run.
+add_test(NAME documentation_snippets
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${ISI_DOC_SOURCE_DIR}/check_snippets.cmake)
+
 # A DOXYGEN_EXECUTABLE given on the command line that is not there means no doxygen too
 # (FindDoxygen would stop the configuration on it).
 if(IS_ABSOLUTE "${DOXYGEN_EXECUTABLE}" AND NOT EXISTS "${DOXYGEN_EXECUTABLE}")

@@ -15,3 +15,17 @@
     if (target in number) links[j].textContent = 'Figure ' + number[target];
   }
 })();
+
+// Concept pages, as in CGAL's manual: \cgalConcept marks a page with the element CGALConcept.
+// A concept is documented as a class so that its types and functions get entries, but it is no
+// class and has no header to include: the title says "Concept", and the #include line goes.
+(function() {
+  if (!document.getElementById('CGALConcept')) return;
+  var titles = document.querySelectorAll('.headertitle .title');
+  for (var i = 0; i < titles.length; ++i)
+    if (titles[i].firstChild && titles[i].firstChild.nodeType === 3)
+      titles[i].firstChild.nodeValue = titles[i].firstChild.nodeValue.replace('Class Reference', 'Concept Reference');
+  var codes = document.querySelectorAll('.contents > p > code');
+  for (var j = 0; j < codes.length; ++j)
+    if (/^#include .*\/Concepts\//.test(codes[j].textContent)) codes[j].parentNode.style.display = 'none';
+})();

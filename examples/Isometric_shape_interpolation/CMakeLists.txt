@@ -27,3 +27,13 @@ add_test(NAME example_blend_key_frames COMMAND blend_key_frames WORKING_DIRECTOR
 add_test(NAME example_animation_sequence COMMAND animation_sequence animation 25 WORKING_DIRECTORY ${isi_runs}/examples)
 add_test(NAME example_choose_solver COMMAND choose_solver WORKING_DIRECTORY ${isi_runs}/examples)
 add_test(NAME example_painted_weights COMMAND painted_weights WORKING_DIRECTORY ${isi_runs}/examples)
+
+# The code fragments of the manual (its \snippet regions), of README.md and of the headers'
+# \code blocks, in one translation unit; the test `documentation_snippets`
+# (doc/Isometric_shape_interpolation/CMakeLists.txt) checks that the README's and the headers'
+# copies have not drifted from it.
+isi_add_example(manual_snippets)
+if(TARGET Isometric_shape_interpolation_CHOLMOD)
+  target_link_libraries(manual_snippets PRIVATE Isometric_shape_interpolation_CHOLMOD)
+endif()
+add_test(NAME example_manual_snippets COMMAND manual_snippets WORKING_DIRECTORY ${isi_runs}/examples)
