@@ -50,16 +50,19 @@ function(isi_blocks text open close out)
   set(${out} ${n} PARENT_SCOPE)
 endfunction()
 
-# Checks that `block` (from `where`) is a region of an example.
-macro(isi_check block where)
-  math(EXPR checked "${checked} + 1")
+# Checks that `block` (from `where`) is a region of an example. A function, not a macro: a
+# macro would parse the code again as CMake text, backslashes and all.
+function(isi_check block where)
+  math(EXPR n "${checked} + 1")
+  set(checked ${n} PARENT_SCOPE)
   string(FIND "${examples_text}" "${block}" at)
   if(at EQUAL -1)
-    math(EXPR failures "${failures} + 1")
+    math(EXPR n "${failures} + 1")
+    set(failures ${n} PARENT_SCOPE)
     message(SEND_ERROR "${where}: this code is no verbatim region of an example in "
                        "examples/Isometric_shape_interpolation/ (copy it from there):\n${block}")
   endif()
-endmacro()
+endfunction()
 
 # README.md's C++ blocks.
 file(READ "${SOURCE_DIR}/README.md" readme)
