@@ -63,8 +63,16 @@ elseif(DEFINED PREVIEW_PNG AND DEFINED PREVIEW_TOOL AND "${PREVIEW_TOOL}" IS_NEW
   endif()
 endif()
 
+# The Python module's page, when it is there, is linked from the manual's table of contents
+# (\if ISI_PYTHON); looked for here, at build time, so that adding it needs no reconfiguration.
+set(run_config "${CONFIG}")
+if(EXISTS "${SOURCE_DIR}/doc/Isometric_shape_interpolation/Python.txt")
+  set(run_config "${CONFIG}.with_python")
+  file(WRITE "${run_config}" "@INCLUDE = \"${CONFIG}\"\nENABLED_SECTIONS += ISI_PYTHON\n")
+endif()
+
 file(REMOVE "${LOG}")
-execute_process(COMMAND "${DOXYGEN}" "${CONFIG}"
+execute_process(COMMAND "${DOXYGEN}" "${run_config}"
                 WORKING_DIRECTORY "${SOURCE_DIR}"
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 
