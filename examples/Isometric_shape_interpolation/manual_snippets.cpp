@@ -197,12 +197,12 @@ CGAL::Isometric_interpolation::compute_isometry_invariant_coordinates(
 //! [named_parameters]
 }
 
-// Returns whether the bad weights were refused as the caller's error.
-bool errors(const Mesh& mesh, const Mesh& other)
+// Returns an exit status as a command-line program would: 2 for the caller's bad input, 1 for
+// a failure on valid input.
+int errors(const Mesh& mesh, const Mesh& other)
 {
   Mesh shape = mesh;
   const std::vector<double> weights = {0.5, 0.6}; // they do not sum to one
-  bool refused = false;
 //! [errors]
 try {
   CGAL::Isometric_shape_interpolation<Mesh> interpolation(mesh);
@@ -211,14 +211,13 @@ try {
   interpolation.blend(weights, shape);
 } catch(const CGAL::Isometric_interpolation::Invalid_input& e) {
   std::cerr << "bad input: " << e.what() << std::endl;      // the caller's to fix
-//! [errors]
-  refused = true;
-//! [errors_end]
+  return 2;
 } catch(const CGAL::Isometric_interpolation::Numerical_failure& e) {
   std::cerr << "solver failure: " << e.what() << std::endl; // valid input: e.g. other solver traits
+  return 1;
 }
-//! [errors_end]
-  return refused;
+//! [errors]
+  return 0;
 }
 
 int main()
@@ -243,7 +242,7 @@ int main()
     cholmod(key_frames[0]);
 #endif
     named_parameters(mesh, key_frames[2]);
-    const bool refused = errors(key_frames[0], key_frames[1]);
+    const bool refused = errors(key_frames[0], key_frames[1]) == 2;
 
     std::cout << "rms edge-length error of the blend " << error << ", folds and self-intersections "
               << flips_and_pairs << ", every in-between from the reduced model: " << std::boolalpha << all_reduced

@@ -40,7 +40,9 @@ struct Reduced_model_options
   Reduced_domain domain = Reduced_domain::TIME_CURVE;
   /// The precomputation refines the interpolation until its estimated largest vertex deviation
   /// from the full in-between, as a fraction of the bounding-box diagonal of key-frame 0, is
-  /// at most this, or the sample budget is spent. Positive.
+  /// at most this, or the sample budget is spent. Positive. It also bounds the compression:
+  /// at its samples the model deviates by at most a hundredth of it in rms vertex distance
+  /// (manual section \ref isi_reduced, "Where it is exact").
   double tolerance = 1e-3;
   /// The most full in-betweens the precomputation computes (its cost; the default keeps the
   /// precomputation, compression included, within the time of about 30 in-betweens): at least the coarsest
