@@ -22,6 +22,7 @@ from ._isometric_shape_interpolation import (  # noqa: F401
     read_mesh,
     write_mesh,
 )
+from ._isometric_shape_interpolation import _time_cpp_interpolate  # noqa: F401  (the benchmark's reference)
 from . import _isometric_shape_interpolation as _core
 
 __doc__ = _core.__doc__
