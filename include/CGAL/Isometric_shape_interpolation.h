@@ -82,6 +82,13 @@ namespace CGAL {
 ///         works on the Eigen solver itself, does the symbolic analysis of each matrix once and
 ///         reuses it for every numerical refactorization; for the default it also solves
 ///         several right-hand sides in one pass over the factor (manual section \ref isi_solver).
+///         The one exception to "every factorization": with the default traits and the CMake
+///         target `Isometric_shape_interpolation::Isometric_shape_interpolation_CHOLMOD` linked
+///         (which defines `CGAL_ISI_HAS_CHOLMOD`), the nonlinear polish (`Options::polish`)
+///         factors its systems with CHOLMOD's supernodal Cholesky wherever CHOLMOD's symbolic
+///         analysis predicts at least 2e7 multiply-adds per factorization (from about a thousand
+///         faces on), three to four times faster at 10k faces; traits other than the default
+///         are used as given everywhere. `Report::polish_solver_choice` says which ran.
 /// \tparam ConcurrencyTag `CGAL::Sequential_tag` (the default) or `CGAL::Parallel_tag`, which runs
 ///         the per-face and per-edge work on TBB (link `CGAL::TBB_support`); both give identical results.
 ///

@@ -436,7 +436,7 @@ TEST(Polish, Chooses_the_factorization_by_the_work_it_predicts)
   EXPECT_NE(large.polish_solver_choice.find("CHOLMOD's supernodal Cholesky"), std::string::npos)
     << large.polish_solver_choice;
 #else
-  EXPECT_EQ(large.polish_solver_choice, "the solver traits");
+  EXPECT_NE(large.polish_solver_choice.find("this build has no CHOLMOD"), std::string::npos) << large.polish_solver_choice;
 #endif
   // Solver traits other than the default are used as given.
   typedef CGAL::Isometric_shape_interpolation<
@@ -444,7 +444,7 @@ TEST(Polish, Chooses_the_factorization_by_the_work_it_predicts)
     Llt_interpolation;
   Report llt;
   const Positions by_llt = in_between<Llt_interpolation>(large_a, large_b, options, 0.5, &llt);
-  EXPECT_EQ(llt.polish_solver_choice, "the solver traits");
+  EXPECT_EQ(llt.polish_solver_choice, "the solver traits: they are not the default, so they are used as given");
   EXPECT_EQ(llt.polish_iterations, large.polish_iterations);
   EXPECT_LE(max_distance(by_default, by_llt), 1e-9 * bbox_diagonal(positions(large_a)));
 }

@@ -113,7 +113,14 @@ struct Options
   /// `bending_weight` times area-weighted squared dihedral errors, against the blended
   /// coordinates; manual section \ref isi_polish). It brings the lengths close to their targets
   /// where the blended coordinates have no exact realisation, at the cost of a few sparse
-  /// factorizations. Default: `false`.
+  /// factorizations. These factorizations use the solver traits of the class, except with the
+  /// default traits in a build that links
+  /// `Isometric_shape_interpolation::Isometric_shape_interpolation_CHOLMOD`: there CHOLMOD's
+  /// supernodal Cholesky factors every polish system for which CHOLMOD's symbolic analysis
+  /// predicts at least 2e7 multiply-adds (from about a thousand faces on), and
+  /// `Report::polish_solver_choice` says so. CHOLMOD then runs on the OpenMP and BLAS threads
+  /// of the process, which the package does not change (manual section \ref isi_polish,
+  /// "Threads"). Default: `false`.
   bool polish = false;
   /// Where the polish starts. Default: `Polish_start::LINEAR_IN_BETWEEN`.
   Polish_start polish_start = Polish_start::LINEAR_IN_BETWEEN;

@@ -39,10 +39,10 @@ struct Report
   std::size_t polish_iterations = 0;
   /// Sparse factorizations the polish needed (one per iteration, more when a step was rejected).
   std::size_t polish_factorizations = 0;
-  /// Which factorization the polish used and why, in words: with the default solver traits and
-  /// a build with CHOLMOD, CHOLMOD's supernodal Cholesky factorization replaces Eigen's simplicial
-  /// one where its symbolic analysis predicts enough work (manual section \ref isi_polish).
-  /// Empty when the polish is off.
+  /// Which factorization the polish used and why, in words: "CHOLMOD's supernodal Cholesky"
+  /// with the work CHOLMOD's symbolic analysis predicts, or "the solver traits" and why (the
+  /// predicted work is below the threshold, the traits are not the default, or the build has no
+  /// CHOLMOD). The rule is that of `Options::polish`. Empty when the polish is off.
   std::string polish_solver_choice;
   /// Polish energy of the shape the polish started from (0 when it is off).
   double polish_initial_energy = 0.;

@@ -48,7 +48,17 @@ public:
   /// The symbolic analysis of A's pattern, and the choice of factorization it implies.
   void analyze(const Sparse_matrix& A)
   {
-    m_choice = "the solver traits";
+    if constexpr(!Is_default_solver_traits<SolverTraits>::value) {
+      m_choice = "the solver traits: they are not the default, so they are used as given";
+    } else {
+#ifdef CGAL_ISI_HAS_CHOLMOD
+      m_choice = "the solver traits";
+#else
+      m_choice = "the solver traits: this build has no CHOLMOD (link the CMake target "
+                 "Isometric_shape_interpolation::Isometric_shape_interpolation_CHOLMOD for its supernodal "
+                 "factorization of large polish systems)";
+#endif
+    }
 #ifdef CGAL_ISI_HAS_CHOLMOD
     if constexpr(Is_default_solver_traits<SolverTraits>::value) {
       m_supernodal.reset(new Supernodal());
