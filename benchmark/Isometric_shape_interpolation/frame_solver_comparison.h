@@ -13,6 +13,9 @@
 
 #include "methods.h"
 
+#include <isi_support/frame_solver_names.h>
+#include <isi_support/positions.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -37,19 +40,10 @@ inline double cpu_seconds()
 inline double relative_deviation(const Eigen::Ref<const Positions>& a, const Eigen::Ref<const Positions>& b)
 {
   if(a.cols() != b.cols() || a.cols() == 0) return std::numeric_limits<double>::infinity();
-  return (a - b).colwise().norm().maxCoeff() / ISI::internal::bounding_box_diagonal(a);
+  return (a - b).colwise().norm().maxCoeff() / isi_support::bounding_box_diagonal(a);
 }
 
-/// "automatic", "CG" or "direct".
-inline const char* frame_solver_name(ISI::Frame_solver solver)
-{
-  switch(solver) {
-  case ISI::Frame_solver::AUTOMATIC: return "automatic";
-  case ISI::Frame_solver::CONJUGATE_GRADIENT: return "CG";
-  case ISI::Frame_solver::DIRECT: return "direct";
-  }
-  return "?";
-}
+using isi_support::frame_solver_name;
 
 /// When the interleaved rounds stop: at `max_rounds`, or after `min_rounds` once `target_seconds`
 /// of CPU time went into them, or after one round once `max_seconds` did.
@@ -74,7 +68,7 @@ struct Frame_solver_comparison
   /// default / min(CG, direct)
   double ratio() const { return ms[AUTOMATIC] / (std::min)(ms[CG], ms[DIRECT]); }
 
-  /// The solver the default chose: "CG", "direct", or one per weight vector ("CG, direct, CG")
+  /// The solver the default chose: "cg", "direct", or one per weight vector ("cg, direct, cg")
   /// when it changed with the weights.
   std::string automatic_used() const
   {

@@ -28,6 +28,7 @@
 #include "methods.h"
 
 #include <isi_support/generated_key_frames.h>
+#include <isi_support/program_threads.h>
 #include <isi_support/read_key_frame.h>
 
 #include <algorithm>
@@ -261,8 +262,8 @@ std::vector<Row> evaluate(const Case& c, const std::vector<Method>& methods, int
   if(frame_solvers_only) return rows;
   // ISI's in-betweens, which ISI-reduced (a later column) is compared with.
   std::vector<Positions> isi_positions(SEQUENCE_PARAMETERS.size());
-  const Positions key0 = read_positions(c.keys.front(), get(CGAL::vertex_point, c.keys.front()));
-  const double diagonal = ISI::internal::bounding_box_diagonal(key0);
+  const Positions key0 = read_positions(c.keys.front());
+  const double diagonal = isi_support::bounding_box_diagonal(c.keys.front());
   for(const Method& method : methods) {
     if(!c.runs(method.name)) continue;
     Row proto;
@@ -757,14 +758,11 @@ Painted_row painted_row(const Painted_case& c, int repeat)
     }
     r.clamped = painted.number_of_clamped_faces;
     r.ours = ISI::measure_distortion(out, target);
-    std::size_t index = 0;
-    for(Mesh::Vertex_index v : lerp.vertices()) {
-      Kernel::Vector_3 p = CGAL::NULL_VECTOR;
-      for(std::size_t i = 0; i < c.keys.size(); ++i)
-        p = p + weights[v][i] * (c.keys[i].point(Mesh::Vertex_index(Mesh::size_type(index))) - CGAL::ORIGIN);
-      lerp.point(v) = CGAL::ORIGIN + p;
-      ++index;
-    }
+    Positions lerp_positions;
+    isi_support::vertex_lerp(key_frame_positions(c.keys),
+                             [&](Eigen::Index v) -> const std::vector<double>& { return weights[Mesh::Vertex_index(Mesh::size_type(v))]; },
+                             lerp_positions);
+    write_positions(lerp_positions, lerp);
     try {
       r.lerp = ISI::measure_distortion(lerp, target);
     } catch(const std::exception& e) {
@@ -862,6 +860,7 @@ bool check(const std::vector<Row>& rows)
 
 int main(int argc, char* argv[])
 {
+  isi_support::limit_solver_threads_for_this_program();
   bool quick = false, do_check = false;
   int repeat = 1;
   std::string data_dir = std::string(ISI_SOURCE_DIR) + "/../shared/data", out_dir = ".", only;

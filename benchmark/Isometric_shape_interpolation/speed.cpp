@@ -37,6 +37,8 @@
 #include "key_frame_families.h"
 #include "methods.h"
 
+#include <isi_support/program_threads.h>
+
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -491,6 +493,7 @@ bool run_probes(const std::vector<Size>& sizes, const std::vector<Method>& metho
 
 int main(int argc, char* argv[])
 {
+  isi_support::limit_solver_threads_for_this_program();
   std::string sizes_spec = std::getenv("ISI_SPEED_SIZES") ? std::getenv("ISI_SPEED_SIZES") : "1k,10k,100k,400k";
   std::string methods_spec, memory_out = "speed_memory.json", probe, positions_file;
   bool memory = false, do_check = false;

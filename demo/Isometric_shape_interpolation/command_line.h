@@ -10,6 +10,7 @@
 // option is one line of the table.
 
 #include <isi_support/errors.h>
+#include <isi_support/frame_solver_names.h>
 #include <isi_support/write_mesh.h>
 
 #include <CGAL/Isometric_shape_interpolation/Options.h>
@@ -196,7 +197,7 @@ inline const std::vector<Option_spec>& option_table()
      [](Arguments& a, const std::string& o, const std::string& v) {
        typedef CGAL::Isometric_interpolation::Frame_solver FS;
        a.options.frame_solver =
-         in::parse_choice<FS>(o, v, {{"auto", FS::AUTOMATIC}, {"cg", FS::CONJUGATE_GRADIENT}, {"direct", FS::DIRECT}});
+         in::parse_choice<FS>(o, v, isi_support::frame_solver_choices());
      }},
     {nullptr, "--polish", nullptr, "polish each in-between by nonlinear least squares (lengths and bending)",
      [](Arguments& a, const std::string&, const std::string&) { a.options.polish = true; }},
@@ -308,7 +309,10 @@ inline std::string help_text(const std::string& program)
     out << "\n";
   }
   out << "\nexit status: 0 on success, 2 on bad usage or bad input (the message starts with 'error:'),\n"
-      << "1 on any other failure. Files are written under a temporary name, then renamed.\n";
+      << "3 when a solve failed numerically, 1 on any other failure. Files are written under a temporary\n"
+      << "name, then renamed.\n"
+      << "threads: OpenBLAS runs one thread and OpenMP adjusts its teams, unless OPENBLAS_NUM_THREADS,\n"
+      << "OMP_NUM_THREADS or OMP_DYNAMIC is set in the environment.\n";
   return out.str();
 }
 

@@ -16,6 +16,9 @@
 #include "vertex_weights_file.h"
 
 #include <isi_support/atomic_file.h>
+#include <isi_support/frame_solver_names.h>
+#include <isi_support/positions.h>
+#include <isi_support/program_threads.h>
 #include <isi_support/read_key_frame.h>
 #include <isi_support/write_mesh.h>
 
@@ -190,24 +193,9 @@ inline Plan make_plan(const Arguments& a)
   return plan;
 }
 
-inline std::string frame_solver_name(CGAL::Isometric_interpolation::Frame_solver s)
-{
-  typedef CGAL::Isometric_interpolation::Frame_solver FS;
-  return s == FS::DIRECT ? "direct" : (s == FS::CONJUGATE_GRADIENT ? "cg" : "auto");
-}
 inline std::string curve_name(CGAL::Isometric_interpolation::Time_curve c) { return c == CGAL::Isometric_interpolation::Time_curve::CATMULL_ROM ? "cubic" : "linear"; }
 inline std::string phi_name(CGAL::Isometric_interpolation::In_plane_angle m) { return m == CGAL::Isometric_interpolation::In_plane_angle::BLENDED ? "blended" : "consistent"; }
 inline std::string placement_name(CGAL::Isometric_interpolation::Placement m) { return m == CGAL::Isometric_interpolation::Placement::ANCHOR ? "anchor" : "align"; }
-
-inline std::vector<std::array<double, 3>> points_of(const Mesh& m)
-{
-  std::vector<std::array<double, 3>> points;
-  for(Mesh::Vertex_index v : m.vertices()) {
-    const Kernel::Point_3& p = m.point(v);
-    points.push_back({p.x(), p.y(), p.z()});
-  }
-  return points;
-}
 
 /// The blended coordinates of an in-between, per edge of the reference mesh.
 typedef Mesh::Property_map<Mesh::Edge_index, CGAL::Isometric_interpolation::Edge_coordinates> Target_map;
@@ -283,8 +271,8 @@ inline std::optional<std::size_t> key_frame_of(const Shape_record& s, std::size_
 /// The preview: row one the key-frames and the in-betweens, row two vertex LERP.
 inline Preview make_preview(const Plan& plan, const Mesh& reference, const std::vector<Mesh>& key_frames,
                             const Run_record& run, const std::vector<std::size_t>& selection,
-                            const std::vector<std::vector<std::array<double, 3>>>& method_points,
-                            const std::vector<std::vector<std::array<double, 3>>>& lerp_points,
+                            const std::vector<isi_support::Positions>& method_points,
+                            const std::vector<isi_support::Positions>& lerp_points,
                             const std::vector<std::vector<std::vector<double>>>& painted_weights)
 {
   Preview preview;
@@ -299,13 +287,13 @@ inline Preview make_preview(const Plan& plan, const Mesh& reference, const std::
     for(Mesh::Vertex_index v : vertices_around_face(reference.halfedge(f), reference)) t[c++] = std::size_t(v);
     preview.triangles.push_back(t);
   }
-  for(const Mesh& key_frame : key_frames) preview.view_shapes.push_back(points_of(key_frame));
+  for(const Mesh& key_frame : key_frames) preview.view_shapes.push_back(isi_support::read_positions(key_frame));
   preview.row_titles = {"isometric", "vertex LERP"};
   preview.rows.resize(2);
   const std::size_t K = key_frames.size();
   auto key_panel = [&](std::size_t i) {
     Preview_panel p;
-    p.points = points_of(key_frames[i]);
+    p.points = isi_support::read_positions(key_frames[i]);
     p.label = "key-frame " + std::to_string(i);
     p.sublabel = plan.vertex_weights.empty() ? "t = " + std::to_string(i) : "";
     p.style = Preview_panel::KEY_FRAME;
@@ -363,165 +351,209 @@ inline Preview make_preview(const Plan& plan, const Mesh& reference, const std::
   return preview;
 }
 
-/// The interpolation itself, for one choice of solver traits.
+/// The interpolation itself, for one choice of solver traits: one object per run, each member
+/// function one step of it.
 template <typename SolverTraits>
-int run(const Arguments& a, const Plan& plan, const std::vector<Mesh>& key_frames,
-        const std::vector<std::vector<double>>& painted_weights, Output_directory& output_directory, Run_record& record,
-        Clock::time_point start)
+class Run
 {
   typedef CGAL::Isometric_shape_interpolation<Mesh, CGAL::Default, SolverTraits> Interpolation;
-  const Mesh& reference = key_frames.front();
-  const std::size_t K = key_frames.size();
+  typedef Mesh::Property_map<Mesh::Vertex_index, std::vector<double>> Vertex_weight_map;
 
-  Clock::time_point clock = Clock::now();
-  std::optional<Interpolation> interpolation;
-  try {
-    interpolation.emplace(reference, a.options);
-  } catch(const CGAL::Isometric_interpolation::Invalid_input& e) {
-    throw Usage_error(plan.key_frames[0] + ": " + e.what());
+public:
+  Run(const Arguments& a, const Plan& plan, const std::vector<Mesh>& key_frames,
+      const std::vector<std::vector<double>>& painted_weights, Run_record& record)
+    : m_a(a), m_plan(plan), m_key_frames(key_frames), m_painted_weights(painted_weights), m_record(record),
+      m_shape(key_frames.front()), m_lerp(key_frames.front()), m_full_shape(key_frames.front()),
+      // Edge indices are those of the reference in every copy: one map serves both shapes.
+      m_target(m_shape.add_property_map<Mesh::Edge_index, CGAL::Isometric_interpolation::Edge_coordinates>(
+                 "e:isi_blended_coordinates").first),
+      // The weights of every vertex of the shape being made (vertex indices too are the
+      // reference's); on the LERP mesh, which is never written (a writer could try to save them).
+      m_vertex_weights(m_lerp.add_property_map<Mesh::Vertex_index, std::vector<double>>("v:isi_painted_weights").first)
+  {
+    for(const Mesh& key_frame : key_frames) m_key_positions.push_back(isi_support::read_positions(key_frame));
   }
-  for(std::size_t i = 0; i < K; ++i) {
-    try {
-      interpolation->add_key_frame(key_frames[i]);
-    } catch(const CGAL::Isometric_interpolation::Invalid_input& e) {
-      std::string message = plan.key_frames[i] + ": " + e.what();
-      if(i > 0 && message.find("connectivity") != std::string::npos)
-        message += " (the reference mesh is the first key-frame, " + plan.key_frames[0] + ")";
-      throw Usage_error(message);
+
+  int operator()(Output_directory& output_directory, Clock::time_point start)
+  {
+    set_up();
+    if(m_a.reduced) precompute_reduced_model();
+    const std::vector<std::size_t> selection = preview_selection(m_plan.shapes.size());
+    const bool shows_progress = m_plan.is_sequence && !m_a.is_quiet && is_stderr_a_terminal();
+    output_directory.make();
+    for(std::size_t k = 0; k < m_plan.shapes.size(); ++k) {
+      if(shows_progress) std::cerr << "\rshape " << (k + 1) << "/" << m_plan.shapes.size() << std::flush;
+      Shape_record s = make_shape(m_plan.shapes[k]);
+      if(!m_plan.preview.empty() && std::find(selection.begin(), selection.end(), k) != selection.end())
+        keep_for_preview(m_plan.shapes[k]);
+      if(s.blend.number_of_clamped_faces > 0 && !m_a.is_quiet)
+        std::cerr << (shows_progress ? "\n" : "") << "warning: " << parameter_label(s) << ": " << s.blend.number_of_clamped_faces
+                  << " faces had blended lengths violating the triangle inequality and were clamped\n";
+      m_record.shapes.push_back(std::move(s));
     }
+    if(shows_progress) std::cerr << "\n";
+    if(!m_plan.preview.empty())
+      write_text_atomically(m_plan.preview,
+                            render_svg(make_preview(m_plan, m_key_frames.front(), m_key_frames, m_record, selection,
+                                                    m_method_points, m_lerp_points, m_preview_weights)),
+                            std::cout);
+    m_record.total_seconds = seconds_since(start);
+    if(!m_plan.report.empty()) write_text_atomically(m_plan.report, to_json(m_record), std::cout);
+    return 0;
   }
-  record.set_up_seconds = seconds_since(clock);
-  record.number_of_components = interpolation->number_of_connected_components();
 
-  // The interactive mode: the reduced model of what the run asks for (blend weights: the convex
-  // hull; times: the time curve), and with --reduced-check a second object for the full solves.
-  std::optional<Interpolation> full;
-  double diagonal = 1.;
-  if(a.reduced) {
+private:
+  /// The interpolation of the key-frames; what the library refuses is bad input, named by its file.
+  void set_up()
+  {
+    const Clock::time_point clock = Clock::now();
+    try {
+      m_interpolation.emplace(m_key_frames.front(), m_a.options);
+    } catch(const CGAL::Isometric_interpolation::Invalid_input& e) {
+      throw Usage_error(m_plan.key_frames[0] + ": " + e.what());
+    }
+    for(std::size_t i = 0; i < m_key_frames.size(); ++i) {
+      try {
+        m_interpolation->add_key_frame(m_key_frames[i]);
+      } catch(const CGAL::Isometric_interpolation::Invalid_input& e) {
+        std::string message = m_plan.key_frames[i] + ": " + e.what();
+        if(i > 0 && message.find("connectivity") != std::string::npos)
+          message += " (the reference mesh is the first key-frame, " + m_plan.key_frames[0] + ")";
+        throw Usage_error(message);
+      }
+    }
+    m_record.set_up_seconds = seconds_since(clock);
+    m_record.number_of_components = m_interpolation->number_of_connected_components();
+  }
+
+  /// The interactive mode: the reduced model of what the run asks for (blend weights: the convex
+  /// hull; times: the time curve), and with --reduced-check a second object for the full solves.
+  void precompute_reduced_model()
+  {
     CGAL::Isometric_interpolation::Reduced_model_options reduced_options;
-    const bool is_hull = plan.shapes.front().weights.has_value();
+    const bool is_hull = m_plan.shapes.front().weights.has_value();
     reduced_options.domain = is_hull ? CGAL::Isometric_interpolation::Reduced_domain::CONVEX_HULL
                                      : CGAL::Isometric_interpolation::Reduced_domain::TIME_CURVE;
-    record.reduced_domain = is_hull ? "convex_hull" : "time_curve";
-    if(!a.is_quiet) std::cerr << "precomputing the reduced model...\n";
-    record.reduced_model = interpolation->precompute_reduced_model(reduced_options);
-    if(a.reduced_check) {
-      full.emplace(reference, a.options);
-      for(const Mesh& key_frame : key_frames) full->add_key_frame(key_frame);
-      const CGAL::Bbox_3 box = CGAL::bbox_3(reference.points().begin(), reference.points().end());
-      diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
-                           CGAL::square(box.zmax() - box.zmin()));
-      if(!(diagonal > 0.)) diagonal = 1.;
-    }
+    m_record.reduced_domain = is_hull ? "convex_hull" : "time_curve";
+    if(!m_a.is_quiet) std::cerr << "precomputing the reduced model...\n";
+    m_record.reduced_model = m_interpolation->precompute_reduced_model(reduced_options);
+    if(!m_a.reduced_check) return;
+    m_full.emplace(m_key_frames.front(), m_a.options);
+    for(const Mesh& key_frame : m_key_frames) m_full->add_key_frame(key_frame);
+    m_diagonal = isi_support::bounding_box_diagonal(m_key_frames.front());
   }
 
-  // Key-frame positions for vertex LERP, in the order of the reference's vertices.
-  std::vector<std::vector<Kernel::Vector_3>> key_positions(K);
-  for(std::size_t i = 0; i < K; ++i)
-    for(Mesh::Vertex_index v : key_frames[i].vertices()) key_positions[i].push_back(key_frames[i].point(v) - CGAL::ORIGIN);
-
-  const bool wants_preview = !plan.preview.empty();
-  const std::vector<std::size_t> selection = preview_selection(plan.shapes.size());
-  std::vector<std::vector<std::array<double, 3>>> method_points, lerp_points;
-  std::vector<std::vector<std::vector<double>>> preview_weights; // per shape of the preview, its painted weights
-  const bool shows_progress = plan.is_sequence && !a.is_quiet && is_stderr_a_terminal();
-  output_directory.make();
-
-  Mesh shape(reference), lerp(reference), full_shape(reference);
-  // Edge indices are those of the reference in every copy: one map serves both shapes.
-  const Target_map target = shape.add_property_map<Mesh::Edge_index, CGAL::Isometric_interpolation::Edge_coordinates>(
-                                    "e:isi_blended_coordinates").first;
-  // The weights of every vertex of the shape being made (vertex indices too are the
-  // reference's); on the LERP mesh, which is never written (a writer could try to save them).
-  const auto vertex_weights =
-    lerp.add_property_map<Mesh::Vertex_index, std::vector<double>>("v:isi_painted_weights").first;
-  for(std::size_t k = 0; k < plan.shapes.size(); ++k) {
-    const Plan::Shape& entry = plan.shapes[k];
-    Shape_record s;
-    s.time = entry.time;
-    s.painted_scale = entry.painted_scale;
+  /// The weights of every vertex for `entry`: w_v(s) = (1 - s) e_0 + s w_v for a painted blend
+  /// (key-frame 0 at s = 0, the painted blend at s = 1), the global weights otherwise.
+  void set_vertex_weights(const Plan::Shape& entry, Shape_record& s)
+  {
     if(entry.painted_scale) {
-      // w_v(s) = (1 - s) e_0 + s w_v: key-frame 0 at s = 0, the painted blend at s = 1.
       const double scale = *entry.painted_scale;
       std::size_t index = 0;
-      for(Mesh::Vertex_index v : shape.vertices()) {
-        std::vector<double>& w = vertex_weights[v];
-        w = painted_weights[index++];
+      for(Mesh::Vertex_index v : m_shape.vertices()) {
+        std::vector<double>& w = m_vertex_weights[v];
+        w = m_painted_weights[index++];
         for(double& x : w) x *= scale;
         w[0] += 1. - scale;
       }
     } else {
-      s.weights = entry.weights ? *entry.weights : interpolation->time_weights(*entry.time);
-      for(Mesh::Vertex_index v : shape.vertices()) vertex_weights[v] = s.weights;
+      s.weights = entry.weights ? *entry.weights : m_interpolation->time_weights(*entry.time);
+      for(Mesh::Vertex_index v : m_shape.vertices()) m_vertex_weights[v] = s.weights;
     }
-    if(shows_progress) std::cerr << "\rshape " << (k + 1) << "/" << plan.shapes.size() << std::flush;
+  }
 
-    clock = Clock::now();
+  /// One shape of the plan: made, compared with the full solve (--reduced-check), measured
+  /// against vertex LERP, written.
+  Shape_record make_shape(const Plan::Shape& entry)
+  {
+    Shape_record s;
+    s.time = entry.time;
+    s.painted_scale = entry.painted_scale;
+    set_vertex_weights(entry, s);
+    Clock::time_point clock = Clock::now();
     // A time goes to interpolate(): the reduced model of a cubic time curve is indexed by time.
-    s.blend = entry.painted_scale ? interpolation->blend_painted(vertex_weights, shape)
-              : entry.time        ? interpolation->interpolate(*entry.time, shape)
-                                  : interpolation->blend(s.weights, shape);
+    s.blend = entry.painted_scale ? m_interpolation->blend_painted(m_vertex_weights, m_shape)
+              : entry.time        ? m_interpolation->interpolate(*entry.time, m_shape)
+                                  : m_interpolation->blend(s.weights, m_shape);
     s.blend_seconds = seconds_since(clock);
-    if(full) {
-      if(entry.time) full->interpolate(*entry.time, full_shape);
-      else full->blend(s.weights, full_shape);
-      double sum = 0., worst = 0.;
-      for(Mesh::Vertex_index v : shape.vertices()) {
-        const double d2 = CGAL::squared_distance(shape.point(v), full_shape.point(v));
-        sum += d2;
-        worst = (std::max)(worst, d2);
-      }
-      s.reduced_deviation_rms = std::sqrt(sum / double(num_vertices(shape))) / diagonal;
-      s.reduced_deviation_max = std::sqrt(worst) / diagonal;
-    }
-
+    if(m_full) measure_reduced_deviation(entry, s);
     clock = Clock::now();
-    std::size_t index = 0;
-    for(Mesh::Vertex_index v : lerp.vertices()) {
-      Kernel::Vector_3 p = CGAL::NULL_VECTOR;
-      for(std::size_t i = 0; i < K; ++i) p = p + vertex_weights[v][i] * key_positions[i][index];
-      lerp.point(v) = CGAL::ORIGIN + p;
-      ++index;
-    }
-    if(entry.painted_scale) interpolation->painted_coordinates(vertex_weights, target);
-    else interpolation->blended_coordinates(s.weights, target);
-    s.method = measure(shape, target);
-    s.lerp = measure(lerp, target);
-    // The self-intersections: the blend's report for the method, the library's function for LERP.
-    if(a.options.count_self_intersections) {
-      s.method.self_intersecting_face_pairs = s.blend.number_of_self_intersecting_face_pairs;
-      s.lerp.self_intersecting_face_pairs = CGAL::Isometric_interpolation::count_self_intersecting_face_pairs(lerp);
-    }
+    make_lerp();
+    measure_shapes(entry, s);
     s.measure_seconds = seconds_since(clock);
-
     if(!entry.file.empty()) {
       clock = Clock::now();
-      write_mesh(entry.file, shape);
+      write_mesh(entry.file, m_shape);
       s.file = entry.file;
       s.write_seconds = seconds_since(clock);
     }
-    if(wants_preview && std::find(selection.begin(), selection.end(), k) != selection.end()) {
-      method_points.push_back(points_of(shape));
-      lerp_points.push_back(points_of(lerp));
-      preview_weights.emplace_back();
-      if(entry.painted_scale)
-        for(Mesh::Vertex_index v : shape.vertices()) preview_weights.back().push_back(vertex_weights[v]);
-    }
-    if(s.blend.number_of_clamped_faces > 0 && !a.is_quiet)
-      std::cerr << (shows_progress ? "\n" : "") << "warning: " << parameter_label(s) << ": " << s.blend.number_of_clamped_faces
-                << " faces had blended lengths violating the triangle inequality and were clamped\n";
-    record.shapes.push_back(std::move(s));
+    return s;
   }
-  if(shows_progress) std::cerr << "\n";
 
-  if(wants_preview)
-    write_text_atomically(plan.preview, render_svg(make_preview(plan, reference, key_frames, record, selection,
-                                                                method_points, lerp_points, preview_weights)),
-                         std::cout);
-  record.total_seconds = seconds_since(start);
-  if(!plan.report.empty()) write_text_atomically(plan.report, to_json(record), std::cout);
-  return 0;
-}
+  /// How far the reduced model's shape is from the full solve's, over the bounding-box diagonal.
+  void measure_reduced_deviation(const Plan::Shape& entry, Shape_record& s)
+  {
+    if(entry.time) m_full->interpolate(*entry.time, m_full_shape);
+    else m_full->blend(s.weights, m_full_shape);
+    double sum = 0., worst = 0.;
+    for(Mesh::Vertex_index v : m_shape.vertices()) {
+      const double d2 = CGAL::squared_distance(m_shape.point(v), m_full_shape.point(v));
+      sum += d2;
+      worst = (std::max)(worst, d2);
+    }
+    s.reduced_deviation_rms = std::sqrt(sum / double(num_vertices(m_shape))) / m_diagonal;
+    s.reduced_deviation_max = std::sqrt(worst) / m_diagonal;
+  }
+
+  /// Vertex LERP with the weights of every vertex, into the LERP mesh.
+  void make_lerp()
+  {
+    isi_support::vertex_lerp(
+      m_key_positions,
+      [&](Eigen::Index v) -> const std::vector<double>& { return m_vertex_weights[Mesh::Vertex_index(Mesh::size_type(v))]; },
+      m_lerp_positions);
+    isi_support::write_positions(m_lerp_positions, m_lerp);
+  }
+
+  /// The errors of the shape and of LERP against the blended coordinates, and their
+  /// self-intersections: the blend's report for the method, the library's function for LERP.
+  void measure_shapes(const Plan::Shape& entry, Shape_record& s)
+  {
+    if(entry.painted_scale) m_interpolation->painted_coordinates(m_vertex_weights, m_target);
+    else m_interpolation->blended_coordinates(s.weights, m_target);
+    s.method = measure(m_shape, m_target);
+    s.lerp = measure(m_lerp, m_target);
+    if(m_a.options.count_self_intersections) {
+      s.method.self_intersecting_face_pairs = s.blend.number_of_self_intersecting_face_pairs;
+      s.lerp.self_intersecting_face_pairs = CGAL::Isometric_interpolation::count_self_intersecting_face_pairs(m_lerp);
+    }
+  }
+
+  /// The positions (and painted weights) of a shape that the preview shows.
+  void keep_for_preview(const Plan::Shape& entry)
+  {
+    m_method_points.push_back(isi_support::read_positions(m_shape));
+    m_lerp_points.push_back(m_lerp_positions);
+    m_preview_weights.emplace_back();
+    if(entry.painted_scale)
+      for(Mesh::Vertex_index v : m_shape.vertices()) m_preview_weights.back().push_back(m_vertex_weights[v]);
+  }
+
+  const Arguments& m_a;
+  const Plan& m_plan;
+  const std::vector<Mesh>& m_key_frames;
+  const std::vector<std::vector<double>>& m_painted_weights;
+  Run_record& m_record;
+  std::optional<Interpolation> m_interpolation, m_full; // m_full: --reduced-check only
+  double m_diagonal = 1.;
+  Mesh m_shape, m_lerp, m_full_shape;
+  Target_map m_target;
+  Vertex_weight_map m_vertex_weights;
+  std::vector<isi_support::Positions> m_key_positions; // for vertex LERP
+  isi_support::Positions m_lerp_positions;
+  std::vector<isi_support::Positions> m_method_points, m_lerp_points;
+  std::vector<std::vector<std::vector<double>>> m_preview_weights; // per shape of the preview, its painted weights
+};
 
 /// The worst rms edge-length error over the shapes that are not key-frames.
 inline double worst_rms(const Run_record& run, bool is_lerp)
@@ -589,9 +621,23 @@ inline std::string version_text()
   return out.str();
 }
 
+/// 2 for bad usage or bad input: the tool's checks, a refused key-frame file (its message starts
+/// with the file name), what the library refuses; 3 for a solve that failed (the input was
+/// accepted: other options may succeed); 1 for anything else (Write_error).
+inline int exit_status_of(const std::exception& e)
+{
+  namespace ISI = CGAL::Isometric_interpolation;
+  if(dynamic_cast<const Usage_error*>(&e) != nullptr || dynamic_cast<const Key_frame_file_error*>(&e) != nullptr ||
+     dynamic_cast<const ISI::Invalid_input*>(&e) != nullptr)
+    return 2;
+  if(dynamic_cast<const ISI::Numerical_failure*>(&e) != nullptr) return 3;
+  return 1;
+}
+
 inline int main_with_exit_codes(int argc, char* argv[])
 {
   const Clock::time_point start = Clock::now();
+  isi_support::limit_solver_threads_for_this_program();
   const std::string program = "isometric_interpolation";
   try {
     const Arguments a = parse_command_line(argc, argv);
@@ -609,7 +655,7 @@ inline int main_with_exit_codes(int argc, char* argv[])
     record.placement = placement_name(a.options.placement);
     record.solver = a.solver;
     record.refinement_iterations = a.options.refinement_iterations;
-    record.frame_solver = frame_solver_name(a.options.frame_solver);
+    record.frame_solver = isi_support::frame_solver_name(a.options.frame_solver);
     record.polish = a.options.polish;
     record.polish_iterations = a.options.polish_iterations;
     record.bending_weight = a.options.bending_weight;
@@ -638,7 +684,7 @@ inline int main_with_exit_codes(int argc, char* argv[])
     record.number_of_edges = num_edges(key_frames[0]);
 
     const int status = with_solver(a.solver, [&](auto tag) {
-      return run<typename decltype(tag)::type>(a, plan, key_frames, painted_weights, output_directory, record, start);
+      return Run<typename decltype(tag)::type>(a, plan, key_frames, painted_weights, record)(output_directory, start);
     });
     output_directory.keep();
     // The demo's summary is its main output; elsewhere stdout is kept for `--report -`.
@@ -646,12 +692,7 @@ inline int main_with_exit_codes(int argc, char* argv[])
     return status;
   } catch(const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
-    // 2 for bad usage or bad input: the tool's checks, a refused key-frame file (its message
-    // starts with the file name), what the library refuses; 1 for anything else (Write_error).
-    const bool is_bad_input = dynamic_cast<const Usage_error*>(&e) != nullptr ||
-                              dynamic_cast<const Key_frame_file_error*>(&e) != nullptr ||
-                              dynamic_cast<const CGAL::Isometric_interpolation::Invalid_input*>(&e) != nullptr;
-    return is_bad_input ? 2 : 1;
+    return exit_status_of(e);
   }
 }
 

@@ -14,6 +14,8 @@
 #include <CGAL/Isometric_shape_interpolation.h>
 #include <CGAL/Isometric_shape_interpolation/measure_distortion.h>
 
+#include <isi_support/frame_solver_names.h>
+
 #include <cmath>
 #include <cstdio>
 #include <optional>
@@ -159,7 +161,7 @@ inline std::string to_json(const Run_record& run)
         << ", \"clamped_faces\": " << s.blend.number_of_clamped_faces
         << ", \"frame_solver_iterations\": " << s.blend.frame_solver_iterations
         << ", \"frame_solver_used\": "
-        << in::string(s.blend.frame_solver_used == CGAL::Isometric_interpolation::Frame_solver::DIRECT ? "direct" : "cg")
+        << in::string(isi_support::frame_solver_name(s.blend.frame_solver_used))
         << ", \"frame_solver_choice\": " << in::string(s.blend.frame_solver_choice)
         << ", \"direct_frame_solver_fallback\": " << (s.blend.used_direct_frame_solver_fallback ? "true" : "false")
         << ", \"reduced_model\": {\"used\": " << (s.blend.used_reduced_model ? "true" : "false")

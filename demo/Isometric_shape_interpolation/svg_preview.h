@@ -12,6 +12,8 @@
 // shading with a Lambert light, faces drawn back to front (painter's algorithm). Back faces
 // are culled on closed meshes and drawn darker on open ones (their inside is visible).
 
+#include <isi_support/positions.h>
+
 #include <Eigen/Dense>
 
 #include <algorithm>
@@ -29,7 +31,7 @@ namespace ISI_tool {
 struct Preview_panel
 {
   enum Style { KEY_FRAME, METHOD, LERP };
-  std::vector<std::array<double, 3>> points;
+  isi_support::Positions points; // one column per vertex
   std::string label;    // first line under the shape, e.g. "t = 0.50"
   std::string sublabel; // second line, e.g. "edge rms 0.9 %"
   std::string warning;  // third line in red, e.g. "self-intersects: 12 face pairs"; "" for none
@@ -46,7 +48,7 @@ struct Preview
   /// The shapes that choose the view (the key-frames, key-frame 0 first, so that every preview
   /// of the same key-frames has the same view): the first gives the axes, all of them settle
   /// the axes the first leaves undecided. Empty: the panels.
-  std::vector<std::vector<std::array<double, 3>>> view_shapes;
+  std::vector<isi_support::Positions> view_shapes;
   double panel_size = 170.;
 };
 
@@ -57,15 +59,10 @@ typedef Eigen::Vector3d Vector3;
 inline Vector3 to_vector(const std::array<double, 3>& p) { return Vector3(p[0], p[1], p[2]); }
 
 /// The scatter of the points about their centroid (a covariance matrix without the division).
-inline Eigen::Matrix3d scatter(const std::vector<std::array<double, 3>>& points)
+inline Eigen::Matrix3d scatter(const isi_support::Positions& points)
 {
-  Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
-  if(points.empty()) return C;
-  Vector3 c = Vector3::Zero();
-  for(const auto& p : points) c += to_vector(p);
-  c /= double(points.size());
-  for(const auto& p : points) { const Vector3 d = to_vector(p) - c; C += d * d.transpose(); }
-  return C;
+  const isi_support::Positions d = points.colwise() - isi_support::centroid(points);
+  return d * d.transpose();
 }
 
 /// `v` or `-v`: the one whose first clearly non-zero coordinate in the order `axes` is positive.
@@ -87,13 +84,13 @@ inline Vector3 signed_towards(const Vector3& v, const std::array<int, 3>& axes)
 /// motion is the view direction. Then the view is turned a little to show depth.
 inline std::array<Vector3, 3> view_basis(const Preview& preview)
 {
-  std::vector<const std::vector<std::array<double, 3>>*> shapes;
+  std::vector<const isi_support::Positions*> shapes;
   for(const auto& shape : preview.view_shapes)
-    if(!shape.empty()) shapes.push_back(&shape);
+    if(shape.cols() > 0) shapes.push_back(&shape);
   if(shapes.empty())
     for(const auto& row : preview.rows)
       for(const auto& panel : row)
-        if(panel && !panel->points.empty()) shapes.push_back(&panel->points);
+        if(panel && panel->points.cols() > 0) shapes.push_back(&panel->points);
   if(shapes.empty()) return {Vector3::UnitX(), Vector3::UnitY(), Vector3::UnitZ()};
   Eigen::Matrix3d all = Eigen::Matrix3d::Zero();
   for(const auto* shape : shapes) all += scatter(*shape);
@@ -120,8 +117,9 @@ inline std::array<Vector3, 3> view_basis(const Preview& preview)
   double area = 0.;
   for(const auto& t : preview.triangles) {
     const auto& p = *shapes.front();
-    if((std::max)({t[0], t[1], t[2]}) >= p.size()) continue;
-    const Vector3 n = (to_vector(p[t[1]]) - to_vector(p[t[0]])).cross(to_vector(p[t[2]]) - to_vector(p[t[0]]));
+    if((std::max)({t[0], t[1], t[2]}) >= std::size_t(p.cols())) continue;
+    const Vector3 n = (p.col(Eigen::Index(t[1])) - p.col(Eigen::Index(t[0])))
+                        .cross(p.col(Eigen::Index(t[2])) - p.col(Eigen::Index(t[0])));
     area_vector += n;
     area += n.norm();
   }
@@ -236,10 +234,11 @@ inline std::string render_svg(const Preview& preview)
   double extent = 0.;
   for(const auto& row : preview.rows)
     for(const auto& panel : row) {
-      if(!panel || panel->points.empty()) continue;
+      if(!panel || panel->points.cols() == 0) continue;
       Eigen::Vector2d lo(1e300, 1e300), hi(-1e300, -1e300);
-      for(const auto& p : panel->points) {
-        const Eigen::Vector2d q(in::to_vector(p).dot(view[0]), in::to_vector(p).dot(view[1]));
+      for(Eigen::Index i = 0; i < panel->points.cols(); ++i) {
+        const Vector3 p = panel->points.col(i);
+        const Eigen::Vector2d q(p.dot(view[0]), p.dot(view[1]));
         lo = lo.cwiseMin(q);
         hi = hi.cwiseMax(q);
       }
@@ -268,13 +267,13 @@ inline std::string render_svg(const Preview& preview)
           << ") rotate(-90)\" text-anchor=\"middle\" font-size=\"14\" fill=\"#333\">" << in::escape(preview.row_titles[r]) << "</text>\n";
     for(std::size_t c = 0; c < preview.rows[r].size(); ++c) {
       const auto& panel = preview.rows[r][c];
-      if(!panel || panel->points.empty()) continue;
+      if(!panel || panel->points.cols() == 0) continue;
       const double left = margin_left + double(c) * size;
       // Project, centre the panel on its bounding box.
-      std::vector<Vector3> q(panel->points.size());
+      std::vector<Vector3> q(std::size_t(panel->points.cols()));
       Eigen::Vector2d lo(1e300, 1e300), hi(-1e300, -1e300);
       for(std::size_t i = 0; i < q.size(); ++i) {
-        const Vector3 p = in::to_vector(panel->points[i]);
+        const Vector3 p = panel->points.col(Eigen::Index(i));
         q[i] = Vector3(p.dot(view[0]), p.dot(view[1]), p.dot(view[2]));
         lo = lo.cwiseMin(q[i].head<2>());
         hi = hi.cwiseMax(q[i].head<2>());

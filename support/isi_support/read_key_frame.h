@@ -584,6 +584,302 @@ struct Ply_element
   }
 };
 
+/// What the header of a PLY file declares, as CGAL's reader understands it.
+struct Ply_header
+{
+  bool is_binary = false, is_big_endian = false;
+  std::vector<Ply_element> elements;
+  std::size_t body = 0; // where the data start
+};
+
+inline Key_frame_file_error malformed_ply(const std::string& name, const std::string& what)
+{
+  return file_error(name, "malformed PLY header: " + what);
+}
+
+/// The format line, the second one: the reader takes it as such, whatever it says, and ignores later ones.
+inline void read_ply_format(const std::string& line, const std::string& name, Ply_header& h)
+{
+  std::string word, kind, version;
+  std::istringstream words(line);
+  if(!(words >> word >> kind >> version) || word != "format")
+    throw malformed_ply(name, "the second line is not 'format ascii|binary_little_endian|binary_big_endian <version>'");
+  if(kind == "binary_little_endian") h.is_binary = true;
+  else if(kind == "binary_big_endian") h.is_binary = h.is_big_endian = true;
+  else if(kind != "ascii") throw malformed_ply(name, "unknown format '" + kind + "'");
+}
+
+inline Ply_element read_ply_element(std::istringstream& words, const std::string& name)
+{
+  Ply_element e;
+  std::string count;
+  if(!(words >> e.name >> count)) throw malformed_ply(name, "an element line without a name and a count");
+  // Only digits: the reader takes the digits a count starts with (1 for "1e3", 0 for "0.5").
+  if(count.find_first_not_of("0123456789") != std::string::npos)
+    throw malformed_ply(name, "the element '" + e.name + "' has the count " + count + ", not a non-negative integer");
+  e.count = std::strtod(count.c_str(), nullptr);
+  return e;
+}
+
+inline Ply_property read_ply_property(std::istringstream& words, const std::string& line, const Ply_element& element,
+                                      const std::string& name)
+{
+  Ply_property p;
+  words >> p.type;
+  if(p.type == "list") words >> p.count_type >> p.type;
+  if(!(words >> p.name)) throw malformed_ply(name, "a property line without a type and a name ('" + line + "')");
+  const std::string what = "the property '" + p.name + "' of the element '" + element.name + "'";
+  if(p.is_list() && !ply_is_integer(p.count_type))
+    throw malformed_ply(name, what + " is a list with the count type '" + p.count_type + "'; it must be an integer type");
+  if(ply_type_size(p.type) == 0) throw malformed_ply(name, what + " has the unknown type '" + p.type + "'");
+  return p;
+}
+
+/// The header up to end_header: the format, the elements and their properties.
+inline Ply_header read_ply_header(const std::string& data, const std::string& name)
+{
+  Ply_header h;
+  std::istringstream header(data);
+  std::string line, word;
+  if(!std::getline(header, line) || !(std::istringstream(line) >> word) || word != "ply")
+    throw malformed_ply(name, "it does not start with 'ply'");
+  read_ply_format(std::getline(header, line) ? line : std::string(), name, h);
+  bool has_end = false;
+  while(std::getline(header, line)) {
+    std::istringstream words(line);
+    word.clear();
+    words >> word;
+    if(word == "end_header") {
+      has_end = true;
+      break;
+    }
+    if(word == "format") throw malformed_ply(name, "a second format line");
+    if(word == "element") h.elements.push_back(read_ply_element(words, name));
+    else if(word == "property") {
+      if(h.elements.empty()) throw malformed_ply(name, "a property before any element");
+      h.elements.back().properties.push_back(read_ply_property(words, line, h.elements.back(), name));
+    }
+  }
+  if(!has_end) throw malformed_ply(name, "no end_header line");
+  const std::streamoff body = header.tellg();
+  h.body = body < 0 ? data.size() : std::size_t(body);
+  return h;
+}
+
+inline void check_ply_vertex_element(const Ply_element& e, const std::string& name)
+{
+  for(const std::string c : {"x", "y", "z"}) {
+    const auto n = std::count_if(e.properties.begin(), e.properties.end(), [&](const Ply_property& p) { return p.name == c; });
+    if(n != 1)
+      throw malformed_ply(name, "the " + e.name + " element must have the properties x, y and z once each (it has " +
+                                  std::to_string(n) + " called " + c + ")");
+    const Ply_property& p = *e.find(c);
+    if(p.is_list() || !ply_is_floating(p.type))
+      throw malformed_ply(name, "vertex coordinate " + c + " must be float or double, not " + (p.is_list() ? "a list" : p.type));
+  }
+}
+
+inline void check_ply_face_element(const Ply_element& e, const std::string& name)
+{
+  auto is_index_list = [&](const char* n) {
+    const Ply_property* p = e.find(n);
+    return p && p->is_list() && (p->type == "int" || p->type == "int32" || p->type == "uint" || p->type == "uint32");
+  };
+  if(is_index_list("vertex_indices") || is_index_list("vertex_index")) return;
+  const Ply_property* p = e.find("vertex_indices") ? e.find("vertex_indices") : e.find("vertex_index");
+  if(!p) throw malformed_ply(name, "the " + e.name + " element has no 'vertex_indices' list");
+  throw malformed_ply(name, "the face list '" + p->name + "' must be a list of int or uint, not " +
+                              (p->is_list() ? "of " + p->type : "a " + p->type));
+}
+
+/// Once the reader finds colours of type uchar it reads all three as uchar.
+inline void check_ply_colours(const Ply_element& e, const std::string& name)
+{
+  auto is_uchar = [&](const char* n) {
+    const Ply_property* p = e.find(n);
+    return p && !p->is_list() && (p->type == "uchar" || p->type == "uint8");
+  };
+  if(!((is_uchar("red") || is_uchar("r")) && (is_uchar("green") || is_uchar("g")) && (is_uchar("blue") || is_uchar("b"))))
+    return;
+  const bool is_long = is_uchar("red"); // then the reader reads red, green and blue, else r, g and b
+  for(const char* c : {is_long ? "red" : "r", is_long ? "green" : "g", is_long ? "blue" : "b"})
+    if(e.find(c) && !is_uchar(c))
+      throw malformed_ply(name, std::string("the colour '") + c + "' of the " + e.name + " element must be uchar like the others");
+}
+
+inline void check_ply_halfedge_element(const Ply_element& e, const std::string& name)
+{
+  for(const Ply_property& p : e.properties)
+    if((p.name == "source" || p.name == "target") && (p.is_list() || (p.type != "uint" && p.type != "uint32")))
+      throw malformed_ply(name, "the property '" + p.name + "' of the halfedge element must be uint, not " +
+                                  (p.is_list() ? "a list" : p.type));
+}
+
+/// The reader reads every element called vertex or vertices as points, face or faces as
+/// polygons, halfedge as halfedges (CGAL/IO/PLY.h), each with the property types it expects.
+inline void check_ply_property_types(const Ply_header& h, const std::string& name)
+{
+  bool has_vertices = false, has_faces = false;
+  for(const Ply_element& e : h.elements) {
+    const bool is_vertex = e.name == "vertex" || e.name == "vertices";
+    const bool is_face = e.name == "face" || e.name == "faces";
+    if(is_vertex) check_ply_vertex_element(e, name);
+    if(is_face) check_ply_face_element(e, name);
+    if(is_vertex || is_face) check_ply_colours(e, name);
+    if(e.name == "halfedge") check_ply_halfedge_element(e, name);
+    has_vertices = has_vertices || is_vertex;
+    has_faces = has_faces || is_face;
+  }
+  if(!has_vertices) throw malformed_ply(name, "no vertex element");
+  if(!has_faces) throw malformed_ply(name, "no face element with a 'vertex_indices' list");
+}
+
+/// What the header declares, for messages: "1000000000000 vertex and 1 face".
+inline std::string ply_declared_elements(const Ply_header& h)
+{
+  std::ostringstream declared;
+  declared.precision(15);
+  for(const Ply_element& e : h.elements) declared << (declared.tellp() > 0 ? " and " : "") << e.count << " " << e.name;
+  return declared.str();
+}
+
+/// Every element or list entry needs at least one byte: declared counts beyond the file's size are refused.
+inline void check_ply_declared_size(const Ply_header& h, const std::string& data, const std::string& name)
+{
+  double needed = 0.;
+  for(const Ply_element& e : h.elements) needed += e.count * double((std::max)(e.properties.size(), std::size_t(1)));
+  if(needed > double(data.size())) {
+    std::ostringstream out;
+    out.precision(15);
+    out << "the header declares " << ply_declared_elements(h) << " elements, at least " << needed
+        << " bytes, but the file has only " << data.size() << " bytes (truncated or forged header)";
+    throw file_error(name, out.str());
+  }
+}
+
+/// The data of a PLY file, as the reader goes through it: packed values (binary) or
+/// whitespace-separated words (ASCII), every one checked. The reader must not fail on any:
+/// after a failure in one face element it goes on with the next (CGAL/IO/PLY.h ignores what
+/// read_PLY_faces returns), reading the count of a list from uninitialised memory and resizing
+/// the list to it.
+class Ply_data_check
+{
+public:
+  Ply_data_check(const Ply_header& h, const std::string& data, const std::string& name)
+    : m_header(h), m_data(data), m_name(name), m_at(h.body)
+  {}
+
+  /// Goes through the declared elements; returns where they end.
+  std::size_t operator()()
+  {
+    for(const Ply_element& e : m_header.elements) {
+      if(e.properties.empty()) continue;
+      const std::size_t items = std::size_t(e.count); // at most the file size, checked before
+      for(std::size_t i = 0; i < items; ++i)
+        for(const Ply_property& p : e.properties) check_value(e, i, items, p);
+    }
+    return m_at;
+  }
+
+private:
+  struct Place
+  {
+    const Ply_element& e;
+    std::size_t i, items;
+    const Ply_property& p;
+  };
+
+  Key_frame_file_error unreadable(const Place& w, const std::string& what) const
+  {
+    std::ostringstream out;
+    out << "not a readable ply mesh: " << w.e.name << " " << w.i << " of " << w.items << ", property '" << w.p.name
+        << "': " << what;
+    return file_error(m_name, out.str());
+  }
+
+  Key_frame_file_error cut(const Place& w) const { return unreadable(w, "the file ends there (truncated)"); }
+
+  bool next_word()
+  {
+    while(m_at < m_data.size() && std::isspace(static_cast<unsigned char>(m_data[m_at]))) ++m_at;
+    if(m_at == m_data.size()) return false;
+    const std::size_t begin = m_at;
+    while(m_at < m_data.size() && !std::isspace(static_cast<unsigned char>(m_data[m_at]))) ++m_at;
+    m_token.assign(m_data, begin, m_at - begin);
+    return true;
+  }
+
+  bool read_word(const Place& w, const std::string& type)
+  {
+    if(!next_word()) return false;
+    if(!ply_is_value(m_token, type)) throw unreadable(w, "'" + m_token + "' is not a value of type " + type);
+    return true;
+  }
+
+  void check_value(const Ply_element& e, std::size_t i, std::size_t items, const Ply_property& p)
+  {
+    const Place w{e, i, items, p};
+    if(p.is_list()) {
+      if(m_header.is_binary) check_binary_list(w);
+      else check_ascii_list(w);
+      return;
+    }
+    const std::size_t value_size = ply_type_size(p.type);
+    if(m_header.is_binary ? m_data.size() - m_at < value_size : !read_word(w, p.type)) throw cut(w);
+    if(m_header.is_binary) m_at += value_size;
+  }
+
+  void check_binary_list(const Place& w)
+  {
+    const std::size_t count_size = ply_type_size(w.p.count_type), value_size = ply_type_size(w.p.type);
+    if(m_data.size() - m_at < count_size) throw cut(w);
+    std::uint64_t bits = 0;
+    for(std::size_t b = 0; b < count_size; ++b)
+      bits = bits << 8 | static_cast<unsigned char>(m_data[m_at + (m_header.is_big_endian ? b : count_size - 1 - b)]);
+    m_at += count_size;
+    const bool is_negative = ply_is_signed(w.p.count_type) && (bits >> (8 * count_size - 1)) != 0;
+    const std::int64_t count = is_negative ? -std::int64_t((std::uint64_t(1) << (8 * count_size)) - bits) : std::int64_t(bits);
+    if(count < 0) throw unreadable(w, "the list has the count " + std::to_string(count) + " (a forged or damaged file)");
+    if(std::uint64_t(count) * value_size > m_data.size() - m_at) {
+      std::ostringstream out;
+      out << "the list declares " << count << " entries, " << std::uint64_t(count) * value_size << " bytes, but only "
+          << m_data.size() - m_at << " bytes remain (truncated file or forged count)";
+      throw unreadable(w, out.str());
+    }
+    m_at += std::size_t(count) * value_size;
+  }
+
+  void check_ascii_list(const Place& w)
+  {
+    if(!next_word()) throw cut(w);
+    if(m_token.find_first_not_of("0123456789") != std::string::npos || !ply_is_value(m_token, w.p.count_type))
+      throw unreadable(w, "the list has the count '" + m_token + "', not an integer from 0 to the most its type " +
+                            w.p.count_type + " holds");
+    const std::int64_t count = std::stoll(m_token);
+    for(std::int64_t k = 0; k < count; ++k)
+      if(!read_word(w, w.p.type))
+        throw unreadable(w, "the list declares " + std::to_string(count) + " entries but the file ends after " +
+                              std::to_string(k) + " of them (truncated file or forged count)");
+  }
+
+  const Ply_header& m_header;
+  const std::string& m_data;
+  const std::string& m_name;
+  std::size_t m_at;
+  std::string m_token;
+};
+
+/// More data than declared: an understated count, which would drop faces without a word.
+inline void check_ply_nothing_after(const Ply_header& h, const std::string& data, std::size_t end, const std::string& name)
+{
+  const std::size_t rest = data.find_first_not_of(" \t\r\n\f\v", end);
+  if(rest == std::string::npos) return;
+  std::ostringstream out;
+  out << "the file goes on for " << data.size() - rest << " bytes after the " << ply_declared_elements(h)
+      << " elements its header declares (a wrong element count?)";
+  throw file_error(name, out.str());
+}
+
 /// Checks a PLY file for what CGAL's PLY reader (5.5) assumes without checking, so that a bad
 /// file is refused with a message instead of crashing, exhausting memory or being misread:
 ///  - the header: only the types the reader knows (it silently skips a property of another type,
@@ -595,208 +891,14 @@ struct Ply_element
 ///  - every list count in the data, within its type and the bytes that remain: the reader resizes
 ///    a list to its count before reading it, so a count of -1 throws std::length_error and one of
 ///    4000000000 asks for 16 GB;
-///  - every other value: present, and in ASCII a whole value of its type (see below why).
+///  - every other value: present, and in ASCII a whole value of its type (see `ply_is_value()`).
 inline void check_ply(const std::string& data, const std::string& name)
 {
-  auto malformed = [&](const std::string& what) { return file_error(name, "malformed PLY header: " + what); };
-  std::istringstream header(data);
-  std::string line, word;
-  if(!std::getline(header, line) || !(std::istringstream(line) >> word) || word != "ply")
-    throw malformed("it does not start with 'ply'");
-  // The reader takes the second line as the format line, whatever it says, and ignores later ones.
-  bool is_binary = false, is_big_endian = false;
-  {
-    std::string kind, version;
-    std::istringstream words(std::getline(header, line) ? line : std::string());
-    if(!(words >> word >> kind >> version) || word != "format")
-      throw malformed("the second line is not 'format ascii|binary_little_endian|binary_big_endian <version>'");
-    if(kind == "binary_little_endian") is_binary = true;
-    else if(kind == "binary_big_endian") is_binary = is_big_endian = true;
-    else if(kind != "ascii") throw malformed("unknown format '" + kind + "'");
-  }
-  std::vector<Ply_element> elements;
-  bool has_end = false;
-  while(std::getline(header, line)) {
-    std::istringstream words(line);
-    word.clear();
-    words >> word;
-    if(word == "end_header") {
-      has_end = true;
-      break;
-    }
-    if(word == "format") throw malformed("a second format line");
-    if(word == "element") {
-      elements.emplace_back();
-      Ply_element& e = elements.back();
-      std::string count;
-      if(!(words >> e.name >> count)) throw malformed("an element line without a name and a count");
-      // Only digits: the reader takes the digits a count starts with (1 for "1e3", 0 for "0.5").
-      if(count.find_first_not_of("0123456789") != std::string::npos)
-        throw malformed("the element '" + e.name + "' has the count " + count + ", not a non-negative integer");
-      e.count = std::strtod(count.c_str(), nullptr);
-    } else if(word == "property") {
-      if(elements.empty()) throw malformed("a property before any element");
-      Ply_property p;
-      words >> p.type;
-      if(p.type == "list") words >> p.count_type >> p.type;
-      if(!(words >> p.name)) throw malformed("a property line without a type and a name ('" + line + "')");
-      const std::string what = "the property '" + p.name + "' of the element '" + elements.back().name + "'";
-      if(p.is_list() && !ply_is_integer(p.count_type))
-        throw malformed(what + " is a list with the count type '" + p.count_type + "'; it must be an integer type");
-      if(ply_type_size(p.type) == 0)
-        throw malformed(what + " has the unknown type '" + p.type + "'");
-      elements.back().properties.push_back(p);
-    }
-  }
-  if(!has_end) throw malformed("no end_header line");
-
-  // The reader reads every element called vertex or vertices as points, face or faces as
-  // polygons, halfedge as halfedges (CGAL/IO/PLY.h), each with the property types it expects.
-  bool has_vertices = false, has_faces = false;
-  for(const Ply_element& e : elements) {
-    const bool is_vertex = e.name == "vertex" || e.name == "vertices";
-    const bool is_face = e.name == "face" || e.name == "faces";
-    if(is_vertex) {
-      has_vertices = true;
-      for(const std::string c : {"x", "y", "z"}) {
-        const auto n =
-          std::count_if(e.properties.begin(), e.properties.end(), [&](const Ply_property& p) { return p.name == c; });
-        if(n != 1)
-          throw malformed("the " + e.name + " element must have the properties x, y and z once each (it has " +
-                          std::to_string(n) + " called " + c + ")");
-        const Ply_property& p = *e.find(c);
-        if(p.is_list() || !ply_is_floating(p.type))
-          throw malformed("vertex coordinate " + c + " must be float or double, not " + (p.is_list() ? "a list" : p.type));
-      }
-    }
-    if(is_face) {
-      has_faces = true;
-      auto is_index_list = [&](const char* n) {
-        const Ply_property* p = e.find(n);
-        return p && p->is_list() && (p->type == "int" || p->type == "int32" || p->type == "uint" || p->type == "uint32");
-      };
-      if(!is_index_list("vertex_indices") && !is_index_list("vertex_index")) {
-        const Ply_property* p = e.find("vertex_indices") ? e.find("vertex_indices") : e.find("vertex_index");
-        if(!p) throw malformed("the " + e.name + " element has no 'vertex_indices' list");
-        throw malformed("the face list '" + p->name + "' must be a list of int or uint, not " +
-                        (p->is_list() ? "of " + p->type : "a " + p->type));
-      }
-    }
-    if(is_vertex || is_face) {
-      auto is_uchar = [&](const char* n) {
-        const Ply_property* p = e.find(n);
-        return p && !p->is_list() && (p->type == "uchar" || p->type == "uint8");
-      };
-      if((is_uchar("red") || is_uchar("r")) && (is_uchar("green") || is_uchar("g")) && (is_uchar("blue") || is_uchar("b"))) {
-        const bool is_long = is_uchar("red"); // then the reader reads red, green and blue, else r, g and b
-        for(const char* c : {is_long ? "red" : "r", is_long ? "green" : "g", is_long ? "blue" : "b"})
-          if(e.find(c) && !is_uchar(c))
-            throw malformed(std::string("the colour '") + c + "' of the " + e.name + " element must be uchar like the others");
-      }
-    }
-    if(e.name == "halfedge")
-      for(const Ply_property& p : e.properties)
-        if((p.name == "source" || p.name == "target") && (p.is_list() || (p.type != "uint" && p.type != "uint32")))
-          throw malformed("the property '" + p.name + "' of the halfedge element must be uint, not " +
-                          (p.is_list() ? "a list" : p.type));
-  }
-  if(!has_vertices) throw malformed("no vertex element");
-  if(!has_faces) throw malformed("no face element with a 'vertex_indices' list");
-
-  // Every element or list entry needs at least one byte.
-  double needed = 0.;
-  std::ostringstream declared; // "1000000000000 vertex and 1 face"
-  declared.precision(15);
-  for(const Ply_element& e : elements) {
-    needed += e.count * double((std::max)(e.properties.size(), std::size_t(1)));
-    declared << (declared.tellp() > 0 ? " and " : "") << e.count << " " << e.name;
-  }
-  if(needed > double(data.size())) {
-    std::ostringstream out;
-    out.precision(15);
-    out << "the header declares " << declared.str() << " elements, at least " << needed
-        << " bytes, but the file has only " << data.size() << " bytes (truncated or forged header)";
-    throw file_error(name, out.str());
-  }
-
-  // The data, as the reader goes through it: packed values (binary) or whitespace-separated words
-  // (ASCII), every one checked. The reader must not fail on any: after a failure in one face
-  // element it goes on with the next (CGAL/IO/PLY.h ignores what read_PLY_faces returns), reading
-  // the count of a list from uninitialised memory and resizing the list to it.
-  const std::streamoff body = header.tellg();
-  std::size_t at = body < 0 ? data.size() : std::size_t(body);
-  std::string token;
-  auto next_word = [&]() {
-    while(at < data.size() && std::isspace(static_cast<unsigned char>(data[at]))) ++at;
-    if(at == data.size()) return false;
-    const std::size_t begin = at;
-    while(at < data.size() && !std::isspace(static_cast<unsigned char>(data[at]))) ++at;
-    token.assign(data, begin, at - begin);
-    return true;
-  };
-  for(const Ply_element& e : elements) {
-    if(e.properties.empty()) continue;
-    const std::size_t items = std::size_t(e.count); // at most the file size, checked above
-    for(std::size_t i = 0; i < items; ++i)
-      for(const Ply_property& p : e.properties) {
-        auto unreadable = [&](const std::string& what) {
-          std::ostringstream out;
-          out << "not a readable ply mesh: " << e.name << " " << i << " of " << items << ", property '" << p.name
-              << "': " << what;
-          return file_error(name, out.str());
-        };
-        auto cut = [&]() { return unreadable("the file ends there (truncated)"); };
-        auto read_word = [&](const std::string& type) {
-          if(!next_word()) return false;
-          if(!ply_is_value(token, type))
-            throw unreadable("'" + token + "' is not a value of type " + type);
-          return true;
-        };
-        const std::size_t value_size = ply_type_size(p.type);
-        if(!p.is_list()) {
-          if(is_binary ? data.size() - at < value_size : !read_word(p.type)) throw cut();
-          if(is_binary) at += value_size;
-          continue;
-        }
-        const std::size_t count_size = ply_type_size(p.count_type);
-        std::int64_t count = 0;
-        if(is_binary) {
-          if(data.size() - at < count_size) throw cut();
-          std::uint64_t bits = 0;
-          for(std::size_t b = 0; b < count_size; ++b)
-            bits = bits << 8 | static_cast<unsigned char>(data[at + (is_big_endian ? b : count_size - 1 - b)]);
-          at += count_size;
-          const bool is_negative = ply_is_signed(p.count_type) && (bits >> (8 * count_size - 1)) != 0;
-          count = is_negative ? -std::int64_t((std::uint64_t(1) << (8 * count_size)) - bits) : std::int64_t(bits);
-          if(count < 0) throw unreadable("the list has the count " + std::to_string(count) + " (a forged or damaged file)");
-          if(std::uint64_t(count) * value_size > data.size() - at) {
-            std::ostringstream out;
-            out << "the list declares " << count << " entries, " << std::uint64_t(count) * value_size << " bytes, but only "
-                << data.size() - at << " bytes remain (truncated file or forged count)";
-            throw unreadable(out.str());
-          }
-          at += std::size_t(count) * value_size;
-        } else {
-          if(!next_word()) throw cut();
-          if(token.find_first_not_of("0123456789") != std::string::npos || !ply_is_value(token, p.count_type))
-            throw unreadable("the list has the count '" + token + "', not an integer from 0 to the most its type " +
-                             p.count_type + " holds");
-          count = std::stoll(token);
-          for(std::int64_t k = 0; k < count; ++k)
-            if(!read_word(p.type))
-              throw unreadable("the list declares " + std::to_string(count) + " entries but the file ends after " +
-                               std::to_string(k) + " of them (truncated file or forged count)");
-        }
-      }
-  }
-  // More data than declared: an understated count, which would drop faces without a word.
-  const std::size_t rest = data.find_first_not_of(" \t\r\n\f\v", at);
-  if(rest != std::string::npos) {
-    std::ostringstream out;
-    out << "the file goes on for " << data.size() - rest << " bytes after the " << declared.str()
-        << " elements its header declares (a wrong element count?)";
-    throw file_error(name, out.str());
-  }
+  const Ply_header h = read_ply_header(data, name);
+  check_ply_property_types(h, name);
+  check_ply_declared_size(h, data, name);
+  const std::size_t end = Ply_data_check(h, data, name)();
+  check_ply_nothing_after(h, data, end, name);
 }
 
 /// Checks the soup read from `name` and builds `tm` from it; `tm` changes only on success.

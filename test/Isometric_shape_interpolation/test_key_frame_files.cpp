@@ -14,6 +14,7 @@
 #include "test_support.h"
 
 #include <isi_support/read_key_frame.h>
+#include <isi_support/write_mesh.h>
 
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
@@ -124,6 +125,33 @@ TEST(Good_file, Read_key_frame_reads_a_valid_file)
   EXPECT_EQ(num_vertices(tm), num_vertices(k0));
   EXPECT_EQ(num_faces(tm), num_faces(k0));
   EXPECT_EQ(max_distance(positions(tm), positions(k0)), 0.);
+}
+
+// What the programs write, they read back: the same doubles in every format, from a mesh and
+// from arrays (the Python module's way), and no temporary left behind.
+TEST(Good_file, Write_mesh_round_trips_in_every_format)
+{
+  Temporary_directory dir;
+  const Triangle_soup soup = strip();
+  const Mesh k0 = strip_mesh();
+  for(const std::string& format : isi_support::mesh_file_formats()) {
+    const std::string from_mesh = dir.file("mesh." + format), from_arrays = dir.file("arrays." + format);
+    isi_support::write_mesh(from_mesh, k0);
+    isi_support::write_mesh(from_arrays, soup.points, soup.triangles);
+    for(const std::string& fname : {from_mesh, from_arrays}) {
+      Mesh tm;
+      ASSERT_NO_THROW(isi_support::read_key_frame(fname, tm)) << fname;
+      EXPECT_EQ(num_faces(tm), num_faces(k0)) << fname;
+      // STL has no vertex list: its reader merges the corners, in another order.
+      if(format != "stl") {
+        EXPECT_EQ(max_distance(positions(tm), positions(k0)), 0.) << fname;
+      }
+    }
+  }
+  std::size_t files = 0;
+  for(const auto& entry : std::filesystem::directory_iterator(dir.path())) files += entry.is_regular_file() ? 1 : 0;
+  EXPECT_EQ(files, 2 * isi_support::mesh_file_formats().size());
+  EXPECT_THROW(isi_support::check_mesh_file_format(dir.file("shape.xyz"), "-o"), isi_support::Usage_error);
 }
 
 TEST(Bad_file, Inconsistent_orientation_non_manifold_edge_and_vertex)

@@ -13,6 +13,7 @@
 // purpose: a test oracle that shared the code under test could not catch its bugs.
 
 #include <isi_support/generated_key_frames.h>
+#include <isi_support/positions.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -46,7 +47,7 @@ namespace ISI_test {
 typedef CGAL::Exact_predicates_inexact_constructions_kernel Kernel;
 typedef Kernel::Point_3 Point_3;
 typedef CGAL::Surface_mesh<Point_3> Mesh;
-typedef Eigen::Matrix<double, 3, Eigen::Dynamic> Positions; // one column per vertex
+using isi_support::Positions; // one column per vertex
 typedef CGAL::Isometric_shape_interpolation<Mesh> Interpolation;
 namespace ISI = CGAL::Isometric_interpolation;
 typedef ISI::Options Options;
@@ -59,14 +60,7 @@ using isi_support::Triangle_soup;
 template <typename TriangleMesh>
 Positions positions(const TriangleMesh& tm)
 {
-  Positions P(3, Eigen::Index(num_vertices(tm)));
-  const auto vpm = get(CGAL::vertex_point, tm);
-  Eigen::Index i = 0;
-  for(auto v : vertices(tm)) {
-    const auto& p = get(vpm, v);
-    P.col(i++) = Eigen::Vector3d(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
-  }
-  return P;
+  return isi_support::read_positions(tm);
 }
 
 /// Positions of the points of a soup.
@@ -96,22 +90,12 @@ inline Positions moved(const Positions& P, const Eigen::Matrix3d& R, const Eigen
 template <typename TriangleMesh>
 TriangleMesh with_positions(const TriangleMesh& tm, const Positions& P)
 {
-  typedef typename boost::property_traits<
-    typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::type>::value_type Point;
   TriangleMesh result(tm);
-  auto vpm = get(CGAL::vertex_point, result);
-  Eigen::Index i = 0;
-  for(auto v : vertices(result)) {
-    put(vpm, v, Point(P(0, i), P(1, i), P(2, i)));
-    ++i;
-  }
+  isi_support::write_positions(P, result);
   return result;
 }
 
-inline double bbox_diagonal(const Positions& P)
-{
-  return (P.rowwise().maxCoeff() - P.rowwise().minCoeff()).norm();
-}
+inline double bbox_diagonal(const Positions& P) { return isi_support::bounding_box_diagonal(P); }
 
 inline double max_distance(const Positions& A, const Positions& B)
 {
@@ -140,9 +124,8 @@ struct Rigid_motion
 inline Rigid_motion best_rigid_motion(const Positions& A, const Positions& B, const std::vector<std::size_t>& idx)
 {
   Rigid_motion m;
-  for(std::size_t i : idx) { m.cA += A.col(Eigen::Index(i)); m.cB += B.col(Eigen::Index(i)); }
-  m.cA /= double(idx.size());
-  m.cB /= double(idx.size());
+  m.cA = isi_support::centroid(A, idx);
+  m.cB = isi_support::centroid(B, idx);
   Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
   for(std::size_t i : idx) H += (B.col(Eigen::Index(i)) - m.cB) * (A.col(Eigen::Index(i)) - m.cA).transpose();
   Eigen::JacobiSVD<Eigen::Matrix3d> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
@@ -167,7 +150,12 @@ inline double rigid_distance(const Positions& A, const Positions& B)
 }
 
 /// Vertex LERP of two key-frames, the baseline every test compares with.
-inline Positions lerp(const Positions& A, const Positions& B, double t) { return (1. - t) * A + t * B; }
+inline Positions lerp(const Positions& A, const Positions& B, double t)
+{
+  Positions P;
+  isi_support::vertex_lerp({A, B}, {1. - t, t}, P);
+  return P;
+}
 
 /// The coordinates of every edge of a mesh in `edges(tm)` order, as the tests compare them. The
 /// package gives them through edge property maps; the functions below convert.

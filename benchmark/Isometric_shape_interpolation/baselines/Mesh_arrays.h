@@ -7,9 +7,12 @@
 
 // What the baselines need of a triangle mesh, read once through CGAL's BGL interface into index
 // arrays: the corners of every face, the connected components (faces joined by an edge) with one
-// anchor vertex each, and the isolated vertices; and the positions of the vertices as the
-// columns of a 3 x #V matrix. Vertex i is the i-th vertex of `vertices(tm)`, face f the f-th
-// face of `faces(tm)`. Independent of the library, so that the baselines are methods of their own.
+// anchor vertex each, and the isolated vertices; the positions of the vertices, the columns of
+// a 3 x #V matrix, come from the programs' support library. Vertex i is the i-th vertex of
+// `vertices(tm)`, face f the f-th face of `faces(tm)`. Independent of the library, so that the
+// baselines are methods of their own.
+
+#include <isi_support/positions.h>
 
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -29,8 +32,10 @@ namespace ISI_bench {
 
 typedef Eigen::Vector3d Vector3;
 typedef Eigen::Matrix3d Matrix3;
-/// Positions of all vertices, one column per vertex (3 x #V).
-typedef Eigen::Matrix<double, 3, Eigen::Dynamic> Positions;
+using isi_support::centroid;
+using isi_support::Positions;
+using isi_support::read_positions;
+using isi_support::write_positions;
 
 constexpr std::size_t NO_INDEX = (std::numeric_limits<std::size_t>::max)();
 
@@ -122,40 +127,6 @@ Mesh_arrays read_mesh_arrays(const TriangleMesh& tm)
   }
   return arrays;
 }
-
-/// The points of `tm` through `vpm`, in the order of `vertices(tm)`.
-template <typename TriangleMesh, typename VertexPointMap>
-Positions read_positions(const TriangleMesh& tm, VertexPointMap vpm)
-{
-  Positions P(3, Eigen::Index(num_vertices(tm)));
-  Eigen::Index i = 0;
-  for(auto v : vertices(tm)) {
-    const auto& p = get(vpm, v);
-    P.col(i++) = Vector3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
-  }
-  return P;
-}
-
-/// Writes the columns of P as the points of `tm` through `vpm`, in the order of `vertices(tm)`.
-template <typename TriangleMesh, typename VertexPointMap>
-void write_positions(const Positions& P, const TriangleMesh& tm, VertexPointMap vpm)
-{
-  typedef typename boost::property_traits<VertexPointMap>::value_type Point_3;
-  Eigen::Index i = 0;
-  for(auto v : vertices(tm)) {
-    put(vpm, v, Point_3(P(0, i), P(1, i), P(2, i)));
-    ++i;
-  }
-}
-
-/// Centroid of the points `P.col(idx)`.
-inline Vector3 centroid(const Positions& P, const std::vector<std::size_t>& idx)
-{
-  Vector3 c = Vector3::Zero();
-  for(std::size_t v : idx) c += P.col(Eigen::Index(v));
-  return idx.empty() ? c : Vector3(c / double(idx.size()));
-}
-
 } // namespace ISI_bench
 
 #endif // ISI_BENCHMARK_MESH_ARRAYS_H

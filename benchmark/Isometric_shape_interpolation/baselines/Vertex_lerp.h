@@ -5,9 +5,12 @@
 #ifndef ISI_BENCHMARK_VERTEX_LERP_H
 #define ISI_BENCHMARK_VERTEX_LERP_H
 
-// Baseline: linear interpolation of the vertex positions, p = sum_i w_i p_i.
+// Baseline: linear interpolation of the vertex positions, p = sum_i w_i p_i (the programs'
+// one vertex LERP, which the tool and the tests compare with too).
 
 #include "Mesh_arrays.h"
+
+#include <isi_support/positions.h>
 
 #include <stdexcept>
 #include <vector>
@@ -24,10 +27,7 @@ public:
 
   void blend(const std::vector<double>& w, Positions& P) const
   {
-    if(w.size() != m_keys.size()) throw std::invalid_argument("vertex LERP: wrong number of weights");
-    P = w[0] * m_keys[0];
-    for(std::size_t i = 1; i < m_keys.size(); ++i)
-      if(w[i] != 0.) P += w[i] * m_keys[i];
+    isi_support::vertex_lerp(m_keys, w, P);
   }
 
 private:

@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Author(s): The Isometric_shape_interpolation authors
 
-// libFuzzer target over the key-frame readers of the command-line tool and the library's
+// libFuzzer target over the programs' key-frame readers (support/isi_support/) and the library's
 // validation behind them. The first byte picks the format; the rest is the file. A file that is
 // accepted becomes both key-frames of an interpolation (so the topology checks, the solves and
 // the placement run on it too). The only acceptable outcomes are success,
