@@ -50,9 +50,10 @@ endforeach()
 add_custom_target(isi_python_files ALL DEPENDS ${isi_python_copies})
 add_dependencies(_isometric_shape_interpolation isi_python_files)
 
-# Where `cmake --install` puts the package, relative to the prefix: Debian's interpreter reads
-# <prefix>/lib/python3/dist-packages (its deb_system scheme; /usr/local/lib/python3.X/dist-packages
-# for /usr/local), others their sysconfig platlib.
+# Where `cmake --install` puts the package, relative to the prefix: <prefix>/lib/python3/dist-packages
+# for Debian's interpreter (its deb_system scheme: on its path for the prefix /usr; for another
+# prefix, put it on PYTHONPATH, or set ISI_PYTHON_INSTALL_DIR=lib/python3.X/dist-packages for
+# /usr/local), the interpreter's sysconfig platlib otherwise.
 if(NOT DEFINED ISI_PYTHON_INSTALL_DIR)
   execute_process(
     COMMAND ${Python3_EXECUTABLE} -c

@@ -8,8 +8,10 @@ radius 1 and length 4 pi, straight -> bent by 270 degrees, as key_frame_families
 The C++ figure is the module's own `_time_cpp_interpolate(obj, t, repeats)`: the same object's
 C++ interpolate() called `repeats` times in a row into one buffer, with the GIL released and no
 Python in between. The Python figure is `obj.interpolate(t)` (a new array per call) and
-`obj.interpolate(t, out=buffer)`. Rounds alternate C++ and Python so that a change of load hits
-both; every figure is the minimum over the rounds (the least disturbed).
+`obj.interpolate(t, out=buffer)`. Both are timed by the CPU clock of the calling thread (which
+runs the whole computation with the default solver; other processes' load disturbs it far less
+than the wall clock; --clock wall for the other). Rounds alternate C++ and Python so that a
+change of load hits both; every figure is the minimum over the rounds (the least disturbed).
 
     PYTHONPATH=build/python /usr/bin/python3 benchmark/Isometric_shape_interpolation/python_overhead.py
 """
@@ -47,20 +49,24 @@ def bent_tube(n_around, n_along, r, L, bend):
     return V.reshape(-1, 3), F.reshape(-1, 3)
 
 
-def python_seconds(f, repeats):
-    start = time.perf_counter()
+CLOCKS = {"thread": time.thread_time, "wall": time.perf_counter}
+
+
+def python_seconds(f, repeats, clock):
+    now = CLOCKS[clock]
+    start = now()
     for _ in range(repeats):
         f()
-    return (time.perf_counter() - start) / repeats
+    return (now() - start) / repeats
 
 
-def measure(obj, t, repeats, rounds):
+def measure(obj, t, repeats, rounds, clock):
     out = np.empty((obj.number_of_vertices, 3))
     cpp, new, into = [], [], []
     for _ in range(rounds):
-        cpp.append(isi._time_cpp_interpolate(obj, t, repeats))
-        new.append(python_seconds(lambda: obj.interpolate(t), repeats))
-        into.append(python_seconds(lambda: obj.interpolate(t, out=out), repeats))
+        cpp.append(isi._time_cpp_interpolate(obj, t, repeats, clock))
+        new.append(python_seconds(lambda: obj.interpolate(t), repeats, clock))
+        into.append(python_seconds(lambda: obj.interpolate(t, out=out), repeats, clock))
     return min(cpp), min(new), min(into)
 
 
@@ -70,6 +76,7 @@ def main():
     parser.add_argument("--rounds", type=int, default=5)
     parser.add_argument("--full-repeats", type=int, default=3, help="full in-betweens per timing")
     parser.add_argument("--reduced-repeats", type=int, default=200, help="reduced in-betweens per timing")
+    parser.add_argument("--clock", default="thread", choices=sorted(CLOCKS), help="CPU time of the thread, or wall time")
     args = parser.parse_args()
 
     rows = []
@@ -82,16 +89,17 @@ def main():
         set_up = time.perf_counter() - start
         t = 0.5
         obj.interpolate(t)  # the first in-between may do one-time work
-        full = measure(obj, t, args.full_repeats, args.rounds)
+        full = measure(obj, t, args.full_repeats, args.rounds, args.clock)
         reduced_report = obj.precompute_reduced_model()
         obj.interpolate(t)
         assert obj.report["used_reduced_model"]
-        reduced = measure(obj, t, args.reduced_repeats, args.rounds)
+        reduced = measure(obj, t, args.reduced_repeats, args.rounds, args.clock)
         rows.append((label, len(F), len(V0), set_up, full, reduced, reduced_report["number_of_modes"]))
         print("%s: set-up %.2f s, full C++ %.3f ms / Python %.3f ms, reduced C++ %.4f ms / Python %.4f ms"
               % (label, set_up, 1e3 * full[0], 1e3 * full[1], 1e3 * reduced[0], 1e3 * reduced[1]), flush=True)
 
     print()
+    print("(%s clock, minimum over %d rounds)" % (args.clock, args.rounds))
     print("| size | faces | vertices | full: C++ | full: Python | ratio | reduced (modes): C++ | reduced: Python"
           " | reduced: Python, out= | reduced: Python - C++ |")
     print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|")

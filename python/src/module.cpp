@@ -34,6 +34,7 @@
 
 #include <array>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -768,18 +769,32 @@ public:
 
   /// Seconds per C++ in-between at `t`, `repeats` in a row without Python in between, into one
   /// buffer (as a C++ caller writes into one output mesh): the benchmark's reference.
-  double time_cpp_interpolate(double t, std::size_t repeats)
+  /// `thread_clock`: the CPU time of the calling thread (what Python's time.thread_time() reads),
+  /// which other processes' load disturbs less than the wall clock.
+  double time_cpp_interpolate(double t, std::size_t repeats, bool thread_clock)
   {
     std::vector<double> buffer(3 * m_number_of_vertices);
     py::gil_scoped_release release;
     std::lock_guard<std::mutex> lock(m_mutex);
-    const auto start = std::chrono::steady_clock::now();
+    const double start = now(thread_clock);
     std::visit(
       [&](auto& e) {
         for(std::size_t i = 0; i < repeats; ++i) m_report = e->interpolate(t, Output_point_map{buffer.data()});
       },
       m_engine);
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / double(repeats);
+    return (now(thread_clock) - start) / double(repeats);
+  }
+
+  static double now(bool thread_clock)
+  {
+#if defined(CLOCK_THREAD_CPUTIME_ID)
+    if(thread_clock) {
+      timespec ts;
+      clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+      return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+    }
+#endif
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
   }
 
 private:
@@ -1004,10 +1019,13 @@ PYBIND11_MODULE(_isometric_shape_interpolation, m)
         doc::count_self_intersecting_face_pairs);
   m.def(
     "_time_cpp_interpolate",
-    [](Interpolation& i, double t, std::size_t repeats) {
-      return i.time_cpp_interpolate(t, repeats == 0 ? 1 : repeats);
+    [](Interpolation& i, double t, std::size_t repeats, const std::string& clock) {
+      if(clock != "wall" && clock != "thread") invalid("clock: '" + clock + "' is not one of wall, thread");
+      return i.time_cpp_interpolate(t, repeats == 0 ? 1 : repeats, clock == "thread");
     },
-    py::arg("interpolation"), py::arg("t"), py::arg("repeats") = 10,
-    "Seconds per in-between of the C++ call alone (repeats in a row, GIL released, one output buffer): the "
-    "reference of benchmark/Isometric_shape_interpolation/python_overhead.py. Not part of the API.");
+    py::arg("interpolation"), py::arg("t"), py::arg("repeats") = 10, py::arg("clock") = "wall",
+    "_time_cpp_interpolate(interpolation, t, repeats=10, clock=\"wall\") -> float\n\n"
+    "Seconds per in-between of the C++ call alone (repeats in a row, GIL released, one output buffer), by the "
+    "wall clock or the calling thread's CPU clock (clock=\"thread\", as time.thread_time()): the reference of "
+    "benchmark/Isometric_shape_interpolation/python_overhead.py. Not part of the API.");
 }

@@ -200,7 +200,9 @@ def test_fuzz_never_crashes(mesh):
         a = rng.normal(size=shape) * 10.0 ** rng.integers(-3, 4)
         if a.size and rng.random() < 0.3:
             a.flat[rng.integers(a.size)] = specials[rng.integers(len(specials))]
-        a = a.astype(dtypes[rng.integers(len(dtypes))]) if rng.random() < 0.4 else a
+        if rng.random() < 0.4:
+            with np.errstate(all="ignore"):  # NaN and 1e308 cast to integers: the garbage is wanted
+                a = a.astype(dtypes[rng.integers(len(dtypes))])
         return np.asfortranarray(a) if rng.random() < 0.3 else a
 
     def random_faces():
@@ -231,7 +233,7 @@ def test_fuzz_never_crashes(mesh):
         lambda: isi.isometry_invariant_coordinates(random_array(), random_faces()),
     ]
     outcomes = {"ok": 0, "refused": 0}
-    for _ in range(400):
+    for _ in range(1500):
         call = calls[rng.integers(len(calls))]
         try:
             result = call()
@@ -243,4 +245,5 @@ def test_fuzz_never_crashes(mesh):
             outcomes["refused"] += 1
         if interpolation.number_of_key_frames > 6:
             interpolation = isi.Interpolation(F, [V0, V1])
-    assert outcomes["ok"] > 0 and outcomes["refused"] > 0
+    print(outcomes)
+    assert outcomes["ok"] > 20 and outcomes["refused"] > 100
