@@ -229,7 +229,17 @@ std::vector<std::vector<std::size_t>> read_faces(py::handle object, std::optiona
       largest = (std::max)(largest, v);
       polygons[std::size_t(f)][std::size_t(c)] = std::size_t(v);
     }
-  if(!n) n = std::size_t(largest) + 1;
+  if(!n) {
+    // More vertices than the faces have corners: vertices in no face, which only an explicit
+    // count can mean (and a stray huge index would allocate them all).
+    if(largest + 1 > 3 * std::uint64_t(m.rows)) {
+      std::ostringstream out;
+      out << "faces: the largest vertex index, " << largest << ", leaves vertices in no face among only " << m.rows
+          << " faces; give the key-frames or number_of_vertices if the mesh has them";
+      invalid(out.str());
+    }
+    n = std::size_t(largest) + 1;
+  }
   return polygons;
 }
 

@@ -247,3 +247,23 @@ def test_fuzz_never_crashes(mesh):
             interpolation = isi.Interpolation(F, [V0, V1])
     print(outcomes)
     assert outcomes["ok"] > 20 and outcomes["refused"] > 100
+
+
+def test_extreme_values_raise_or_give_finite_shapes(mesh):
+    F, V0, V1 = mesh
+    interpolation = isi.Interpolation(F, [V0, V1])
+    for t in (1e308, -1e308, 1e15, -7.0):
+        try:
+            assert np.all(np.isfinite(interpolation.interpolate(t)))
+        except isi.NumericalFailure as e:  # weights of 1e308 overflow the systems
+            assert "solver" in str(e)
+    with pytest.raises(isi.InvalidInput, match="zero area"):
+        isi.Interpolation(F, [V0 * 1e300, V1 * 1e300])
+    with pytest.raises(isi.InvalidInput, match="number_of_vertices"):
+        isi.Interpolation(np.array([[0, 1, 10 ** 8]]))
+    with pytest.raises(isi.InvalidInput, match="max_samples"):
+        interpolation.precompute_reduced_model(max_samples=10 ** 12)
+    with pytest.raises(isi.InvalidInput, match="weights"):
+        interpolation.blended_coordinates([0.2])
+    with pytest.raises(isi.InvalidInput, match="not finite"):
+        interpolation.time_weights(math.nan)
