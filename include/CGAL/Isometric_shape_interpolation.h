@@ -414,9 +414,12 @@ public:
   /// `options.tolerance` or `options.max_samples` in-betweens were computed, then compressed to
   /// a mean shape and a basis of its principal deviations. From then on, until the next
   /// `add_key_frame()` or `clear_reduced_model()`, every `blend()` and `interpolate()` whose
-  /// weights (or time) the model covers costs a few Lagrange weights and the expansion of the
-  /// positions, a matrix-vector product with the basis (`Report::used_reduced_model`); the others
-  /// are full solves, and `Report::reduced_model_choice` says why. `blend_painted()` and
+  /// weights (or time) the model covers within its tolerance costs a few Lagrange weights and the
+  /// expansion of the positions, a matrix-vector product with the basis
+  /// (`Report::used_reduced_model`); at a key-frame's own weights it gives the key-frame. The
+  /// others are full solves, and `Report::reduced_model_choice` says why: weights the model does
+  /// not cover, or a part of it whose estimated deviation is above the tolerance because the
+  /// sample budget ran out (unless `options.accept_uncertified`). `blend_painted()` and
   /// `reconstruct()` are always full solves. The polish (`Options::polish`) is not part of the
   /// model: the samples are unpolished in-betweens, and so are the model's.
   /// \returns what it cost and the estimated accuracy

@@ -616,16 +616,22 @@ TEST(Reduced, Two_key_frames_reproduce_the_key_frames_and_the_full_solve_between
   ASSERT_TRUE(reduced.has_reduced_model());
   EXPECT_TRUE(report.reached_tolerance) << report.estimated_max_deviation;
   EXPECT_LE(report.estimated_max_deviation, ISI::Reduced_model_options().tolerance);
-  EXPECT_LE(report.number_of_samples, ISI::Reduced_model_options().max_samples);
+  EXPECT_EQ(report.sample_budget, 27u); // the automatic budget of two key-frames
+  EXPECT_LE(report.number_of_samples, report.sample_budget);
   EXPECT_GE(report.number_of_modes, 2u);
   ASSERT_EQ(report.degrees.size(), 1u);
   const double diagonal = bbox_diagonal(positions(k0));
   Mesh out(k0);
-  // The key-frames are samples: reproduced up to the float basis and its truncation.
+  // At a key-frame's own weights the model gives the full solve's in-between, the key-frame,
+  // whatever the truncation and the float basis lose elsewhere.
   for(int key = 0; key < 2; ++key) {
     const Report r = reduced.interpolate(double(key), out);
     EXPECT_TRUE(r.used_reduced_model);
-    EXPECT_LE(max_distance(positions(out), positions(key == 0 ? k0 : k1)), 1e-5 * diagonal) << "key-frame " << key;
+    EXPECT_TRUE(r.reduced_model_is_certified);
+    Mesh by_full(k0);
+    full.interpolate(double(key), by_full);
+    EXPECT_LE(max_distance(positions(out), positions(by_full)), 1e-12 * diagonal) << "key-frame " << key;
+    EXPECT_LE(max_distance(positions(out), positions(key == 0 ? k0 : k1)), 1e-12 * diagonal) << "key-frame " << key;
   }
   // A sample: a Chebyshev-Lobatto node of the finest degree.
   const double node = 0.5 * (1. - std::cos(PI / double(report.degrees.front())));
@@ -658,9 +664,14 @@ TEST(Reduced, Three_key_frames_on_the_time_curve_and_over_the_convex_hull)
   EXPECT_TRUE(on_curve.reached_tolerance) << on_curve.estimated_max_deviation;
   ISI::Reduced_model_options hull_options;
   hull_options.domain = ISI::Reduced_domain::CONVEX_HULL;
+  // Within the default budget the hull's interpolation reaches degree 4, whose deviation is
+  // estimated by that of degree 2 (1.7e-2 here): above the tolerance, so the model is not used
+  // by default. It is within the targets all the same (the estimate is conservative).
+  hull_options.accept_uncertified = true;
   const ISI::Reduced_model_report on_hull = hull.precompute_reduced_model(hull_options);
   EXPECT_EQ(on_hull.degrees.size(), 1u);
-  EXPECT_LE(on_hull.number_of_samples, hull_options.max_samples);
+  EXPECT_FALSE(on_hull.reached_tolerance) << on_hull.estimated_max_deviation;
+  EXPECT_LE(on_hull.number_of_samples, on_hull.sample_budget);
   for(double s = 0.1; s < 0.95; s += 0.1) {
     const std::vector<double> w = full.time_weights(2. * s);
     expect_within_targets(curve, full, k0, w, 1e-3, "time curve, s = " + std::to_string(s));
@@ -681,11 +692,99 @@ TEST(Reduced, Three_key_frames_on_the_time_curve_and_over_the_convex_hull)
   Mesh out(k0);
   for(int key = 0; key < 3; ++key) {
     const Mesh& k = key == 0 ? k0 : (key == 1 ? k1 : k2);
+    std::vector<double> own(3, 0.);
+    own[std::size_t(key)] = 1.;
     for(Interpolation* i : {&curve, &hull}) {
-      i->interpolate(double(key), out);
-      EXPECT_LE(max_distance(positions(out), positions(k)), 1e-5 * bbox_diagonal(positions(k0))) << "key-frame " << key;
+      EXPECT_TRUE(i->interpolate(double(key), out).used_reduced_model);
+      EXPECT_LE(max_distance(positions(out), positions(k)), 1e-12 * bbox_diagonal(positions(k0))) << "key-frame " << key;
+      EXPECT_TRUE(i->blend(own, out).used_reduced_model);
+      EXPECT_LE(max_distance(positions(out), positions(k)), 1e-12 * bbox_diagonal(positions(k0))) << "key-frame " << key;
     }
   }
+}
+
+// Eight key-frames on the time curve: the automatic sample budget grows with the segments, and
+// every segment reaches the tolerance; in-betweens the model did not sample are within the targets.
+TEST(Reduced, Eight_key_frames_on_the_time_curve)
+{
+  // A tube swinging 60 to 120 degrees between key-frames, bending and twisting.
+  const double bends[8] = {0., 0.6 * PI, -0.2 * PI, 0.45 * PI, 0.9 * PI, 0.3 * PI, -0.4 * PI, 0.2 * PI};
+  const double twists[8] = {0., 0.3 * PI, 0., -0.4 * PI, 0.2 * PI, 0.5 * PI, 0., -0.3 * PI};
+  std::vector<Mesh> keys;
+  for(int k = 0; k < 8; ++k) keys.push_back(ISI_support::to_mesh<Mesh>(ISI_support::bent_tube(8, 24, 0.5, 6., bends[k], twists[k])));
+  Interpolation reduced(keys[0]), full(keys[0]);
+  for(const Mesh& k : keys) {
+    reduced.add_key_frame(k);
+    full.add_key_frame(k);
+  }
+  const ISI::Reduced_model_report report = reduced.precompute_reduced_model();
+  EXPECT_EQ(report.sample_budget, 92u);
+  EXPECT_LE(report.number_of_samples, 92u);
+  EXPECT_TRUE(report.reached_tolerance) << report.estimated_max_deviation;
+  for(std::size_t segment = 0; segment < 7; ++segment)
+    for(double s = 0.1; s < 0.95; s += 0.2)
+      expect_within_targets(reduced, full, keys[0], full.time_weights(double(segment) + s), 5e-3,
+                            "segment " + std::to_string(segment) + ", s = " + std::to_string(s));
+}
+
+// Where the model cannot certify its tolerance, the in-between is the full solve unless the
+// options accept the uncertified model, and the report says which and why.
+TEST(Reduced, Never_silently_worse_than_the_full_solve)
+{
+  const Mesh k0 = ISI_support::to_mesh<Mesh>(ISI_support::bent_tube(12, 24, 0.5, 6., 0.));
+  const Mesh k1 = ISI_support::to_mesh<Mesh>(ISI_support::bent_tube(12, 24, 0.5, 6., PI));
+  const Mesh k2 = ISI_support::to_mesh<Mesh>(ISI_support::bent_tube(12, 24, 0.5, 6., 0.5 * PI, 0.6 * PI));
+  const Mesh k3 = ISI_support::to_mesh<Mesh>(ISI_support::bent_tube(12, 24, 0.5, 6., -0.5 * PI));
+  const double diagonal = bbox_diagonal(positions(k0));
+  Interpolation full(k0);
+  for(const Mesh* k : {&k0, &k1, &k2, &k3}) full.add_key_frame(*k);
+  Mesh expected(k0), out(k0);
+
+  // A time curve whose budget runs out before an unreachable tolerance.
+  for(bool accept : {false, true}) {
+    SCOPED_TRACE(accept ? "accepted" : "by default");
+    Interpolation curve(k0);
+    for(const Mesh* k : {&k0, &k1}) curve.add_key_frame(*k);
+    ISI::Reduced_model_options options;
+    options.tolerance = 1e-12;
+    options.max_samples = 4; // degree 3: the coarsest level
+    options.accept_uncertified = accept;
+    const ISI::Reduced_model_report model = curve.precompute_reduced_model(options);
+    EXPECT_FALSE(model.reached_tolerance);
+    const Report r = curve.interpolate(0.4, out);
+    EXPECT_EQ(r.used_reduced_model, accept) << r.reduced_model_choice;
+    EXPECT_FALSE(r.reduced_model_is_certified);
+    EXPECT_NE(r.reduced_model_choice.find("above its tolerance 1e-12"), std::string::npos) << r.reduced_model_choice;
+    EXPECT_EQ(r.reduced_model_choice.find("the full solve") == 0, !accept) << r.reduced_model_choice;
+    Interpolation two(k0);
+    for(const Mesh* k : {&k0, &k1}) two.add_key_frame(*k);
+    two.interpolate(0.4, expected);
+    if(accept) {
+      EXPECT_GT(max_distance(positions(out), positions(expected)), 0.); // the model's, not the full solve's
+      EXPECT_LE(max_distance(positions(out), positions(expected)), 0.05 * diagonal);
+    } else {
+      EXPECT_LE(max_distance(positions(out), positions(expected)), 1e-13 * diagonal);
+    }
+  }
+
+  // A convex hull left at its first level (the key-frames alone) has no estimate at all.
+  Interpolation hull(k0);
+  for(const Mesh* k : {&k0, &k1, &k2, &k3}) hull.add_key_frame(*k);
+  ISI::Reduced_model_options options;
+  options.domain = ISI::Reduced_domain::CONVEX_HULL;
+  options.max_samples = 4;
+  const ISI::Reduced_model_report model = hull.precompute_reduced_model(options);
+  EXPECT_EQ(model.degrees, std::vector<unsigned int>{1u});
+  EXPECT_TRUE(std::isnan(model.estimated_max_deviation));
+  const std::vector<double> w = {0.4, 0.3, 0.2, 0.1};
+  const Report r = hull.blend(w, out);
+  EXPECT_FALSE(r.used_reduced_model);
+  EXPECT_NE(r.reduced_model_choice.find("has no estimate of its deviation"), std::string::npos) << r.reduced_model_choice;
+  full.blend(w, expected);
+  EXPECT_LE(max_distance(positions(out), positions(expected)), 1e-13 * diagonal);
+  // Its key-frames are still its own: the full solve's, exactly.
+  EXPECT_TRUE(hull.blend({0., 0., 1., 0.}, out).used_reduced_model);
+  EXPECT_LE(max_distance(positions(out), positions(k2)), 1e-12 * diagonal);
 }
 
 TEST(Reduced, Open_mesh_with_several_components_and_an_isolated_vertex)

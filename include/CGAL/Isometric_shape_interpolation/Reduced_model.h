@@ -27,8 +27,9 @@ enum class Reduced_domain {
   /// Every blend of the key-frames with non-negative weights (their convex hull), for `blend()`
   /// and `interpolate()`. Its sample count grows with the dimension of the hull, `K-1`: within
   /// the default sample budget the interpolation is of degree at most 4 for three key-frames, 2
-  /// for four to six and 1 (vertex interpolation of the key-frames) for seven and eight; for two
-  /// key-frames it is the time curve's.
+  /// for four to six and 1 (vertex interpolation of the key-frames, which has no estimate of its
+  /// deviation and so is not used unless `Reduced_model_options::accept_uncertified`) for seven
+  /// and eight; for two key-frames it is the time curve's.
   CONVEX_HULL
 };
 
@@ -44,12 +45,22 @@ struct Reduced_model_options
   /// at its samples the model deviates by at most a hundredth of it in rms vertex distance
   /// (manual section \ref isi_reduced, "Where it is exact").
   double tolerance = 1e-3;
-  /// The most full in-betweens the precomputation computes (its cost; the default keeps the
-  /// precomputation, compression included, within the time of about 30 in-betweens): at least the coarsest
-  /// interpolation of the domain, `3K-2` samples for `Reduced_domain::TIME_CURVE` (degree 3 on
-  /// every segment) and `K` for `Reduced_domain::CONVEX_HULL` of three or more key-frames. With
-  /// the default, a segment of the time curve reaches degree 24 at most (25 samples).
-  std::size_t max_samples = 27;
+  /// The most full in-betweens the precomputation computes (its cost), or 0 (the default) for a
+  /// budget that grows with the number of key-frames K: `max(27, 13 (K-1) + 1)`, about 13 per
+  /// key-frame segment (92 for eight key-frames, 196 for sixteen), which keeps the
+  /// precomputation, compression included, within the time of about 30 in-betweens for two or
+  /// three key-frames and 13 per segment beyond. Otherwise at least the coarsest interpolation
+  /// of the domain: `3K-2` samples for `Reduced_domain::TIME_CURVE` (degree 3 on every segment)
+  /// and `K` for `Reduced_domain::CONVEX_HULL` of three or more key-frames. With 27, a segment of
+  /// the time curve reaches degree 24 at most (25 samples).
+  std::size_t max_samples = 0;
+  /// Whether `blend()` and `interpolate()` use a part of the model (a segment of the time curve,
+  /// or the convex hull) whose estimated deviation is above `tolerance`, or unknown, because the
+  /// sample budget ran out first. By default they do not: there the in-between is a full solve
+  /// and `Report::reduced_model_choice` says why, so that the interactive mode is never worse
+  /// than the full solve without saying so. With this set, such in-betweens come from the model,
+  /// and `Report::reduced_model_is_certified` is false for them.
+  bool accept_uncertified = false;
 };
 
 /// \ingroup PkgIsometricShapeInterpolationOptionsReports
@@ -58,6 +69,9 @@ struct Reduced_model_report
 {
   /// Full in-betweens computed (the samples of the interpolation, key-frames included).
   std::size_t number_of_samples = 0;
+  /// The most samples the precomputation was allowed: `Reduced_model_options::max_samples`, or
+  /// the budget it stands for when it is 0.
+  std::size_t sample_budget = 0;
   /// Columns of the basis that expands the positions (at most the number of samples).
   std::size_t number_of_modes = 0;
   /// The polynomial degree of the interpolation of each piece: one per key-frame segment for

@@ -11,6 +11,7 @@
 #include <CGAL/Isometric_shape_interpolation/Options.h>
 
 #include <cstddef>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -74,8 +75,19 @@ struct Report
   /// mesh, so the other counts of this report are 0 and the frame solver fields keep their defaults.
   bool used_reduced_model = false;
   /// With a reduced model: "the reduced model", or why the full solve ran instead (weights or a
-  /// time outside what the model covers, painted weights). Empty without a reduced model.
+  /// time outside what the model covers, a part of the model whose estimated deviation is above
+  /// its tolerance, painted weights), or that an uncertified part was used because
+  /// `Reduced_model_options::accept_uncertified` allows it. Empty without a reduced model.
   std::string reduced_model_choice;
+  /// Whether the in-between came from a part of the reduced model whose estimated deviation is
+  /// within the model's tolerance (`Reduced_model_options::tolerance`). Always true when
+  /// `used_reduced_model` is, unless `Reduced_model_options::accept_uncertified` is set; false
+  /// when the reduced model was not used.
+  bool reduced_model_is_certified = false;
+  /// The estimated deviation (a fraction of the bounding-box diagonal of key-frame 0) of the
+  /// part of the reduced model that gave the in-between: that of its segment on the time curve,
+  /// the model's over the convex hull; NaN if it has none or the model was not used.
+  double reduced_model_estimated_deviation = std::numeric_limits<double>::quiet_NaN();
 };
 
 } // namespace Isometric_interpolation

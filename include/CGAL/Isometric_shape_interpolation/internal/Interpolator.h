@@ -116,10 +116,7 @@ public:
   Report blend(const std::vector<double>& weights)
   {
     check_weights(weights, m_key_coordinates.size());
-    if(m_reduced) {
-      if(m_reduced->blend(weights, m_positions)) return reduced_report(weights);
-      return full_blend(weights, "the full solve: the reduced model does not cover these weights");
-    }
+    if(m_reduced) return reduced_or_full(m_reduced->cover_weights(weights), weights, "these weights");
     return full_blend(weights, std::string());
   }
 
@@ -128,10 +125,7 @@ public:
   Report interpolate(double t)
   {
     const std::vector<double> weights = time_weights(t);
-    if(m_reduced) {
-      if(m_reduced->interpolate(t, weights, m_positions)) return reduced_report(weights);
-      return full_blend(weights, "the full solve: the reduced model does not cover this time");
-    }
+    if(m_reduced) return reduced_or_full(m_reduced->cover_time(t, weights), weights, "this time");
     return full_blend(weights, std::string());
   }
 
@@ -148,22 +142,26 @@ public:
     }
     const bool on_curve = options.domain == Reduced_domain::TIME_CURVE || K == 2;
     const std::size_t minimum = on_curve ? 3 * K - 2 : K; // the coarsest level of every piece
-    if(options.max_samples < minimum) {
+    Reduced_model_options budgeted = options;
+    if(budgeted.max_samples == 0) budgeted.max_samples = (std::max)(std::size_t(27), 13 * (K - 1) + 1);
+    if(budgeted.max_samples < minimum) {
       std::ostringstream out;
       out << "invalid reduced model options: max_samples must be at least " << minimum << " for " << K
-          << " key-frames on the " << (on_curve ? "time curve" : "convex hull") << ", not " << options.max_samples;
+          << " key-frames on the " << (on_curve ? "time curve" : "convex hull") << " (or 0 for the automatic budget), not "
+          << options.max_samples;
       throw Invalid_input(out.str());
     }
     m_reduced.reset();
     std::unique_ptr<Reduced_model<ConcurrencyTag>> model(new Reduced_model<ConcurrencyTag>());
-    const Reduced_model_report report = model->build(
-      K, m_options.time_curve, options, bounding_box_diagonal(m_key_poses.front().positions),
+    Reduced_model_report report = model->build(
+      K, m_options.time_curve, budgeted, bounding_box_diagonal(m_key_poses.front().positions),
       [&](const std::vector<double>& w) -> const Positions& {
         // Unpolished: the polish is not part of the model.
         full_blend(w, std::string(), Reconstruction_use::REDUCED_MODEL_SAMPLE);
         return m_positions;
       });
     m_reduced = std::move(model);
+    report.sample_budget = budgeted.max_samples;
     return report;
   }
 
@@ -216,14 +214,31 @@ private:
     return report;
   }
 
-  /// The report of an in-between of the reduced model, whose positions are in m_positions.
-  Report reduced_report(const std::vector<double>& weights) const
+  /// The reduced model's in-between where it covers `weights` within its tolerance (or
+  /// beyond, if it was told to accept that), else the full solve, with the reason in the report.
+  /// `what` names the weights in the reason ("these weights", "this time").
+  Report reduced_or_full(const Reduced_coverage& coverage, const std::vector<double>& weights, const char* what)
   {
+    if(!coverage.is_covered())
+      return full_blend(weights, std::string("the full solve: the reduced model does not cover ") + what);
+    std::ostringstream estimate;
+    if(std::isnan(coverage.estimated_deviation)) estimate << "has no estimate of its deviation";
+    else estimate << "has an estimated deviation of " << coverage.estimated_deviation;
+    estimate << " where it covers " << what << ", above its tolerance " << m_reduced->tolerance()
+             << " (the sample budget ran out)";
+    if(!coverage.is_certified && !m_reduced->accepts_uncertified())
+      return full_blend(weights, "the full solve: the reduced model " + estimate.str());
+    m_reduced->evaluate(coverage, weights, m_positions);
     Report report;
     report.used_reduced_model = true;
-    report.reduced_model_choice = "the reduced model";
+    report.reduced_model_is_certified = coverage.is_certified;
+    report.reduced_model_estimated_deviation = coverage.estimated_deviation;
+    report.reduced_model_choice =
+      coverage.is_certified ? std::string("the reduced model")
+                            : "the reduced model, uncertified (accepted by the options): it " + estimate.str();
     for(std::size_t c = 0; c < m_topology.number_of_components; ++c) report.placement_weights.push_back(weights);
-    CGAL_postcondition(m_positions.allFinite());
+    if(!m_positions.allFinite())
+      throw Numerical_failure("the reduced model produced positions that are not finite");
     return report;
   }
 

@@ -24,6 +24,8 @@
 #include <CGAL/Isometric_shape_interpolation/internal/Geometry.h>
 #include <CGAL/Isometric_shape_interpolation/internal/Parallel.h>
 
+#include <CGAL/assertions.h>
+
 #include <Eigen/Dense>
 
 #include <algorithm>
@@ -98,10 +100,25 @@ struct Reduced_piece
   std::vector<std::size_t> nodes;                   // sample of every node
   std::vector<std::vector<unsigned int>> exponents; // convex hull: the monomials, in w_1 ... w_{K-1}
   Eigen::MatrixXd inverse_vandermonde;              // convex hull: monomial coefficients of the Lagrange polynomials
+  std::vector<std::size_t> key_frame_node;          // convex hull: the node of every key-frame (a vertex of the simplex)
   // Of the level before this one; for the first level of a segment, from its Chebyshev coefficients.
   double estimated_deviation = std::numeric_limits<double>::quiet_NaN();
 
   bool on_lattice() const { return !exponents.empty(); }
+};
+
+/// Where a reduced model stands at some weights: the piece that covers them (`NOT_COVERED`
+/// if none), the parameter of its Lagrange weights on a segment, and whether the piece's
+/// estimated deviation is within the model's tolerance.
+struct Reduced_coverage
+{
+  static constexpr std::size_t NOT_COVERED = std::size_t(-1);
+  std::size_t piece = NOT_COVERED;
+  double s = 0.; // time curve: the parameter in the segment
+  bool is_certified = false;
+  double estimated_deviation = std::numeric_limits<double>::quiet_NaN();
+
+  bool is_covered() const { return piece != NOT_COVERED; }
 };
 
 template <typename ConcurrencyTag>
@@ -120,6 +137,7 @@ public:
     m_curve = curve;
     m_domain = options.domain;
     m_tolerance = options.tolerance;
+    m_accepts_uncertified = options.accept_uncertified;
     m_diagonal = diagonal;
     m_samples.clear();
     m_sample_weights.clear();
@@ -146,46 +164,57 @@ public:
     return report;
   }
 
-  /// The model's in-between of `weights` into P, if the model covers them.
-  bool blend(const std::vector<double>& weights, Positions& P) const
+  /// Whether blend() and interpolate() may use a piece whose estimated deviation is above the
+  /// tolerance (Reduced_model_options::accept_uncertified).
+  bool accepts_uncertified() const { return m_accepts_uncertified; }
+  double tolerance() const { return m_tolerance; }
+
+  /// The piece that covers `weights`, if any.
+  Reduced_coverage cover_weights(const std::vector<double>& weights) const
   {
     const double eps = 1e-12;
     for(double w : weights)
-      if(w < -eps) return false; // outside the hull: extrapolation is left to the full solve
-    if(!is_time_curve()) {
-      lattice_weights(m_pieces.front(), weights, m_lagrange);
-      expand(m_pieces.front(), P);
-      return true;
-    }
+      if(w < -eps) return Reduced_coverage(); // outside the hull: extrapolation is left to the full solve
+    if(!is_time_curve()) return covered(0, 0., weights);
     // Time curve: the weights of a point of a segment, which only a piecewise-linear curve
     // (or two key-frames) has.
-    if(m_curve != Time_curve::PIECEWISE_LINEAR && m_K > 2) return false;
+    if(m_curve != Time_curve::PIECEWISE_LINEAR && m_K > 2) return Reduced_coverage();
     std::size_t first = m_K, last = 0;
     for(std::size_t k = 0; k < m_K; ++k)
       if(std::abs(weights[k]) > eps) {
         first = (std::min)(first, k);
         last = k;
       }
-    if(first == m_K) return false;
-    if(last > first + 1) return false;
+    if(first == m_K || last > first + 1) return Reduced_coverage();
     const std::size_t segment = (std::min)(first, m_K - 2);
-    return evaluate_segment(segment, weights[segment + 1], P);
+    return covered(segment, weights[segment + 1], weights);
   }
 
-  /// The model's in-between at time t into P, if the model covers it; `weights` are those of t
-  /// (time_weights(t, K, curve)), which the caller has computed already.
-  bool interpolate(double t, const std::vector<double>& weights, Positions& P) const
+  /// The piece that covers time t, if any; `weights` are those of t (time_weights(t, K, curve)).
+  Reduced_coverage cover_time(double t, const std::vector<double>& weights) const
   {
     const double last = double(m_K - 1);
-    if(!(t >= 0. && t <= last)) return false;
-    if(!is_time_curve()) return blend(weights, P);
+    if(!(t >= 0. && t <= last)) return Reduced_coverage();
+    if(!is_time_curve()) return cover_weights(weights);
     const std::size_t segment = (std::min)(std::size_t(std::floor(t)), m_K - 2);
-    return evaluate_segment(segment, t - double(segment), P);
+    return covered(segment, t - double(segment), weights);
+  }
+
+  /// The model's in-between of `weights`, which `coverage` (of these weights) covers, into P.
+  void evaluate(const Reduced_coverage& coverage, const std::vector<double>& weights, Positions& P) const
+  {
+    CGAL_precondition(coverage.is_covered());
+    const Reduced_piece& piece = m_pieces[coverage.piece];
+    if(piece.on_lattice()) lattice_weights(piece, weights, m_lagrange);
+    else chebyshev_lobatto_weights(piece.degree, coverage.s, m_lagrange);
+    expand(piece, P);
   }
 
   std::size_t memory_bytes() const
   {
-    return std::size_t(m_basis.size()) * sizeof(float) + std::size_t(m_mean.size() + m_coefficients.size()) * sizeof(double);
+    return std::size_t(m_basis.size()) * sizeof(float) +
+           std::size_t(m_mean.size() + m_coefficients.size()) * sizeof(double) +
+           m_key_residuals.size() * std::size_t(m_mean.size()) * sizeof(double);
   }
 
 private:
@@ -193,12 +222,31 @@ private:
 
   bool is_time_curve() const { return m_domain == Reduced_domain::TIME_CURVE || m_K == 2; }
 
-  bool evaluate_segment(std::size_t segment, double s, Positions& P) const
+  /// The key-frame whose own weights `w` are (one weight exactly 1, the others exactly 0), or NOT_COVERED.
+  static std::size_t key_frame_of(const std::vector<double>& w)
   {
-    const Reduced_piece& piece = m_pieces[segment];
-    chebyshev_lobatto_weights(piece.degree, s, m_lagrange);
-    expand(piece, P);
-    return true;
+    std::size_t key = Reduced_coverage::NOT_COVERED;
+    for(std::size_t k = 0; k < w.size(); ++k) {
+      if(w[k] == 1. && key == Reduced_coverage::NOT_COVERED) key = k;
+      else if(w[k] != 0.) return Reduced_coverage::NOT_COVERED;
+    }
+    return key;
+  }
+
+  Reduced_coverage covered(std::size_t piece, double s, const std::vector<double>& weights) const
+  {
+    Reduced_coverage c;
+    c.piece = piece;
+    c.s = s;
+    if(key_frame_of(weights) != Reduced_coverage::NOT_COVERED) {
+      // Every piece reproduces its key-frames (see compress()).
+      c.estimated_deviation = 0.;
+      c.is_certified = true;
+      return c;
+    }
+    c.estimated_deviation = m_pieces[piece].estimated_deviation;
+    c.is_certified = c.estimated_deviation <= m_tolerance; // false for NaN: no estimate
+    return c;
   }
 
   /// The index of the sample at `weights`, computed by `full` if it is new.
@@ -320,6 +368,14 @@ private:
 
   void lattice_weights(const Reduced_piece& piece, const std::vector<double>& w, std::vector<double>& l) const
   {
+    // At a key-frame the Lagrange weights are exactly one-hot (the inverse Vandermonde matrix
+    // gives them to rounding only), so that the model reproduces the key-frame (see compress()).
+    const std::size_t key = key_frame_of(w);
+    if(key != Reduced_coverage::NOT_COVERED) {
+      l.assign(std::size_t(piece.inverse_vandermonde.cols()), 0.);
+      l[piece.key_frame_node[key]] = 1.;
+      return;
+    }
     monomials(piece, w, m_monomials);
     l.resize(std::size_t(piece.inverse_vandermonde.cols()));
     Eigen::Map<Eigen::VectorXd>(l.data(), Eigen::Index(l.size())).noalias() =
@@ -334,10 +390,14 @@ private:
     integer_tuples(m_K, L, true, points);
     integer_tuples(m_K - 1, L, false, piece.exponents);
     piece.nodes.clear();
+    piece.key_frame_node.assign(m_K, 0);
     Eigen::MatrixXd V(Eigen::Index(points.size()), Eigen::Index(points.size()));
     for(std::size_t i = 0; i < points.size(); ++i) {
       std::vector<double> w(m_K);
-      for(std::size_t k = 0; k < m_K; ++k) w[k] = double(points[i][k]) / double(L);
+      for(std::size_t k = 0; k < m_K; ++k) {
+        w[k] = double(points[i][k]) / double(L);
+        if(points[i][k] == L) piece.key_frame_node[k] = i;
+      }
       piece.nodes.push_back(sample(w, full));
       Eigen::VectorXd phi;
       monomials(piece, w, phi);
@@ -375,6 +435,13 @@ private:
   {
     const Eigen::Index N = Eigen::Index(m_samples.size());
     const Eigen::Index n3 = m_samples.front().size();
+    std::vector<std::size_t> key_samples;
+    std::vector<Eigen::VectorXd> key_positions;
+    for(std::size_t i = 0; i < m_samples.size(); ++i)
+      if(key_frame_of(m_sample_weights[i]) != Reduced_coverage::NOT_COVERED) {
+        key_samples.push_back(i);
+        key_positions.push_back(m_samples[i]);
+      }
     m_mean = Eigen::VectorXd::Zero(n3);
     for(const Eigen::VectorXd& s : m_samples) m_mean += s;
     m_mean /= double(N);
@@ -407,19 +474,45 @@ private:
       m_basis.col(c) = (u / sigma).cast<float>();
       for(Eigen::Index s = 0; s < N; ++s) m_coefficients(c, s) = sigma * vectors(s, e);
     }
+    // What the truncation and the single precision of the basis lose at the key-frames, kept
+    // in double and added with the key-frames' Lagrange weights: the model then reproduces
+    // every key-frame (its expansion there is the one computed here, to the bit), and it stays
+    // as smooth in the weights as the Lagrange weights are.
+    m_residual_of_sample.assign(m_samples.size(), Reduced_coverage::NOT_COVERED);
+    m_key_residuals.clear();
+    Positions E;
+    for(std::size_t i = 0; i < key_samples.size(); ++i) {
+      const Eigen::VectorXf a = m_coefficients.col(Eigen::Index(key_samples[i])).cast<float>();
+      m_corrections.clear();
+      expand_modes(a, E);
+      m_residual_of_sample[key_samples[i]] = m_key_residuals.size();
+      m_key_residuals.push_back(key_positions[i] - Eigen::Map<const Eigen::VectorXd>(E.data(), E.size()));
+    }
     m_samples.clear();
     m_samples.shrink_to_fit();
     m_index.clear();
   }
 
-  /// P = mean + basis * (coefficients of the piece's nodes, weighted by m_lagrange).
+  /// P = mean + basis * (coefficients of the piece's nodes, weighted by m_lagrange), plus the
+  /// key-frames' residuals with their Lagrange weights.
   void expand(const Reduced_piece& piece, Positions& P) const
   {
-    const Eigen::Index r = m_basis.cols();
     Eigen::VectorXf& a = m_mode_coefficients;
-    a.setZero(r);
-    for(std::size_t j = 0; j < piece.nodes.size(); ++j)
+    a.setZero(m_basis.cols());
+    m_corrections.clear();
+    for(std::size_t j = 0; j < piece.nodes.size(); ++j) {
       a += (m_lagrange[j] * m_coefficients.col(Eigen::Index(piece.nodes[j]))).cast<float>();
+      const std::size_t residual = m_residual_of_sample[piece.nodes[j]];
+      if(m_lagrange[j] != 0. && residual != Reduced_coverage::NOT_COVERED)
+        m_corrections.push_back({m_lagrange[j], &m_key_residuals[residual]});
+    }
+    expand_modes(a, P);
+  }
+
+  /// P = mean + basis * a + the corrections in m_corrections.
+  void expand_modes(const Eigen::VectorXf& a, Positions& P) const
+  {
+    const Eigen::Index r = m_basis.cols();
     P.resize(3, m_mean.size() / 3);
     // By blocks of rows small enough to stay in cache: one pass over the basis, vectorized over
     // the rows of each column. A block's sum lives on the stack (its size is bounded), so that
@@ -431,7 +524,9 @@ private:
       Eigen::Matrix<float, Eigen::Dynamic, 1, Eigen::ColMajor, block, 1> sum(length);
       sum.setZero();
       for(Eigen::Index c = 0; c < r; ++c) sum += a[c] * m_basis.col(c).segment(begin, length);
-      Eigen::Map<Eigen::VectorXd>(P.data() + begin, length) = m_mean.segment(begin, length) + sum.cast<double>();
+      auto out = Eigen::Map<Eigen::VectorXd>(P.data() + begin, length);
+      out = m_mean.segment(begin, length) + sum.cast<double>();
+      for(const Correction& c : m_corrections) out += c.weight * c.residual->segment(begin, length);
     });
   }
 
@@ -439,6 +534,7 @@ private:
   Time_curve m_curve = Time_curve::PIECEWISE_LINEAR;
   Reduced_domain m_domain = Reduced_domain::TIME_CURVE;
   double m_tolerance = 0., m_diagonal = 1.;
+  bool m_accepts_uncertified = false;
   std::vector<Reduced_piece> m_pieces;
   // Set-up only: the full in-betweens, their weights, and the sample of given weights.
   std::vector<Eigen::VectorXd> m_samples;
@@ -452,6 +548,16 @@ private:
   mutable std::vector<double> m_lagrange;
   mutable Eigen::VectorXd m_monomials;        // convex hull: the monomials at the weights
   mutable Eigen::VectorXf m_mode_coefficients; // the Lagrange-weighted coefficients of the nodes
+  // The key-frames' residuals (compress()) and the residual of every sample (NOT_COVERED but
+  // for the key-frames).
+  std::vector<Eigen::VectorXd> m_key_residuals;
+  std::vector<std::size_t> m_residual_of_sample;
+  struct Correction
+  {
+    double weight;
+    const Eigen::VectorXd* residual;
+  };
+  mutable std::vector<Correction> m_corrections; // of an in-between: its key-frames' residuals
 };
 
 } // namespace internal
