@@ -26,6 +26,7 @@ from ._isometric_shape_interpolation import _time_cpp_interpolate  # noqa: F401 
 from . import _isometric_shape_interpolation as _core
 
 __doc__ = _core.__doc__
+del _core
 
 # help(isi) lists the functions under the package's name, not the extension's.
 for _f in (count_self_intersecting_face_pairs, interpolate_isometrically, isometry_invariant_coordinates,

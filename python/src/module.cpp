@@ -956,6 +956,10 @@ PyObject* new_exception(py::module_& m, const char* name, PyObject* bases, const
 
 PYBIND11_MODULE(_isometric_shape_interpolation, m)
 {
+  // Every docstring starts with its own Python signature: pybind11's, with C++ types such as
+  // "handle" and the extension's module path, would only add noise to help().
+  py::options options;
+  options.disable_function_signatures();
   m.doc() = doc::module;
   m.attr("__version__") = ISI_VERSION;
   m.attr("SOLVERS") = py::tuple(py::cast(available_solvers()));

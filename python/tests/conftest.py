@@ -3,7 +3,8 @@
 #
 # Run from the repository root:  PYTHONPATH=build/python /usr/bin/python3 -m pytest -q python/tests
 # ISI_PYTHON_BUILD_DIR=<dir holding isometric_shape_interpolation/> may replace PYTHONPATH;
-# ISI_TOOL=<path of isometric_interpolation> chooses the tool (default: build*/bin/).
+# ISI_TOOL=<path of isometric_interpolation> chooses the tool (default: <build>/bin/ of the module,
+# else the newest build*/bin/); the tests that need it are skipped, with a message, without it.
 import glob
 import os
 import subprocess
@@ -36,10 +37,17 @@ _add_module_path()
 
 
 def tool_path():
-    """The command-line tool, or None: $ISI_TOOL, else the newest build*/bin/isometric_interpolation."""
+    """The command-line tool, or None: $ISI_TOOL, else the one of the build tree the module comes
+    from (<build>/python -> <build>/bin), else the newest build*/bin/isometric_interpolation."""
     tool = os.environ.get("ISI_TOOL")
     if tool:
         return tool if os.access(tool, os.X_OK) else None
+    import isometric_shape_interpolation as isi
+
+    build = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(isi.__file__))))
+    same_build = os.path.join(build, "bin", "isometric_interpolation")
+    if os.access(same_build, os.X_OK):
+        return same_build
     candidates = [p for p in glob.glob(os.path.join(ROOT, "build*", "bin", "isometric_interpolation"))
                   if os.access(p, os.X_OK)]
     return max(candidates, key=os.path.getmtime) if candidates else None
