@@ -83,3 +83,29 @@ def test_one_object_shared_by_threads_is_serialized():
     for t in threads:
         t.join()
     assert not failures
+
+
+def test_a_python_thread_runs_during_one_long_call():
+    """Within one call (the reduced model's precomputation: many full solves), another Python
+    thread keeps running: the call does not hold the GIL."""
+    V0, F = bent_tube(40, 80)
+    V1, _ = bent_tube(40, 80, bend=2.0)
+    interpolation = isi.Interpolation(F, [V0, V1])
+    ticks = [0]
+    done = threading.Event()
+
+    def counter():
+        while not done.is_set():
+            ticks[0] += 1
+            time.sleep(0.0005)
+
+    ticking = threading.Thread(target=counter)
+    ticking.start()
+    time.sleep(0.01)
+    before, start = ticks[0], time.perf_counter()
+    interpolation.precompute_reduced_model(tolerance=1e-9)  # one call, the whole sample budget
+    during, seconds = ticks[0] - before, time.perf_counter() - start
+    done.set()
+    ticking.join()
+    # Holding the GIL, the counter would get at most a tick per switch interval (5 ms).
+    assert during > 3 * seconds / 0.005 or during > 50, (during, seconds)
