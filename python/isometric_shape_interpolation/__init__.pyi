@@ -56,7 +56,7 @@ class Interpolation:
     def __init__(
         self,
         F: _Faces,
-        key_frames: Sequence[_Vertices] = ...,
+        key_frames: Union[Sequence[_Vertices], npt.NDArray[Any]] = ...,
         number_of_vertices: Optional[int] = ...,
         *,
         time_curve: Literal["linear", "cubic"] = ...,

@@ -111,7 +111,8 @@ Example:
 constexpr const char* init = R"(Interpolation(F, key_frames=(), number_of_vertices=None, **options)
 
 F: (m, 3) integer array of triangles (any integer dtype, C or Fortran order).
-key_frames: a sequence of (n, 3) float64/float32 arrays, added in order (add_key_frame()).
+key_frames: a sequence of (n, 3) float64/float32 arrays, or a (K, n, 3) array, added in order
+  (add_key_frame()).
 number_of_vertices: n when no key-frame is given and vertices beyond F's largest index exist.
 **options: see help(isometric_shape_interpolation); e.g. time_curve="cubic", solver="sparselu".
 Raises InvalidInput on a bad F, key-frame or option value, TypeError on an unknown option.)";

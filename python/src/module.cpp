@@ -601,8 +601,11 @@ public:
   {
     std::vector<py::object> frames;
     if(!key_frames.is_none()) {
-      if(py::isinstance<py::array>(key_frames))
-        throw py::type_error("key_frames must be a sequence of (n, 3) arrays (a list or tuple), not one array");
+      // One (n, 3) array would be iterated as n key-frames of shape (3,): refused by name. A
+      // stacked (K, n, 3) array is K key-frames.
+      if(py::isinstance<py::array>(key_frames) && py::reinterpret_borrow<py::array>(key_frames).ndim() != 3)
+        throw py::type_error("key_frames must be a sequence of (n, 3) arrays or a (K, n, 3) array, not an array of shape " +
+                             shape_text(py::reinterpret_borrow<py::array>(key_frames)));
       for(py::handle k : key_frames) frames.push_back(py::reinterpret_borrow<py::object>(k));
     }
     std::optional<std::size_t> n;

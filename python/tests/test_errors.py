@@ -70,6 +70,15 @@ def test_bad_key_frames(mesh, bad, message):
     assert interpolation.interpolate(0.5).shape == V0.shape
 
 
+def test_key_frames_as_one_array(mesh):
+    F, V0, V1 = mesh
+    stacked = isi.Interpolation(F, np.stack([V0, V1]))
+    assert stacked.number_of_key_frames == 2
+    assert np.array_equal(stacked.interpolate(0.5), isi.Interpolation(F, [V0, V1]).interpolate(0.5))
+    with pytest.raises(TypeError, match="key_frames"):
+        isi.Interpolation(F, V0)
+
+
 def test_bad_key_frames_in_the_functions(mesh):
     F, V0, V1 = mesh
     with pytest.raises(isi.InvalidInput, match="vertices"):
