@@ -9,6 +9,7 @@ option(ISI_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(ISI_BUILD_DOC "Add the documentation target and its test when doxygen is found" ON)
 option(ISI_BUILD_FUZZER "Build the libFuzzer target over the key-frame readers (needs clang)" OFF)
 option(ISI_BUILD_PYTHON "Build the Python module (needs pybind11, Python 3 development files and NumPy)" ON)
+option(ISI_BUILD_BLENDER "Package the Blender add-on isometric_shape_keys.zip (needs the Python module)" ON)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   # CGAL warns on an empty or Debug build type; tests are numerically heavy.
@@ -73,6 +74,9 @@ endif()
 # python/CMakeLists.txt itself returns, with a message, when pybind11 or NumPy is not found.
 if(ISI_BUILD_PYTHON AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/python/CMakeLists.txt)
   add_subdirectory(python)
+endif()
+if(ISI_BUILD_BLENDER AND TARGET _isometric_shape_interpolation AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/blender/CMakeLists.txt)
+  add_subdirectory(blender)
 endif()
 if(ISI_BUILD_TESTS)
   add_subdirectory(test/Isometric_shape_interpolation)
