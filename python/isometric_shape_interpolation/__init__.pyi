@@ -34,9 +34,12 @@ class Report(TypedDict):
     placement_weights: list[list[float]]
     used_reduced_model: bool
     reduced_model_choice: str
+    reduced_model_is_certified: bool
+    reduced_model_estimated_deviation: float
 
 class ReducedModelReport(TypedDict):
     number_of_samples: int
+    sample_budget: int
     number_of_modes: int
     degrees: list[int]
     estimated_max_deviation: float
@@ -86,6 +89,7 @@ class Interpolation:
         domain: Literal["time_curve", "convex_hull"] = ...,
         tolerance: float = ...,
         max_samples: int = ...,
+        accept_uncertified: bool = ...,
     ) -> ReducedModelReport: ...
     def clear_reduced_model(self) -> None: ...
     @property

@@ -85,7 +85,8 @@ Methods:
   blend_painted(W, *, out=None) -> V       per-vertex weights W, (n, K), rows summing to 1
   time_weights(t) -> (K,) array            the weights interpolate(t) blends with
   blended_coordinates(weights) -> (E, 3)   the target (length, dihedral, in-plane) per edge
-  precompute_reduced_model(*, domain="time_curve", tolerance=1e-3, max_samples=27) -> dict
+  precompute_reduced_model(*, domain="time_curve", tolerance=1e-3, max_samples=0,
+                           accept_uncertified=False) -> dict
   clear_reduced_model()
 Properties: number_of_key_frames, has_reduced_model, report (the last in-between's, a dict),
   options (a dict), edges (E, 2), number_of_vertices, number_of_faces, number_of_edges,
@@ -158,17 +159,19 @@ property edges) its length, dihedral angle and in-plane angle. The target of
 measure_distortion(V, F, target_coordinates=...).)";
 
 constexpr const char* precompute_reduced_model =
-  R"(precompute_reduced_model(*, domain="time_curve", tolerance=1e-3, max_samples=27) -> dict
+  R"(precompute_reduced_model(*, domain="time_curve", tolerance=1e-3, max_samples=0, accept_uncertified=False) -> dict
 
 The interactive mode: full in-betweens at the nodes of a polynomial interpolation over the
 weights of domain ("time_curve": interpolate(t) for t in [0, K-1]; "convex_hull": every blend
 with non-negative weights), refined until the estimated deviation is at most tolerance (a
-fraction of key-frame 0's bounding-box diagonal) or max_samples in-betweens were computed,
-then compressed. From then on every in-between it covers costs a matrix-vector product. The
-polish is not part of the model. Returns the C++ Reduced_model_report as a dict:
-number_of_samples, number_of_modes, degrees (list), estimated_max_deviation,
-reached_tolerance, memory_bytes, seconds. Raises InvalidInput with fewer than two key-frames,
-a bad tolerance or too few samples allowed.)";
+fraction of key-frame 0's bounding-box diagonal) or max_samples in-betweens were computed (0:
+the library's budget, max(27, 13 (K-1) + 1)), then compressed. From then on every in-between it
+covers costs a matrix-vector product; where the model's estimated deviation is above the
+tolerance (the budget ran out), the in-betweens are full solves unless accept_uncertified, and
+report["reduced_model_choice"] says why. The polish is not part of the model. Returns the C++
+Reduced_model_report as a dict: number_of_samples, sample_budget, number_of_modes, degrees
+(list), estimated_max_deviation, reached_tolerance, memory_bytes, seconds. Raises InvalidInput
+with fewer than two key-frames, a bad tolerance or too few samples allowed.)";
 
 constexpr const char* clear_reduced_model = R"(Drops the reduced model: every in-between is a full solve again.)";
 constexpr const char* has_reduced_model = R"(Whether a reduced model is in use.)";
@@ -187,7 +190,8 @@ frame_solver_used ("cg" or "direct"), frame_solver_choice, used_direct_frame_sol
 polish_iterations, polish_factorizations, polish_solver_choice, polish_initial_energy,
 polish_final_energy, polish_energies, number_of_flipped_faces,
 number_of_self_intersecting_face_pairs (None unless count_self_intersections=True),
-placement_weights (one row per connected component), used_reduced_model, reduced_model_choice.)";
+placement_weights (one row per connected component), used_reduced_model, reduced_model_choice,
+reduced_model_is_certified, reduced_model_estimated_deviation (NaN when the model was not used).)";
 
 constexpr const char* options = R"(The options of the object as a dict, every option with its value (the keyword names and values).)";
 

@@ -565,6 +565,8 @@ py::dict report_dict(const ISI::Report& r, bool counts_self_intersections)
   d["placement_weights"] = r.placement_weights;
   d["used_reduced_model"] = r.used_reduced_model;
   d["reduced_model_choice"] = r.reduced_model_choice;
+  d["reduced_model_is_certified"] = r.reduced_model_is_certified;
+  d["reduced_model_estimated_deviation"] = r.reduced_model_estimated_deviation;
   return d;
 }
 
@@ -572,6 +574,7 @@ py::dict reduced_report_dict(const ISI::Reduced_model_report& r)
 {
   py::dict d;
   d["number_of_samples"] = r.number_of_samples;
+  d["sample_budget"] = r.sample_budget;
   d["number_of_modes"] = r.number_of_modes;
   d["degrees"] = r.degrees;
   d["estimated_max_deviation"] = r.estimated_max_deviation;
@@ -717,12 +720,14 @@ public:
     return result;
   }
 
-  py::dict precompute_reduced_model(py::handle domain, py::handle tolerance, py::handle max_samples)
+  py::dict precompute_reduced_model(py::handle domain, py::handle tolerance, py::handle max_samples,
+                                    py::handle accept_uncertified)
   {
     ISI::Reduced_model_options o;
     o.domain = reduced_domains.parse("domain", domain);
     o.tolerance = read_number(tolerance, "tolerance");
     o.max_samples = read_count("max_samples", max_samples, 0);
+    o.accept_uncertified = read_flag("accept_uncertified", accept_uncertified);
     ISI::Reduced_model_report r;
     {
       py::gil_scoped_release release;
@@ -1008,7 +1013,11 @@ PYBIND11_MODULE(_isometric_shape_interpolation, m)
     .def("time_weights", &Interpolation::time_weights, py::arg("t"), doc::time_weights)
     .def("blended_coordinates", &Interpolation::blended_coordinates, py::arg("weights"), doc::blended_coordinates)
     .def("precompute_reduced_model", &Interpolation::precompute_reduced_model, py::kw_only(),
-         py::arg("domain") = "time_curve", py::arg("tolerance") = 1e-3, py::arg("max_samples") = 27,
+         // The C++ defaults, so that the two cannot drift apart.
+         py::arg("domain") = reduced_domains.name_of(ISI::Reduced_model_options().domain),
+         py::arg("tolerance") = ISI::Reduced_model_options().tolerance,
+         py::arg("max_samples") = ISI::Reduced_model_options().max_samples,
+         py::arg("accept_uncertified") = ISI::Reduced_model_options().accept_uncertified,
          doc::precompute_reduced_model)
     .def("clear_reduced_model", &Interpolation::clear_reduced_model, doc::clear_reduced_model)
     .def_property_readonly("has_reduced_model", &Interpolation::has_reduced_model, doc::has_reduced_model)

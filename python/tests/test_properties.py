@@ -63,20 +63,37 @@ def test_reduced_model_is_close_to_the_full_solve(tube, domain, tolerance):
     reduced = isi.Interpolation(F, frames)
     report = reduced.precompute_reduced_model(domain=domain, tolerance=tolerance)
     assert report["reached_tolerance"]
-    assert set(report) == {"number_of_samples", "number_of_modes", "degrees", "estimated_max_deviation",
-                           "reached_tolerance", "memory_bytes", "seconds"}
+    assert set(report) == {"number_of_samples", "sample_budget", "number_of_modes", "degrees",
+                           "estimated_max_deviation", "reached_tolerance", "memory_bytes", "seconds"}
     assert reduced.has_reduced_model
     scale = diagonal(frames[0])
     for t in (0.1, 0.5, 1.3, 1.9):
         V = reduced.interpolate(t)
         assert reduced.report["used_reduced_model"]
         assert reduced.report["reduced_model_choice"] == "the reduced model"
+        assert reduced.report["reduced_model_is_certified"]
+        assert reduced.report["reduced_model_estimated_deviation"] <= tolerance
         assert np.max(np.linalg.norm(V - full.interpolate(t), axis=1)) < max(1e-3, tolerance) * scale
     reduced.interpolate(2.5)  # outside [0, K-1]: a full solve, and the report says why
     assert not reduced.report["used_reduced_model"]
+    assert np.isnan(reduced.report["reduced_model_estimated_deviation"])
     reduced.clear_reduced_model()
     assert not reduced.has_reduced_model
     assert np.array_equal(reduced.interpolate(0.5), full.interpolate(0.5))
+
+
+def test_uncertified_reduced_model_is_used_only_when_accepted(tube):
+    F, frames = tube
+    interpolation = isi.Interpolation(F, frames)
+    report = interpolation.precompute_reduced_model(domain="convex_hull", tolerance=1e-9, max_samples=3)
+    assert not report["reached_tolerance"] and report["sample_budget"] == 3
+    interpolation.interpolate(0.5)
+    assert not interpolation.report["used_reduced_model"]
+    assert "tolerance" in interpolation.report["reduced_model_choice"]
+    interpolation.precompute_reduced_model(domain="convex_hull", tolerance=1e-9, max_samples=3,
+                                           accept_uncertified=True)
+    interpolation.interpolate(0.5)
+    assert interpolation.report["used_reduced_model"] and not interpolation.report["reduced_model_is_certified"]
 
 
 def test_out_receives_the_result(tube):
