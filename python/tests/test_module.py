@@ -60,3 +60,23 @@ def test_example_writes_the_sequence_and_the_plot(demo_dir, tmp_path):
     assert result.returncode == 0, result.stderr
     assert sorted(os.listdir(out)) == ["edge_error.png"] + ["frame_%04d.off" % k for k in range(5)]
     assert open(os.path.join(out, "edge_error.png"), "rb").read(8) == b"\x89PNG\r\n\x1a\n"
+
+
+def cpp_fields(header, struct):
+    """The data members of `struct` in the C++ header, in order."""
+    text = open(os.path.join(ROOT, "include", "CGAL", "Isometric_shape_interpolation", header)).read()
+    body = re.search(r"struct %s\s*\{(.*?)\n\};" % struct, text, re.S).group(1)
+    return re.findall(r"^\s+[\w:<>, ]+?\s+(\w+)\s*(?:=[^;]*)?;", body, re.M)
+
+
+def test_dicts_have_the_cpp_field_names(tube):
+    F, frames = tube
+    interpolation = isi.Interpolation(F, frames[:2])
+    interpolation.interpolate(0.5)
+    assert list(interpolation.report) == cpp_fields("Report.h", "Report")
+    reduced = interpolation.precompute_reduced_model()
+    assert sorted(reduced) == sorted(cpp_fields("Reduced_model.h", "Reduced_model_report"))
+    distortion = isi.measure_distortion(frames[0], F, target_vertices=frames[0])
+    assert list(distortion) == cpp_fields("measure_distortion.h", "Distortion")
+    options = cpp_fields("Options.h", "Options")
+    assert sorted(options) == sorted(n for n in isi.OPTION_NAMES if n != "solver")
