@@ -71,6 +71,12 @@ class IsometricShapeKeysSettings(bpy.types.PropertyGroup):
         "fraction of the Basis' bounding-box diagonal; where its estimate is above, a full solve runs",
         default=1e-3, min=1e-6, max=0.1, precision=6, step=0.01, options=set(),
         update=_settings_changed)
+    max_samples: bpy.props.IntProperty(
+        name="Samples",
+        description="Most full solves the interactive model may spend. Over the blends of K keys "
+        "it needs about 10 for two, 45 for three, many more beyond: where it stops short of the "
+        "tolerance, full solves run instead (the panel says so)",
+        default=64, min=3, max=1000, options=set(), update=_settings_changed)
     message: bpy.props.StringProperty(
         name="Problem", description="Why the isometric mix is not shown (empty when it is)",
         default="", options=set())
@@ -270,7 +276,7 @@ def ensure_model(obj, check_data=False, progress=None):
             raise
     settings = obj.isometric_shape_keys
     if settings.interactive:
-        if model.reduced is None or model.reduced_tolerance != settings.tolerance:
+        if model.reduced is None or model.reduced_tolerance != (settings.tolerance, settings.max_samples):
             precompute(obj, model)
     elif model.reduced is not None:
         model.interp.clear_reduced_model()
@@ -283,12 +289,14 @@ def precompute(obj, model):
     weights, the sliders' usual range). The module releases the GIL, so the precomputation
     runs on a thread while this one moves the progress indicator."""
     tolerance = obj.isometric_shape_keys.tolerance
+    max_samples = obj.isometric_shape_keys.max_samples
     wm = bpy.context.window_manager
     result = {}
 
     def work():
         try:
-            result["report"] = model.interp.precompute_reduced_model(domain="convex_hull", tolerance=tolerance)
+            result["report"] = model.interp.precompute_reduced_model(domain="convex_hull", tolerance=tolerance,
+                                                                         max_samples=max_samples)
         except Exception as e:  # handed to the main thread
             result["error"] = e
 
@@ -296,8 +304,8 @@ def precompute(obj, model):
         t0 = time.perf_counter()
         model.interp.blend(np.full(len(model.names), 1.0 / len(model.names)))
         model.full_solve_seconds = time.perf_counter() - t0
-    # The budget is 27 samples at most; the indicator counts them by the time one solve takes.
-    expected = max(0.05, 27 * model.full_solve_seconds)
+    # The module reports no progress: the indicator counts the budget by the time one solve takes.
+    expected = max(0.05, max_samples * model.full_solve_seconds)
     wm.progress_begin(0, 100)
     try:
         worker = threading.Thread(target=work, name="isometric_shape_keys precompute")
@@ -312,7 +320,7 @@ def precompute(obj, model):
         e = result["error"]
         raise Problem(explain(str(e), model) if isinstance(e, isi.Error) else "precomputation failed: %s" % e)
     model.reduced = result["report"]
-    model.reduced_tolerance = tolerance
+    model.reduced_tolerance = (tolerance, max_samples)
     model.last_state = None
 
 

@@ -45,6 +45,7 @@ class DATA_PT_isometric_shape_keys(bpy.types.Panel):
         sub = row.row()
         sub.active = settings.interactive
         sub.prop(settings, "tolerance", text="Tolerance")
+        sub.prop(settings, "max_samples", text="Samples")
 
         if settings.message:
             box = layout.box()
@@ -69,8 +70,9 @@ class DATA_PT_isometric_shape_keys(bpy.types.Panel):
                 box.label(text="Interactive model: %d samples, %d modes, %.1f MB, %.1f s"
                           % (r["number_of_samples"], r["number_of_modes"], r["memory_bytes"] / 1e6, r["seconds"]))
                 if not r["reached_tolerance"]:
-                    box.label(text="Its estimate is above the tolerance (%s): full solves run instead"
+                    box.label(text="Its estimate (%s) is above the tolerance: full solves run instead;"
                               % _percent(r["estimated_max_deviation"]), icon="ERROR")
+                    box.label(text="raise Samples or Tolerance.")
             solve = status.get("solve")
             if solve == "reduced":
                 box.label(text="Last update: interactive model, %.1f ms" % (1e3 * status["seconds"]))
