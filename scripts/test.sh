@@ -2,7 +2,8 @@
 # The test command: installs missing Debian packages, builds in build/, runs every test.
 # Exits non-zero on any failure. Re-running reuses the builds.
 #  1. ctest over the whole build (library, tool, examples, benchmarks' quick modes, manual);
-#  2. the Python module's tests with pytest, on Debian's Python;
+#  2. the Python module's tests with pytest, on Debian's Python, then the Blender add-on's
+#     headless tests (skipped when blender is missing);
 #  3. when CGAL 6 lies beside the repository (../shared/cgal-6.1.1), a second build against it
 #     with CGAL_NO_DEPRECATED_CODE (build-cgal6/): the examples, the tool and its tests, the core
 #     unit tests, and the tool's demo output compared with the first build's;
@@ -21,6 +22,17 @@ if [ -d "$root/build/python" ]; then
 else
   echo "build/python not found: the module was not built (pybind11 or NumPy missing?)" >&2
   exit 1
+fi
+
+echo "== the Blender add-on's headless tests (blender/tests/run_tests.py)"
+if ! command -v blender > /dev/null; then
+  echo "blender not found: the add-on's tests are skipped (Debian: apt-get install blender)"
+elif [ ! -f "$root/build/blender/isometric_shape_keys.zip" ]; then
+  echo "build/blender/isometric_shape_keys.zip not found: the add-on was not packaged" >&2
+  exit 1
+else
+  blender -b --factory-startup --python-exit-code 1 --python "$root/blender/tests/run_tests.py" -- \
+    --zip "$root/build/blender/isometric_shape_keys.zip"
 fi
 
 cgal6=${ISI_CGAL6_DIR:-$root/../shared/cgal-6.1.1}
