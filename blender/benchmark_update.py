@@ -5,9 +5,10 @@
     blender -b --factory-startup --python blender/benchmark_update.py -- \
         --zip <build>/blender/isometric_shape_keys.zip [--faces 100000] [--moves 40]
 
-One update = set a key's value, evaluate the depsgraph, read the evaluated vertices
-(foreach_get), timed by the wall clock, the same way for Blender's own mix, for the isometric
-mix with the interactive (reduced) model and, unless --no-full, for the full solve. The mesh is
+One update = set the keys' values, evaluate the depsgraph, read the evaluated vertices
+(foreach_get), timed by the wall clock, the same way for Blender's own mix (one object) and for
+the isometric mix with the interactive (reduced) model (a copy beside it), move after move in
+turns; then, unless --no-full, for the full solve. The mesh is
 a triangulated tube of about --faces triangles bent by one key and twisted by another; the
 values moved stay in the convex hull of the keys, where the interactive model serves. Like
 tests/run_tests.py it installs the add-on into a temporary user directory.
@@ -62,7 +63,7 @@ from isometric_shape_keys import core  # noqa: E402
 def build_mesh(faces):
     # faces = 2 * around * along, with along ~ 4 * around for a limb-like tube.
     around = max(8, int(round(math.sqrt(faces / 8))))
-    along = max(4, int(round(faces / (2 * around))))
+    along = max(4, int(math.ceil(faces / (2 * around))))
     length, radius = 4.0, 0.25
     i, j = np.meshgrid(np.arange(along + 1), np.arange(around), indexing="ij")
     a = 2 * math.pi * j / around
@@ -95,19 +96,25 @@ def build_mesh(faces):
     return obj
 
 
-def time_updates(obj, values):
+def update(obj, vb, vt, out):
     keys = obj.data.shape_keys.key_blocks
-    n = len(obj.data.vertices)
-    out = np.empty(3 * n, np.float32)
-    times = []
+    t0 = time.perf_counter()
+    keys["Bend"].value = vb
+    if "Twist" in keys:
+        keys["Twist"].value = vt
+    dg = bpy.context.evaluated_depsgraph_get()
+    obj.evaluated_get(dg).data.vertices.foreach_get("co", out)
+    return time.perf_counter() - t0
+
+
+def time_updates(objs, values):
+    """Per object the time of each move; the objects take turns, so that the machine's drift
+    (others' jobs on a shared machine) falls on all of them alike."""
+    out = np.empty(3 * len(objs[0].data.vertices), np.float32)
+    times = [[] for _ in objs]
     for vb, vt in values:
-        t0 = time.perf_counter()
-        keys["Bend"].value = vb
-        if "Twist" in keys:
-            keys["Twist"].value = vt
-        dg = bpy.context.evaluated_depsgraph_get()
-        obj.evaluated_get(dg).data.vertices.foreach_get("co", out)
-        times.append(time.perf_counter() - t0)
+        for k, obj in enumerate(objs):
+            times[k].append(update(obj, vb, vt, out))
     return times
 
 
@@ -121,14 +128,14 @@ def ms(ts):
     return 1e3 * statistics.median(ts)
 
 
+linear_obj = build_mesh(ARGS.faces)
+linear_obj.name = "Linear"
 obj = build_mesh(ARGS.faces)
+obj.location.x = 3.0
 settings = obj.isometric_shape_keys
 print("mesh: %d vertices, %d triangles, keys %s (bend %g, twist %g degrees)"
       % (len(obj.data.vertices), len(obj.data.polygons), [k.name for k in obj.data.shape_keys.key_blocks],
          ARGS.bend, ARGS.twist))
-time_updates(obj, values(3, 0))  # warm-up
-linear = time_updates(obj, values(ARGS.moves, 1))
-
 t0 = time.perf_counter()
 settings.interactive = True
 settings.enabled = True
@@ -140,22 +147,18 @@ if settings.message:
 print("interactive model: set-up %.1f s (%d samples, %d modes, estimated deviation %.2e, %.1f MB)"
       % (setup, model.reduced["number_of_samples"], model.reduced["number_of_modes"],
          model.reduced["estimated_max_deviation"], model.reduced["memory_bytes"] / 1e6))
-time_updates(obj, values(3, 2))
-reduced = time_updates(obj, values(ARGS.moves, 3))
+time_updates([linear_obj, obj], values(3, 0))  # warm-up
+linear, reduced = time_updates([linear_obj, obj], values(ARGS.moves, 1))
 used = model.status.get("solve")
-settings.enabled = False
-linear2 = time_updates(obj, values(ARGS.moves, 4))  # Blender's again, to see the drift of the machine
-lin = ms(linear + linear2)
-print("Blender linear mix:   %8.2f ms per update (median of %d; first half %.2f, second %.2f)"
-      % (lin, 2 * ARGS.moves, ms(linear), ms(linear2)))
+lin = ms(linear)
+print("Blender linear mix:   %8.2f ms per update (median of %d)" % (lin, len(linear)))
 print("isometric, reduced:   %8.2f ms per update (median of %d; last update: %s)  ratio %.2f"
-      % (ms(reduced), ARGS.moves, used, ms(reduced) / lin))
+      % (ms(reduced), len(reduced), used, ms(reduced) / lin))
 if not ARGS.no_full:
     settings.interactive = False
-    settings.enabled = True
-    full = time_updates(obj, values(max(3, ARGS.moves // 8), 5))
+    linear_f, full = time_updates([linear_obj, obj], values(max(3, ARGS.moves // 8), 5))
     print("isometric, full:      %8.2f ms per update (median of %d)  ratio %.1f"
-          % (ms(full), len(full), ms(full) / lin))
+          % (ms(full), len(full), ms(full) / ms(linear_f)))
 ok = ms(reduced) <= 3 * lin and used == "reduced"
 print("interactive update within 3x Blender's: %s" % ("yes" if ok else "NO"))
 sys.stdout.flush()

@@ -2,10 +2,13 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """When the correction keys are brought up to date, and kept out of saved files.
 
-depsgraph_update_post sees slider moves and drivers, frame_change_post the timeline. Blender
-evaluates the changes a handler tags in a second pass without calling the handlers again, so
-writing the correction key from a handler does not recurse; the guard covers the calls the
-add-on makes itself (adding a key, reading the depsgraph), and an unchanged state is skipped.
+depsgraph_update_pre sees a slider move before Blender evaluates it: the key written then is
+part of that one evaluation, so a move costs one evaluation, not two. Drivers and animation are
+known only after the evaluation: depsgraph_update_post and frame_change_post compare the
+evaluated values with those of the key and write it again where they differ. Blender evaluates
+what a post handler tags in a second pass without calling the handlers again, so this does not
+recurse; the guard covers the calls the add-on makes itself (adding a key, reading the
+depsgraph), and an unchanged state is skipped.
 """
 
 import traceback
@@ -21,13 +24,23 @@ _saved = []             # objects whose correction a save took off, restored aft
 _pending_quality = set()
 
 
-def _objects(scene):
+def _objects(scene, without_drivers=False):
     if scene is None:
         return []
     try:
-        return [o for o in scene.objects if o.type == "MESH" and o.isometric_shape_keys.enabled]
+        objs = [o for o in scene.objects if o.type == "MESH" and o.isometric_shape_keys.enabled]
     except ReferenceError:
         return []
+    if without_drivers:
+        # Before the evaluation a driven value is last evaluation's: a solve for it is wasted.
+        objs = [o for o in objs if not _has_drivers(o)]
+    return objs
+
+
+def _has_drivers(obj):
+    key = obj.data.shape_keys
+    ad = key.animation_data if key is not None else None
+    return ad is not None and len(ad.drivers) > 0
 
 
 def _safe_update(obj, depsgraph, **kw):
@@ -50,14 +63,14 @@ def _safe_update(obj, depsgraph, **kw):
     return wrote
 
 
-def update_scene(scene, depsgraph, **kw):
+def update_scene(scene, depsgraph, before_evaluation=False, **kw):
     global _busy
     if _busy or _suspended:
         return False
     _busy = True
     wrote = False
     try:
-        for obj in _objects(scene):
+        for obj in _objects(scene, without_drivers=before_evaluation):
             wrote |= _safe_update(obj, depsgraph, **kw)
     finally:
         _busy = False
@@ -122,6 +135,12 @@ def _quality_timer():
                 model.quality = None
     _redraw()
     return None
+
+
+@persistent
+def on_depsgraph_update_pre(scene, *args):
+    # The original values are the user's latest; the depsgraph is not evaluated yet.
+    update_scene(scene, None, before_evaluation=True)
 
 
 @persistent
@@ -203,6 +222,7 @@ def _first_refresh():
 
 
 _handlers = (
+    (bpy.app.handlers.depsgraph_update_pre, on_depsgraph_update_pre),
     (bpy.app.handlers.depsgraph_update_post, on_depsgraph_update),
     (bpy.app.handlers.frame_change_post, on_frame_change),
     (bpy.app.handlers.save_pre, on_save_pre),

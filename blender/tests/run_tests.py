@@ -500,6 +500,31 @@ def timeline_follows_animated_values():
 
 
 @test
+def driven_value_follows_its_driver():
+    clear_scene()
+    obj = bent_tube(along=12, around=10)
+    obj["ctrl"] = 0.2
+    fc = obj.data.shape_keys.key_blocks["Bend"].driver_add("value")
+    drv = fc.driver
+    drv.type = "SCRIPTED"
+    drv.expression = "ctrl * 1.5"  # a simple expression: no Python auto-run needed
+    var = drv.variables.new()
+    var.name = "ctrl"
+    var.targets[0].id = obj
+    var.targets[0].data_path = '["ctrl"]'
+    enable(obj)
+    Vk, F = keys_of(obj)
+    interp = isi.Interpolation(F, Vk)
+    for c in (0.2, 0.4, 0.6):
+        obj["ctrl"] = c
+        obj.update_tag()
+        mix = evaluated(obj)
+        v = obj.data.shape_keys.evaluated_get(bpy.context.evaluated_depsgraph_get()).key_blocks["Bend"].value
+        check(abs(v - 1.5 * c) < 1e-6, "driven value %g for %g" % (v, c))
+        assert_close(mix, interp.blend([1 - v, v]), "driven value %g" % v)
+
+
+@test
 def bake_point_cache_and_modifier():
     clear_scene()
     obj, kb = animated_tube(frames=(3, 14))
