@@ -20,3 +20,25 @@ isi_prepare() { # isi_prepare BUILD_DIR TARGET
   fi
   cmake --build "$build" -j2 --target "$target"
 }
+
+# isi_parse_arguments NAME ARGUMENTS...: sets `build` (--build DIR, default <repo>/build-bench),
+# `out` (--out DIR, default <build>/benchmark-results/NAME, made), `fig` (--fig DIR, for report.py)
+# and `args` (the rest, in order).
+isi_parse_arguments() {
+  local name="$1"
+  shift
+  build="$root/build-bench"
+  out=""
+  fig=()
+  args=()
+  while [ $# -gt 0 ]; do
+    case "$1" in
+      --build) build="$2"; shift 2 ;;
+      --out) out="$2"; shift 2 ;;
+      --fig) fig=(--fig "$2"); shift 2 ;;
+      *) args+=("$1"); shift ;;
+    esac
+  done
+  [ -n "$out" ] || out="$build/benchmark-results/$name"
+  mkdir -p "$out"
+}

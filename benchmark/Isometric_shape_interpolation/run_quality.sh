@@ -10,20 +10,7 @@
 # there (the README's are in benchmark/Isometric_shape_interpolation/fig).
 set -euo pipefail
 source "$(dirname "$0")/common.sh"
-build="$root/build-bench"
-out=""
-fig=()
-args=()
-while [ $# -gt 0 ]; do
-  case "$1" in
-    --build) build="$2"; shift 2 ;;
-    --out) out="$2"; shift 2 ;;
-    --fig) fig=(--fig "$2"); shift 2 ;;
-    *) args+=("$1"); shift ;;
-  esac
-done
-[ -n "$out" ] || out="$build/benchmark-results/quality"
-mkdir -p "$out"
+isi_parse_arguments quality "$@"
 isi_prepare "$build" quality
 "$build/bin/quality" --out "$out" ${args[@]+"${args[@]}"}
 "$python" "$here/report.py" quality "$out" ${fig[@]+"${fig[@]}"}

@@ -10,23 +10,13 @@
 # writes a small copy of the plot there (the README's is in benchmark/Isometric_shape_interpolation/fig).
 set -euo pipefail
 source "$(dirname "$0")/common.sh"
-build="$root/build-bench"
-out=""
-fig=()
+isi_parse_arguments speed "$@"
 sizes="${ISI_SPEED_SIZES:-1k,10k,100k,400k}"
-args=()
-while [ $# -gt 0 ]; do
-  case "$1" in
-    --build) build="$2"; shift 2 ;;
-    --out) out="$2"; shift 2 ;;
-    --fig) fig=(--fig "$2"); shift 2 ;;
-    --sizes) sizes="$2"; shift 2 ;;
-    *) args+=("$1"); shift ;;
-  esac
+rest=()
+for ((i = 0; i < ${#args[@]}; ++i)); do
+  if [ "${args[$i]}" = --sizes ]; then sizes="${args[$((i + 1))]}"; i=$((i + 1)); else rest+=("${args[$i]}"); fi
 done
-[ -n "$out" ] || out="$build/benchmark-results/speed"
-mkdir -p "$out"
 isi_prepare "$build" speed
 "$build/bin/speed" --isi_sizes="$sizes" --isi_memory --isi_check --isi_memory_out="$out/speed_memory.json" \
-  --benchmark_out="$out/speed.json" --benchmark_out_format=json ${args[@]+"${args[@]}"}
+  --benchmark_out="$out/speed.json" --benchmark_out_format=json ${rest[@]+"${rest[@]}"}
 "$python" "$here/report.py" speed "$out" ${fig[@]+"${fig[@]}"}

@@ -14,6 +14,7 @@
 #include <isi_support/write_mesh.h>
 
 #include <CGAL/Isometric_shape_interpolation/Options.h>
+#include <CGAL/Isometric_shape_interpolation/Reduced_model.h>
 
 #include <cerrno>
 #include <cmath>
@@ -66,6 +67,9 @@ struct Arguments
   CGAL::Isometric_interpolation::Options options = tool_options();
   bool reduced = false;       // --reduced: the shapes from the reduced model
   bool reduced_check = false; // --reduced-check: and each compared with the full solve
+  // --reduced-tolerance and --reduced-uncertified: the reduced model's tolerance, and whether it
+  // is used where it could not reach it.
+  CGAL::Isometric_interpolation::Reduced_model_options reduced_options;
   bool is_quiet = false;
   bool wants_help = false;
   bool wants_version = false;
@@ -233,6 +237,17 @@ inline const std::vector<Option_spec>& option_table()
                                           "and report its deviation (rms and largest vertex distance over the "
                                           "bounding-box diagonal of key-frame 0)",
      [](Arguments& a, const std::string&, const std::string&) { a.reduced = a.reduced_check = true; }},
+    {nullptr, "--reduced-tolerance", "TOL", "with --reduced (which it implies): the largest vertex deviation from the "
+                                            "full solve, over the bounding-box diagonal, that the precomputation aims at "
+                                            "(default 1e-3); where it cannot reach it (the sample budget ran out), "
+                                            "the shapes are full solves",
+     [](Arguments& a, const std::string& o, const std::string& v) {
+       a.reduced = true;
+       a.reduced_options.tolerance = in::parse_number(o, v);
+     }},
+    {nullptr, "--reduced-uncertified", nullptr, "with --reduced (which it implies): make also the shapes from the reduced "
+                                                "model where it is above its tolerance, each with a warning on stderr",
+     [](Arguments& a, const std::string&, const std::string&) { a.reduced = a.reduced_options.accept_uncertified = true; }},
     {nullptr, "--preview", "FILE.svg", "a picture of the key-frames, the shapes produced and their vertex LERP",
      [](Arguments& a, const std::string&, const std::string& v) { a.preview = v; }},
     {"-q", "--quiet", nullptr, "no progress and no summary on stderr (errors are still printed)",

@@ -122,6 +122,8 @@ inline Plan make_plan(const Arguments& a)
     throw Usage_error(a.key_frames[0] + ": one key-frame given; an interpolation needs at least two");
   if(a.reduced && is_painted) throw Usage_error("--reduced excludes --vertex-weights: the reduced model covers global blends only");
   if(a.reduced && a.options.polish) throw Usage_error("--reduced excludes the polish: the reduced model interpolates unpolished in-betweens");
+  if(!(a.reduced_options.tolerance > 0.) || !std::isfinite(a.reduced_options.tolerance))
+    throw Usage_error("--reduced-tolerance: the tolerance must be positive and finite");
   plan.is_sequence = plan.is_demo || a.frames;
   if(a.format && !plan.is_sequence) throw Usage_error("--format applies to -n only; for one shape the extension of -o gives the format");
 
@@ -430,7 +432,7 @@ private:
   /// hull; times: the time curve), and with --reduced-check a second object for the full solves.
   void precompute_reduced_model()
   {
-    CGAL::Isometric_interpolation::Reduced_model_options reduced_options;
+    CGAL::Isometric_interpolation::Reduced_model_options reduced_options = m_a.reduced_options;
     const bool is_hull = m_plan.shapes.front().weights.has_value();
     reduced_options.domain = is_hull ? CGAL::Isometric_interpolation::Reduced_domain::CONVEX_HULL
                                      : CGAL::Isometric_interpolation::Reduced_domain::TIME_CURVE;
@@ -476,6 +478,8 @@ private:
               : entry.time        ? m_interpolation->interpolate(*entry.time, m_shape)
                                   : m_interpolation->blend(s.weights, m_shape);
     s.blend_seconds = seconds_since(clock);
+    if(s.blend.used_reduced_model && !s.blend.reduced_model_is_certified && !m_a.is_quiet)
+      std::cerr << "warning: the shape at " << parameter_label(s) << " is " << s.blend.reduced_model_choice << "\n";
     if(m_full) measure_reduced_deviation(entry, s);
     clock = Clock::now();
     make_lerp();
@@ -596,16 +600,21 @@ inline void print_summary(const Plan& plan, const Run_record& run, std::ostream&
   if(run.reduced_model) {
     const CGAL::Isometric_interpolation::Reduced_model_report& r = *run.reduced_model;
     double seconds = 0., worst = -1.;
-    std::size_t from_model = 0;
+    std::size_t from_model = 0, uncertified = 0;
     for(const Shape_record& s : run.shapes) {
       seconds += s.blend_seconds;
       if(s.blend.used_reduced_model) ++from_model;
+      if(s.blend.used_reduced_model && !s.blend.reduced_model_is_certified) ++uncertified;
       if(s.reduced_deviation_max) worst = (std::max)(worst, *s.reduced_deviation_max);
     }
     out << "reduced model (" << run.reduced_domain << "): " << r.number_of_samples << " full in-betweens, " << r.number_of_modes
-        << " modes, precomputed in " << r.seconds << " s, estimated deviation " << r.estimated_max_deviation
-        << (r.reached_tolerance ? "" : " (above the tolerance: the sample budget ran out)") << "; " << from_model << " of "
-        << run.shapes.size() << " shapes from it, " << 1e3 * seconds / double(run.shapes.size()) << " ms per shape";
+        << " modes, precomputed in " << r.seconds << " s, ";
+    if(std::isnan(r.estimated_max_deviation)) out << "no estimate of its deviation";
+    else out << "estimated deviation " << r.estimated_max_deviation;
+    out << (r.reached_tolerance ? "" : " (above the tolerance: the sample budget ran out)") << "; " << from_model << " of "
+        << run.shapes.size() << " shapes from it";
+    if(uncertified > 0) out << " (" << uncertified << " above its tolerance)";
+    out << ", " << 1e3 * seconds / double(run.shapes.size()) << " ms per shape";
     if(worst >= 0.) out << "; largest deviation from the full solve " << worst << " of the diagonal";
     out << "\n";
   }

@@ -165,6 +165,8 @@ inline std::string to_json(const Run_record& run)
         << ", \"frame_solver_choice\": " << in::string(s.blend.frame_solver_choice)
         << ", \"direct_frame_solver_fallback\": " << (s.blend.used_direct_frame_solver_fallback ? "true" : "false")
         << ", \"reduced_model\": {\"used\": " << (s.blend.used_reduced_model ? "true" : "false")
+        << ", \"certified\": " << (s.blend.reduced_model_is_certified ? "true" : "false")
+        << ", \"estimated_deviation\": " << in::number(s.blend.reduced_model_estimated_deviation)
         << ", \"choice\": " << in::string(s.blend.reduced_model_choice) << ", \"deviation\": "
         << (s.reduced_deviation_rms ? "{\"rms\": " + in::number(*s.reduced_deviation_rms) + ", \"max\": " +
                                         in::number(*s.reduced_deviation_max) + "}"

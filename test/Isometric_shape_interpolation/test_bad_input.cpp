@@ -88,14 +88,14 @@ Mesh moved(std::size_t vertex, double x, double y, double z)
 {
   Triangle_soup s = strip();
   s.points[vertex] = {x, y, z};
-  return ISI_support::to_mesh<Mesh>(s);
+  return isi_support::to_mesh<Mesh>(s);
 }
 
 /// An interpolation of the strip with two key-frames.
 struct Two_keys
 {
   Mesh k0 = strip_mesh();
-  Mesh k1 = ISI_support::to_mesh<Mesh>(ISI_support::rolled_strip(6, 3, 3., 1., 1.5));
+  Mesh k1 = isi_support::to_mesh<Mesh>(isi_support::rolled_strip(6, 3, 3., 1., 1.5));
   Interpolation interpolation{k0};
   Two_keys()
   {
@@ -148,7 +148,7 @@ TEST(Bad_key_frame, Different_connectivity)
   const std::size_t a = s.triangles[4][0], b = s.triangles[4][1], c = s.triangles[4][2], d = s.triangles[5][2];
   s.triangles[4] = {a, b, d};
   s.triangles[5] = {b, c, d};
-  const Mesh k0 = strip_mesh(), k1 = ISI_support::to_mesh<Mesh>(s);
+  const Mesh k0 = strip_mesh(), k1 = isi_support::to_mesh<Mesh>(s);
   ASSERT_EQ(num_faces(k1), num_faces(k0));
   ASSERT_EQ(num_vertices(k1), num_vertices(k0));
   Interpolation interpolation(k0);
@@ -177,7 +177,7 @@ TEST(Bad_key_frame, Different_face_count_names_the_first_differing_face)
   ASSERT_LT(removed, num_faces(k0));
   Triangle_soup s = strip();
   s.triangles.erase(s.triangles.begin() + std::ptrdiff_t(removed));
-  const Mesh holed = ISI_support::to_mesh<Mesh>(s);
+  const Mesh holed = isi_support::to_mesh<Mesh>(s);
   ASSERT_EQ(num_vertices(holed), num_vertices(k0));
   ASSERT_EQ(num_faces(holed) + 1, num_faces(k0));
   const std::string face = "face " + std::to_string(removed);
@@ -196,7 +196,7 @@ TEST(Bad_key_frame, Different_face_count_names_the_first_differing_face)
   // agree as far as both go, and the first differing face is the one only the reference has.
   Triangle_soup shorter = strip();
   shorter.triangles.pop_back();
-  const Mesh k_shorter = ISI_support::to_mesh<Mesh>(shorter);
+  const Mesh k_shorter = isi_support::to_mesh<Mesh>(shorter);
   EXPECT_THAT(error_message([&] { interpolation.add_key_frame(k_shorter); }),
               AllOf(HasSubstr("key-frame 2"), HasSubstr("35 faces"), HasSubstr("face 35")));
 }
@@ -228,7 +228,7 @@ TEST(Bad_key_frame, Zero_area_face)
   std::size_t others[2], n = 0;
   for(std::size_t c : s.triangles[f]) if(c != 8) others[n++] = c;
   for(int i = 0; i < 3; ++i) s.points[8][i] = 0.5 * (s.points[others[0]][i] + s.points[others[1]][i]);
-  const Mesh k0 = strip_mesh(), k1 = ISI_support::to_mesh<Mesh>(s);
+  const Mesh k0 = strip_mesh(), k1 = isi_support::to_mesh<Mesh>(s);
   Interpolation interpolation(k0);
   interpolation.add_key_frame(k0);
   const std::string m = error_message([&] { interpolation.add_key_frame(k1); });
@@ -306,14 +306,14 @@ TEST(Bad_options, Anchor_faces)
   const Mesh tm = strip_mesh(); // one component, 36 faces
   auto face = [](const Mesh& m, std::size_t i) { return *std::next(faces(m).begin(), std::ptrdiff_t(i)); };
   typedef std::vector<Mesh::Face_index> Faces;
-  const Mesh other = ISI_support::to_mesh<Mesh>(concatenated(strip(), strip()));
+  const Mesh other = isi_support::to_mesh<Mesh>(concatenated(strip(), strip()));
   EXPECT_THAT(error_message([&] { Interpolation i(tm, Faces{face(other, 50)}, Options()); }),
               AllOf(HasSubstr("anchor faces"), HasSubstr("not a face of the mesh")));
   EXPECT_THAT(error_message([&] { Interpolation i(tm, Faces{face(tm, 1), face(tm, 2)}, Options()); }),
               AllOf(HasSubstr("2 anchor faces"), HasSubstr("1 connected components")));
   // Two components, both anchors in the first.
   const Triangle_soup two = concatenated(strip(), translated(strip(), 0., 5., 0.));
-  const Mesh tm2 = ISI_support::to_mesh<Mesh>(two);
+  const Mesh tm2 = isi_support::to_mesh<Mesh>(two);
   EXPECT_THAT(error_message([&] { Interpolation i(tm2, Faces{face(tm2, 3), face(tm2, 7)}, Options()); }),
               AllOf(HasSubstr("face 7"), HasSubstr("already has an anchor face")));
   EXPECT_NO_THROW(Interpolation i(tm2, Faces{face(tm2, 3), face(tm2, 40)}, Options()));
@@ -373,8 +373,8 @@ struct Example_files
   std::string source = dir.file("source.off"), target = dir.file("target.ply"), output = dir.file("out.obj");
   Example_files()
   {
-    const Mesh k0 = ISI_support::to_mesh<Mesh>(ISI_support::rolled_strip(20, 4, 4., 1., 0.));
-    const Mesh k1 = ISI_support::to_mesh<Mesh>(ISI_support::rolled_strip(20, 4, 4., 1., 1.5 * PI));
+    const Mesh k0 = isi_support::to_mesh<Mesh>(isi_support::rolled_strip(20, 4, 4., 1., 0.));
+    const Mesh k1 = isi_support::to_mesh<Mesh>(isi_support::rolled_strip(20, 4, 4., 1., 1.5 * PI));
     EXPECT_TRUE(CGAL::IO::write_polygon_mesh(source, k0, CGAL::parameters::stream_precision(17)));
     EXPECT_TRUE(CGAL::IO::write_polygon_mesh(target, k1, CGAL::parameters::stream_precision(17)));
   }

@@ -35,17 +35,17 @@ namespace {
 /// A closed, non-developable surface: a capped tube, bent and twisted.
 Triangle_soup closed_tube(double bend = 2., double twist = 1.)
 {
-  return ISI_support::bent_tube(16, 24, 0.5, 4., bend, twist, true);
+  return isi_support::bent_tube(16, 24, 0.5, 4., bend, twist, true);
 }
 
 /// An open surface with two boundary loops.
 Triangle_soup open_tube(double bend = 2.)
 {
-  return ISI_support::bent_tube(12, 16, 0.4, 3., bend, 0.5, false);
+  return isi_support::bent_tube(12, 16, 0.4, 3., bend, 0.5, false);
 }
 
 /// An open disk-like surface (a strip rolled part of the way).
-Triangle_soup open_strip(double roll = 1.2 * PI) { return ISI_support::rolled_strip(30, 8, 4., 1., roll); }
+Triangle_soup open_strip(double roll = 1.2 * PI) { return isi_support::rolled_strip(30, 8, 4., 1., roll); }
 
 /// Two connected components: a closed tube and, beside it, a rolled strip.
 Triangle_soup two_components(double bend = 2., double roll = 1.2 * PI)
@@ -86,7 +86,7 @@ Triangle_soup accordion(std::size_t n_panels, double fold)
   return s;
 }
 
-Mesh mesh(const Triangle_soup& s) { return ISI_support::to_mesh<Mesh>(s); }
+Mesh mesh(const Triangle_soup& s) { return isi_support::to_mesh<Mesh>(s); }
 
 /// The in-between at t of an interpolation whose reference is `ref`, as positions.
 template <typename Interp>
@@ -294,7 +294,7 @@ TEST(Round_trip, Two_components_have_one_anchor_each)
 TEST(Key_frames, Two_key_frames_reproduced_at_zero_and_one)
 {
   const Mesh k0 = mesh(closed_tube(0., 0.));
-  const Mesh k1 = mesh(ISI_support::rotated(closed_tube(2.5, 1.), 0.6, 0.0, 0.8, 1.3));
+  const Mesh k1 = mesh(isi_support::rotated(closed_tube(2.5, 1.), 0.6, 0.0, 0.8, 1.3));
   Interpolation interpolation(k0);
   interpolation.add_key_frame(k0);
   interpolation.add_key_frame(k1);
@@ -307,7 +307,7 @@ TEST(Key_frames, Two_key_frames_reproduced_at_zero_and_one)
 TEST(Key_frames, Three_key_frames_reproduced_at_zero_one_and_two)
 {
   const std::vector<Mesh> keys = {mesh(closed_tube(0., 0.)), mesh(closed_tube(1.5, 0.5)),
-                                  mesh(ISI_support::rotated(closed_tube(3., -0.5), 0., 1., 0., 2.))};
+                                  mesh(isi_support::rotated(closed_tube(3., -0.5), 0., 1., 0., 2.))};
   Interpolation interpolation(keys[0]);
   for(const Mesh& k : keys) interpolation.add_key_frame(k);
   const double diagonal = bbox_diagonal(positions(keys[0]));
@@ -325,7 +325,7 @@ TEST(Key_frames, Each_component_is_placed_on_its_own)
 {
   const Triangle_soup s0 = two_components();
   // Key 1: the tube bends and turns one way, the strip unrolls and moves elsewhere.
-  const Triangle_soup s1 = concatenated(ISI_support::rotated(closed_tube(1., 0.), 1., 0., 0., 0.8),
+  const Triangle_soup s1 = concatenated(isi_support::rotated(closed_tube(1., 0.), 1., 0., 0., 0.8),
                                         translated(open_strip(0.4 * PI), -2., 5., 1.));
   const Mesh k0 = mesh(s0), k1 = mesh(s1);
   Interpolation interpolation(k0);
@@ -372,7 +372,7 @@ TEST(Rigid, Mesh_and_rotated_copy_give_rigid_in_betweens)
   const Eigen::Vector3d axis = Eigen::Vector3d(1., 2., 3.).normalized();
   const double angle = 2.5;
   const Eigen::Vector3d shift(3., -1., 2.);
-  const Triangle_soup s1 = translated(ISI_support::rotated(s0, axis.x(), axis.y(), axis.z(), angle),
+  const Triangle_soup s1 = translated(isi_support::rotated(s0, axis.x(), axis.y(), axis.z(), angle),
                                       shift.x(), shift.y(), shift.z());
   const Mesh k0 = mesh(s0), k1 = mesh(s1);
   Interpolation interpolation(k0);
@@ -407,8 +407,8 @@ TEST(Rigid, Mesh_and_rotated_copy_give_rigid_in_betweens)
 
 TEST(Isometry, Flat_strip_to_rolled_strip_keeps_lengths_and_beats_lerp)
 {
-  const Mesh k0 = mesh(ISI_support::rolled_strip(60, 10, 6., 1., 0.));
-  const Mesh k1 = mesh(ISI_support::rolled_strip(60, 10, 6., 1., 1.8 * PI));
+  const Mesh k0 = mesh(isi_support::rolled_strip(60, 10, 6., 1., 0.));
+  const Mesh k1 = mesh(isi_support::rolled_strip(60, 10, 6., 1., 1.8 * PI));
   Interpolation interpolation(k0);
   interpolation.add_key_frame(k0);
   interpolation.add_key_frame(k1);
@@ -423,7 +423,7 @@ TEST(Isometry, Flat_strip_to_rolled_strip_keeps_lengths_and_beats_lerp)
   EXPECT_LT(iic.edge_length_rms, 1e-3);
   EXPECT_GT(lerp_rms, 0.1);
   // The shape is the half-rolled strip, not just any surface with the right lengths.
-  const double d = rigid_distance(P, positions(mesh(ISI_support::rolled_strip(60, 10, 6., 1., 0.9 * PI))));
+  const double d = rigid_distance(P, positions(mesh(isi_support::rolled_strip(60, 10, 6., 1., 0.9 * PI))));
   report_figure("strip_distance_to_half_rolled_strip_over_diagonal", d / bbox_diagonal(positions(k0)));
   EXPECT_LT(d, 1e-2 * bbox_diagonal(positions(k0)));
 }
@@ -432,8 +432,8 @@ TEST(Isometry, Blended_in_plane_angle_mode_also_keeps_the_strip_isometric)
 {
   Options options;
   options.in_plane_angle = ISI::In_plane_angle::BLENDED;
-  const Mesh k0 = mesh(ISI_support::rolled_strip(60, 10, 6., 1., 0.));
-  const Mesh k1 = mesh(ISI_support::rolled_strip(60, 10, 6., 1., 1.8 * PI));
+  const Mesh k0 = mesh(isi_support::rolled_strip(60, 10, 6., 1., 0.));
+  const Mesh k1 = mesh(isi_support::rolled_strip(60, 10, 6., 1., 1.8 * PI));
   Interpolation interpolation(k0, options);
   interpolation.add_key_frame(k0);
   interpolation.add_key_frame(k1);
@@ -588,11 +588,11 @@ namespace {
 template <typename TriangleMesh>
 Positions in_between_on(const Triangle_soup& s0, const Triangle_soup& s1, double t, const Options& options = Options())
 {
-  const TriangleMesh k0 = ISI_support::to_mesh<TriangleMesh>(s0), k1 = ISI_support::to_mesh<TriangleMesh>(s1);
+  const TriangleMesh k0 = isi_support::to_mesh<TriangleMesh>(s0), k1 = isi_support::to_mesh<TriangleMesh>(s1);
   CGAL::Isometric_shape_interpolation<TriangleMesh> interpolation(k0, options);
   interpolation.add_key_frame(k0);
   interpolation.add_key_frame(k1);
-  TriangleMesh out = ISI_support::to_mesh<TriangleMesh>(s0);
+  TriangleMesh out = isi_support::to_mesh<TriangleMesh>(s0);
   interpolation.interpolate(t, out);
   return positions(out);
 }
@@ -863,7 +863,7 @@ TEST(Solver_traits, Repeated_in_betweens_reuse_the_factorizations_correctly)
 TEST(Options, Anchor_placement_fixes_the_anchor_and_gives_the_same_shape)
 {
   const Mesh k0 = mesh(closed_tube(0., 0.));
-  const Mesh k1 = mesh(ISI_support::rotated(closed_tube(2., 1.), 0., 0., 1., 0.7));
+  const Mesh k1 = mesh(isi_support::rotated(closed_tube(2., 1.), 0., 0., 1., 0.7));
   const double diagonal = bbox_diagonal(positions(k0));
   for(std::size_t anchor : {std::size_t(0), std::size_t(300)}) {
     SCOPED_TRACE(anchor);
@@ -905,7 +905,7 @@ TEST(Options, Anchor_faces_do_not_matter_for_integrable_blends)
 {
   // Rigid key-frames: every blend is integrable, so any anchor gives the same in-between.
   const Triangle_soup s0 = two_components();
-  const Mesh k0 = mesh(s0), k1 = mesh(translated(ISI_support::rotated(s0, 0., 1., 0., 1.), 1., 2., 3.));
+  const Mesh k0 = mesh(s0), k1 = mesh(translated(isi_support::rotated(s0, 0., 1., 0., 1.), 1., 2., 3.));
   const std::size_t tube_faces = closed_tube().triangles.size();
   auto face = [&](std::size_t i) { return *std::next(faces(k0).begin(), std::ptrdiff_t(i)); };
   Interpolation custom(k0, std::vector<Mesh::Face_index>{face(tube_faces + 17), face(123)}, Options()), standard(k0);

@@ -24,10 +24,10 @@ Triangle_soup random_soup(std::mt19937& rng, double jitter)
   std::uniform_real_distribution<double> uniform(-1., 1.);
   Triangle_soup s;
   switch(kind(rng)) {
-    case 0: s = ISI_support::rolled_strip(std::size_t(size(rng)), std::size_t(size(rng)), 2., 1., 0.); break;
-    case 1: s = ISI_support::bent_tube(std::size_t(size(rng) + 1), std::size_t(size(rng)), 0.5, 3., 0., 0., true); break;
-    case 2: s = ISI_support::twisted_bar(std::size_t(size(rng)), 1., 3., 0.); break;
-    default: s = ISI_support::rolled_strip(1, 1, 1., 1., 0.); break; // two triangles
+    case 0: s = isi_support::rolled_strip(std::size_t(size(rng)), std::size_t(size(rng)), 2., 1., 0.); break;
+    case 1: s = isi_support::bent_tube(std::size_t(size(rng) + 1), std::size_t(size(rng)), 0.5, 3., 0., 0., true); break;
+    case 2: s = isi_support::twisted_bar(std::size_t(size(rng)), 1., 3., 0.); break;
+    default: s = isi_support::rolled_strip(1, 1, 1., 1., 0.); break; // two triangles
   }
   for(auto& p : s.points)
     for(double& c : p) c += jitter * uniform(rng);
@@ -43,7 +43,7 @@ TEST(Properties, Random_meshes_and_rigid_motions)
   int cases = 0;
   for(int trial = 0; trial < 60; ++trial) {
     const Triangle_soup soup = random_soup(rng, 0.05);
-    const Mesh mesh = ISI_support::to_mesh<Mesh>(soup);
+    const Mesh mesh = isi_support::to_mesh<Mesh>(soup);
     const Positions P = positions(mesh);
     const double diagonal = bbox_diagonal(P);
     SCOPED_TRACE("trial " + std::to_string(trial) + ", " + std::to_string(num_faces(mesh)) + " faces");
@@ -93,8 +93,8 @@ TEST(Robustness, Sliver_faces_work_and_give_finite_output)
   Triangle_soup s;
   s.points = {{0., 0., 0.}, {1., 0., 0.}, {0.5, 1e-8, 0.}, {0.5, -1., 0.}};
   s.triangles = {{0, 1, 2}, {1, 0, 3}};
-  const Mesh a = ISI_support::to_mesh<Mesh>(s);
-  const Mesh b = ISI_support::to_mesh<Mesh>(ISI_support::rotated(s, 0., 0., 1., 2.));
+  const Mesh a = isi_support::to_mesh<Mesh>(s);
+  const Mesh b = isi_support::to_mesh<Mesh>(isi_support::rotated(s, 0., 0., 1., 2.));
   Interpolation interpolation(a);
   interpolation.add_key_frame(a);
   interpolation.add_key_frame(b);
@@ -109,8 +109,8 @@ TEST(Robustness, Sliver_faces_work_and_give_finite_output)
 
 TEST(Robustness, Extreme_extrapolation_is_finite_and_counts_clamped_faces)
 {
-  const Mesh a = ISI_support::to_mesh<Mesh>(ISI_support::bent_tube(12, 24, 0.5, 6., 0.));
-  const Mesh b = ISI_support::to_mesh<Mesh>(ISI_support::bent_tube(12, 24, 0.5, 6., PI, 0.5));
+  const Mesh a = isi_support::to_mesh<Mesh>(isi_support::bent_tube(12, 24, 0.5, 6., 0.));
+  const Mesh b = isi_support::to_mesh<Mesh>(isi_support::bent_tube(12, 24, 0.5, 6., PI, 0.5));
   Interpolation interpolation(a);
   interpolation.add_key_frame(a);
   interpolation.add_key_frame(b);
@@ -135,8 +135,8 @@ TEST(Robustness, Single_triangle_two_triangles_open_boundaries_and_several_compo
   Triangle_soup hinge; // two triangles on the edge 0-1, folded by one radian
   hinge.points = {{0., 0., 0.}, {1., 0., 0.}, {0.3, std::cos(1.), std::sin(1.)}, {0.7, -1.2, 0.}};
   hinge.triangles = {{0, 1, 2}, {1, 0, 3}};
-  const Triangle_soup strip = ISI_support::rolled_strip(5, 2, 2., 1., 0.8); // one boundary loop
-  const Triangle_soup tube = ISI_support::bent_tube(8, 6, 0.4, 2., 1., 0.5, false); // two boundary loops
+  const Triangle_soup strip = isi_support::rolled_strip(5, 2, 2., 1., 0.8); // one boundary loop
+  const Triangle_soup tube = isi_support::bent_tube(8, 6, 0.4, 2., 1., 0.5, false); // two boundary loops
   Triangle_soup several = concatenated(concatenated(triangle, translated(hinge, 3., 0., 0.)), translated(strip, 0., 4., 0.));
   several.points.push_back({9., 9., 9.}); // and a vertex in no face
   struct Case
@@ -149,8 +149,8 @@ TEST(Robustness, Single_triangle_two_triangles_open_boundaries_and_several_compo
                        Case{"open tube", tube, 1}, Case{"several components", several, 3}}) {
     SCOPED_TRACE(c.name);
     // Key-frame 1 is key-frame 0 moved rigidly: every in-between must keep every edge length.
-    const Mesh k0 = ISI_support::to_mesh<Mesh>(c.soup);
-    const Mesh k1 = ISI_support::to_mesh<Mesh>(translated(ISI_support::rotated(c.soup, 0.6, 0., 0.8, 2.), 1., -2., 0.5));
+    const Mesh k0 = isi_support::to_mesh<Mesh>(c.soup);
+    const Mesh k1 = isi_support::to_mesh<Mesh>(translated(isi_support::rotated(c.soup, 0.6, 0., 0.8, 2.), 1., -2., 0.5));
     Interpolation interpolation(k0);
     EXPECT_EQ(interpolation.number_of_connected_components(), c.components);
     interpolation.add_key_frame(k0);
@@ -242,7 +242,7 @@ void expect_key_frame_region(const Edge_errors& e, const Edge_errors& difference
 
 /// The three poses of a tube (12 x 32 quads, radius 0.25, length 3): straight, bent by 90
 /// degrees, twisted by 90 degrees.
-Mesh tube(double bend, double twist) { return ISI_support::to_mesh<Mesh>(ISI_support::bent_tube(12, 32, 0.25, 3., bend, twist)); }
+Mesh tube(double bend, double twist) { return isi_support::to_mesh<Mesh>(isi_support::bent_tube(12, 32, 0.25, 3., bend, twist)); }
 
 } // namespace
 
@@ -250,14 +250,14 @@ TEST(Painted, Uniform_weights_give_the_global_blend_to_the_last_bit)
 {
   // Two components and an isolated vertex, three key-frames, both placements, with and
   // without the polish: the painted blend of one weight row everywhere is the global blend.
-  Triangle_soup soup = concatenated(ISI_support::bent_tube(8, 10, 0.25, 3., 0.), translated(ISI_support::rolled_strip(6, 3, 2., 1., 0.), 2., 0., 0.));
+  Triangle_soup soup = concatenated(isi_support::bent_tube(8, 10, 0.25, 3., 0.), translated(isi_support::rolled_strip(6, 3, 2., 1., 0.), 2., 0., 0.));
   soup.points.push_back({5., 5., 5.});
-  Triangle_soup bent = concatenated(ISI_support::bent_tube(8, 10, 0.25, 3., 0.5 * PI), translated(ISI_support::rolled_strip(6, 3, 2., 1., 2.), 2., 0., 0.));
+  Triangle_soup bent = concatenated(isi_support::bent_tube(8, 10, 0.25, 3., 0.5 * PI), translated(isi_support::rolled_strip(6, 3, 2., 1., 2.), 2., 0., 0.));
   bent.points.push_back({5., 6., 5.});
-  Triangle_soup twisted = concatenated(ISI_support::bent_tube(8, 10, 0.25, 3., 0., 0.5 * PI), translated(ISI_support::rolled_strip(6, 3, 2., 1., -1.), 2., 1., 0.));
+  Triangle_soup twisted = concatenated(isi_support::bent_tube(8, 10, 0.25, 3., 0., 0.5 * PI), translated(isi_support::rolled_strip(6, 3, 2., 1., -1.), 2., 1., 0.));
   twisted.points.push_back({6., 5., 5.});
-  Mesh k0 = ISI_support::to_mesh<Mesh>(soup);
-  const Mesh k1 = ISI_support::to_mesh<Mesh>(bent), k2 = ISI_support::to_mesh<Mesh>(twisted);
+  Mesh k0 = isi_support::to_mesh<Mesh>(soup);
+  const Mesh k1 = isi_support::to_mesh<Mesh>(bent), k2 = isi_support::to_mesh<Mesh>(twisted);
   for(const bool is_anchor : {false, true})
     for(const bool has_polish : {false, true}) {
       SCOPED_TRACE(std::string(is_anchor ? "anchor" : "alignment") + " placement" + (has_polish ? ", polish" : ""));
@@ -297,8 +297,8 @@ TEST(Painted, Exact_isometry_follows_the_weight_field_and_keeps_one_hot_regions)
   // bends only the edges along y, whose two endpoints share x, so the painted coordinates are
   // those of a strip rolled with a curvature that follows the field: integrable, up to the
   // second-order difference between the flat and the rolled strip's chords (4e-4 relative).
-  Mesh k0 = ISI_support::to_mesh<Mesh>(ISI_support::rolled_strip(60, 10, 6., 1., 0.));
-  const Mesh k1 = ISI_support::to_mesh<Mesh>(ISI_support::rolled_strip(60, 10, 6., 1., 1.5 * PI));
+  Mesh k0 = isi_support::to_mesh<Mesh>(isi_support::rolled_strip(60, 10, 6., 1., 0.));
+  const Mesh k1 = isi_support::to_mesh<Mesh>(isi_support::rolled_strip(60, 10, 6., 1., 1.5 * PI));
   const auto field = [](const Point_3& p) { const double s = smoothstep(2., 4., p.x()); return std::vector<double>{1. - s, s}; };
   const Weight_map w = paint(k0, "v:w", field);
   Interpolation interpolation(k0);
@@ -503,9 +503,9 @@ TEST(Painted, Each_component_is_placed_by_its_own_weights)
 {
   // Two tubes side by side, one painted key-frame 0, the other key-frame 1: each is its own
   // key-frame, where that key-frame puts it.
-  const Triangle_soup a = ISI_support::bent_tube(8, 10, 0.25, 3., 0.), b = ISI_support::bent_tube(8, 10, 0.25, 3., 0.5 * PI);
-  Mesh k0 = ISI_support::to_mesh<Mesh>(concatenated(a, translated(a, 2., 0., 0.)));
-  const Mesh k1 = ISI_support::to_mesh<Mesh>(concatenated(translated(b, 0., 1., 0.), translated(ISI_support::rotated(b, 0., 0., 1., 1.), 2., 0., 0.)));
+  const Triangle_soup a = isi_support::bent_tube(8, 10, 0.25, 3., 0.), b = isi_support::bent_tube(8, 10, 0.25, 3., 0.5 * PI);
+  Mesh k0 = isi_support::to_mesh<Mesh>(concatenated(a, translated(a, 2., 0., 0.)));
+  const Mesh k1 = isi_support::to_mesh<Mesh>(concatenated(translated(b, 0., 1., 0.), translated(isi_support::rotated(b, 0., 0., 1., 1.), 2., 0., 0.)));
   Interpolation interpolation(k0);
   interpolation.add_key_frame(k0);
   interpolation.add_key_frame(k1);
@@ -526,7 +526,7 @@ TEST(Painted, Each_component_is_placed_by_its_own_weights)
 TEST(Painted, Bad_painted_weights_are_refused_naming_the_vertex)
 {
   Mesh k0 = strip_mesh();
-  const Mesh k1 = ISI_support::to_mesh<Mesh>(ISI_support::rolled_strip(6, 3, 3., 1., 1.5));
+  const Mesh k1 = isi_support::to_mesh<Mesh>(isi_support::rolled_strip(6, 3, 3., 1., 1.5));
   Interpolation interpolation(k0);
   Mesh out(k0);
   Weight_map w = paint(k0, "v:w", [](const Point_3&) { return std::vector<double>{0.5, 0.5}; });
@@ -604,8 +604,8 @@ void expect_within_targets(Interpolation& r, Interpolation& full, const Mesh& re
 
 TEST(Reduced, Two_key_frames_reproduce_the_key_frames_and_the_full_solve_between_the_samples)
 {
-  const Mesh k0 = ISI_support::to_mesh<Mesh>(ISI_support::bent_tube(24, 48, 0.5, 6., 0.));
-  const Mesh k1 = ISI_support::to_mesh<Mesh>(ISI_support::bent_tube(24, 48, 0.5, 6., PI));
+  const Mesh k0 = isi_support::to_mesh<Mesh>(isi_support::bent_tube(24, 48, 0.5, 6., 0.));
+  const Mesh k1 = isi_support::to_mesh<Mesh>(isi_support::bent_tube(24, 48, 0.5, 6., PI));
   Interpolation reduced(k0), full(k0);
   for(const Mesh* k : {&k0, &k1}) {
     reduced.add_key_frame(*k);
@@ -653,9 +653,9 @@ TEST(Reduced, Two_key_frames_reproduce_the_key_frames_and_the_full_solve_between
 
 TEST(Reduced, Three_key_frames_on_the_time_curve_and_over_the_convex_hull)
 {
-  const Mesh k0 = ISI_support::to_mesh<Mesh>(ISI_support::bent_tube(16, 32, 0.5, 6., 0.));
-  const Mesh k1 = ISI_support::to_mesh<Mesh>(ISI_support::bent_tube(16, 32, 0.5, 6., 0.5 * PI));
-  const Mesh k2 = ISI_support::to_mesh<Mesh>(ISI_support::bent_tube(16, 32, 0.5, 6., 0.5 * PI, 0.6 * PI));
+  const Mesh k0 = isi_support::to_mesh<Mesh>(isi_support::bent_tube(16, 32, 0.5, 6., 0.));
+  const Mesh k1 = isi_support::to_mesh<Mesh>(isi_support::bent_tube(16, 32, 0.5, 6., 0.5 * PI));
+  const Mesh k2 = isi_support::to_mesh<Mesh>(isi_support::bent_tube(16, 32, 0.5, 6., 0.5 * PI, 0.6 * PI));
   Interpolation curve(k0), hull(k0), full(k0);
   for(const Mesh* k : {&k0, &k1, &k2})
     for(Interpolation* i : {&curve, &hull, &full}) i->add_key_frame(*k);
@@ -711,7 +711,7 @@ TEST(Reduced, Eight_key_frames_on_the_time_curve)
   const double bends[8] = {0., 0.6 * PI, -0.2 * PI, 0.45 * PI, 0.9 * PI, 0.3 * PI, -0.4 * PI, 0.2 * PI};
   const double twists[8] = {0., 0.3 * PI, 0., -0.4 * PI, 0.2 * PI, 0.5 * PI, 0., -0.3 * PI};
   std::vector<Mesh> keys;
-  for(int k = 0; k < 8; ++k) keys.push_back(ISI_support::to_mesh<Mesh>(ISI_support::bent_tube(8, 24, 0.5, 6., bends[k], twists[k])));
+  for(int k = 0; k < 8; ++k) keys.push_back(isi_support::to_mesh<Mesh>(isi_support::bent_tube(8, 24, 0.5, 6., bends[k], twists[k])));
   Interpolation reduced(keys[0]), full(keys[0]);
   for(const Mesh& k : keys) {
     reduced.add_key_frame(k);
@@ -731,10 +731,10 @@ TEST(Reduced, Eight_key_frames_on_the_time_curve)
 // options accept the uncertified model, and the report says which and why.
 TEST(Reduced, Never_silently_worse_than_the_full_solve)
 {
-  const Mesh k0 = ISI_support::to_mesh<Mesh>(ISI_support::bent_tube(12, 24, 0.5, 6., 0.));
-  const Mesh k1 = ISI_support::to_mesh<Mesh>(ISI_support::bent_tube(12, 24, 0.5, 6., PI));
-  const Mesh k2 = ISI_support::to_mesh<Mesh>(ISI_support::bent_tube(12, 24, 0.5, 6., 0.5 * PI, 0.6 * PI));
-  const Mesh k3 = ISI_support::to_mesh<Mesh>(ISI_support::bent_tube(12, 24, 0.5, 6., -0.5 * PI));
+  const Mesh k0 = isi_support::to_mesh<Mesh>(isi_support::bent_tube(12, 24, 0.5, 6., 0.));
+  const Mesh k1 = isi_support::to_mesh<Mesh>(isi_support::bent_tube(12, 24, 0.5, 6., PI));
+  const Mesh k2 = isi_support::to_mesh<Mesh>(isi_support::bent_tube(12, 24, 0.5, 6., 0.5 * PI, 0.6 * PI));
+  const Mesh k3 = isi_support::to_mesh<Mesh>(isi_support::bent_tube(12, 24, 0.5, 6., -0.5 * PI));
   const double diagonal = bbox_diagonal(positions(k0));
   Interpolation full(k0);
   for(const Mesh* k : {&k0, &k1, &k2, &k3}) full.add_key_frame(*k);
@@ -792,15 +792,15 @@ TEST(Reduced, Open_mesh_with_several_components_and_an_isolated_vertex)
   Triangle_soup hinge;
   hinge.points = {{0., 0., 0.}, {1., 0., 0.}, {0.3, std::cos(1.), std::sin(1.)}, {0.7, -1.2, 0.}};
   hinge.triangles = {{0, 1, 2}, {1, 0, 3}};
-  Triangle_soup several = concatenated(ISI_support::rolled_strip(12, 3, 3., 1., 0.),
-                                       translated(ISI_support::bent_tube(8, 12, 0.4, 2., 0., 0., false), 0., 4., 0.));
+  Triangle_soup several = concatenated(isi_support::rolled_strip(12, 3, 3., 1., 0.),
+                                       translated(isi_support::bent_tube(8, 12, 0.4, 2., 0., 0., false), 0., 4., 0.));
   several = concatenated(several, translated(hinge, 4., 0., 0.));
   several.points.push_back({9., 9., 9.});
-  Triangle_soup bent = concatenated(ISI_support::rolled_strip(12, 3, 3., 1., 1.5 * PI),
-                                    translated(ISI_support::bent_tube(8, 12, 0.4, 2., 0.5 * PI, 0., false), 0., 4., 0.));
-  bent = concatenated(bent, translated(ISI_support::rotated(hinge, 0., 0., 1., 1.), 4., 0., 1.));
+  Triangle_soup bent = concatenated(isi_support::rolled_strip(12, 3, 3., 1., 1.5 * PI),
+                                    translated(isi_support::bent_tube(8, 12, 0.4, 2., 0.5 * PI, 0., false), 0., 4., 0.));
+  bent = concatenated(bent, translated(isi_support::rotated(hinge, 0., 0., 1., 1.), 4., 0., 1.));
   bent.points.push_back({8., 9., 10.});
-  const Mesh k0 = ISI_support::to_mesh<Mesh>(several), k1 = ISI_support::to_mesh<Mesh>(bent);
+  const Mesh k0 = isi_support::to_mesh<Mesh>(several), k1 = isi_support::to_mesh<Mesh>(bent);
   Interpolation reduced(k0), full(k0);
   EXPECT_EQ(reduced.number_of_connected_components(), 3u);
   for(const Mesh* k : {&k0, &k1}) {

@@ -121,6 +121,26 @@ void report_comparison(const std::string& name, const Comparison& c)
   report_figure(name + "_max_edge_error_lerp_percent", 100. * c.lerp_max);
 }
 
+/// The interpolation of `keys` (key-frame 0 the reference), after reporting how well it
+/// reproduces them under `name`.
+Interpolation interpolation_of(const std::vector<Mesh>& keys, const std::string& name)
+{
+  Interpolation interpolation(keys[0]);
+  for(const Mesh& k : keys) interpolation.add_key_frame(k);
+  report_figure(name + "_key_frame_reproduction_error_over_diagonal", key_frame_reproduction_error(interpolation, keys));
+  return interpolation;
+}
+
+/// The in-between halfway from key a to key b distorts the blended lengths less than vertex
+/// LERP does; the figures are reported under `name`.
+void expect_better_than_lerp(Interpolation& interpolation, const std::vector<Mesh>& keys, std::size_t a, std::size_t b,
+                             const std::string& name)
+{
+  const Comparison c = compare_with_lerp(interpolation, keys, a, b, 0.5);
+  report_comparison(name, c);
+  EXPECT_LT(c.iic_rms, c.lerp_rms) << name;
+}
+
 } // namespace
 
 TEST_F(Real_data, Finger)
@@ -128,12 +148,8 @@ TEST_F(Real_data, Finger)
   std::vector<Mesh> keys;
   if(!read({"goast/finger/finger0.ply", "goast/finger/finger1.ply"}, keys)) GTEST_SKIP() << "finger data missing";
   report_figure("finger_round_trip_error_over_diagonal", (std::max)(round_trip_error(keys[0]), round_trip_error(keys[1])));
-  Interpolation interpolation(keys[0]);
-  for(const Mesh& k : keys) interpolation.add_key_frame(k);
-  report_figure("finger_key_frame_reproduction_error_over_diagonal", key_frame_reproduction_error(interpolation, keys));
-  const Comparison c = compare_with_lerp(interpolation, keys, 0, 1, 0.5);
-  report_comparison("finger", c);
-  EXPECT_LT(c.iic_rms, c.lerp_rms);
+  Interpolation interpolation = interpolation_of(keys, "finger");
+  expect_better_than_lerp(interpolation, keys, 0, 1, "finger");
 }
 
 TEST_F(Real_data, Finger_refinement_does_not_increase_the_error)
@@ -161,15 +177,11 @@ TEST_F(Real_data, Cactus_three_key_frames)
   if(!read({"goast/cactus/cactus0.ply", "goast/cactus/cactus1.ply", "goast/cactus/cactus2.ply"}, keys))
     GTEST_SKIP() << "cactus data missing";
   report_figure("cactus_round_trip_error_over_diagonal", round_trip_error(keys[0]));
-  Interpolation interpolation(keys[0]);
-  for(const Mesh& k : keys) interpolation.add_key_frame(k);
+  Interpolation interpolation = interpolation_of(keys, "cactus");
   ASSERT_EQ(interpolation.number_of_key_frames(), 3u);
-  report_figure("cactus_key_frame_reproduction_error_over_diagonal", key_frame_reproduction_error(interpolation, keys));
-  for(std::size_t segment = 0; segment < 2; ++segment) {
-    const Comparison c = compare_with_lerp(interpolation, keys, segment, segment + 1, 0.5);
-    report_comparison("cactus_" + std::to_string(segment) + "_" + std::to_string(segment + 1), c);
-    EXPECT_LT(c.iic_rms, c.lerp_rms);
-  }
+  for(std::size_t segment = 0; segment < 2; ++segment)
+    expect_better_than_lerp(interpolation, keys, segment, segment + 1,
+                            "cactus_" + std::to_string(segment) + "_" + std::to_string(segment + 1));
 }
 
 TEST_F(Real_data, Plates)
@@ -180,16 +192,10 @@ TEST_F(Real_data, Plates)
   double worst = 0.;
   for(const Mesh& k : keys) worst = (std::max)(worst, round_trip_error(k));
   report_figure("plate121_round_trip_error_over_diagonal", worst);
-  Interpolation interpolation(keys[0]);
-  for(const Mesh& k : keys) interpolation.add_key_frame(k);
-  report_figure("plate121_key_frame_reproduction_error_over_diagonal", key_frame_reproduction_error(interpolation, keys));
+  Interpolation interpolation = interpolation_of(keys, "plate121");
   // rolledA -> rolledB: half a roll in x plus half a roll in y is doubly curved (manual section isi_limits).
-  const Comparison ab = compare_with_lerp(interpolation, keys, 1, 2, 0.5);
-  report_comparison("plate121_rolledA_rolledB", ab);
-  EXPECT_LT(ab.iic_rms, ab.lerp_rms);
-  const Comparison flat_a = compare_with_lerp(interpolation, keys, 0, 1, 0.5);
-  report_comparison("plate121_flat_rolledA", flat_a);
-  EXPECT_LT(flat_a.iic_rms, flat_a.lerp_rms);
+  expect_better_than_lerp(interpolation, keys, 1, 2, "plate121_rolledA_rolledB");
+  expect_better_than_lerp(interpolation, keys, 0, 1, "plate121_flat_rolledA");
 }
 
 TEST_F(Real_data, Fine_plate)
@@ -198,12 +204,8 @@ TEST_F(Real_data, Fine_plate)
   if(!read({"goast/plate/plate4SD.ply", "goast/plate/plate4SD_rolledA.ply", "goast/plate/plate4SD_rolledB.ply"}, keys))
     GTEST_SKIP() << "plate4SD data missing";
   report_figure("plate4SD_round_trip_error_over_diagonal", round_trip_error(keys[1]));
-  Interpolation interpolation(keys[0]);
-  for(const Mesh& k : keys) interpolation.add_key_frame(k);
-  key_frame_reproduction_error(interpolation, keys);
-  const Comparison ab = compare_with_lerp(interpolation, keys, 1, 2, 0.5);
-  report_comparison("plate4SD_rolledA_rolledB", ab);
-  EXPECT_LT(ab.iic_rms, ab.lerp_rms);
+  Interpolation interpolation = interpolation_of(keys, "plate4SD");
+  expect_better_than_lerp(interpolation, keys, 1, 2, "plate4SD_rolledA_rolledB");
 }
 
 TEST_F(Real_data, Leaf)
@@ -212,12 +214,8 @@ TEST_F(Real_data, Leaf)
   if(!read({"leaf/original.obj", "leaf/bend-0.obj", "leaf/bend-1.obj", "leaf/bend-2.obj"}, keys))
     GTEST_SKIP() << "leaf data missing";
   report_figure("leaf_round_trip_error_over_diagonal", round_trip_error(keys[0]));
-  Interpolation interpolation(keys[0]);
-  for(const Mesh& k : keys) interpolation.add_key_frame(k);
-  report_figure("leaf_key_frame_reproduction_error_over_diagonal", key_frame_reproduction_error(interpolation, keys));
-  const Comparison c = compare_with_lerp(interpolation, keys, 0, 3, 0.5);
-  report_comparison("leaf_original_bend2", c);
-  EXPECT_LT(c.iic_rms, c.lerp_rms);
+  Interpolation interpolation = interpolation_of(keys, "leaf");
+  expect_better_than_lerp(interpolation, keys, 0, 3, "leaf_original_bend2");
 }
 
 TEST_F(Real_data, Rigid_cylinders)

@@ -40,8 +40,8 @@ struct Key_frame_pair
 /// square, their blend is doubly curved and has no isometric realisation.
 Triangle_soup rolled_square(std::size_t n, double roll, bool about_x)
 {
-  if(!about_x) return ISI_support::rolled_strip(n, n, 1., 1., roll);
-  Triangle_soup s = ISI_support::rolled_strip(n, n, 1., 1., 0.); // flat: points (u, v, 0)
+  if(!about_x) return isi_support::rolled_strip(n, n, 1., 1., roll);
+  Triangle_soup s = isi_support::rolled_strip(n, n, 1., 1., 0.); // flat: points (u, v, 0)
   const double R = 1. / roll;
   for(auto& p : s.points) {
     const double v = p[1];
@@ -53,7 +53,7 @@ Triangle_soup rolled_square(std::size_t n, double roll, bool about_x)
 
 std::vector<Key_frame_pair> cases()
 {
-  using namespace ISI_support;
+  using namespace isi_support;
   std::vector<Key_frame_pair> c;
   c.push_back({"tube bent by 270 degrees", bent_tube(16, 48, 0.5, 10., 0.), bent_tube(16, 48, 0.5, 10., 1.5 * PI)});
   c.push_back({"twisted bar", twisted_bar(40, 1., 10., 0.), twisted_bar(40, 1., 10., PI)});
@@ -81,7 +81,7 @@ TEST(Frame_solvers, Conjugate_gradients_agree_with_the_direct_solve)
   const std::vector<Key_frame_pair> all = cases();
   for(std::size_t i = 0; i < all.size(); ++i) {
     const Key_frame_pair& c = all[i];
-    const Mesh a = ISI_support::to_mesh<Mesh>(c.a), b = ISI_support::to_mesh<Mesh>(c.b);
+    const Mesh a = isi_support::to_mesh<Mesh>(c.a), b = isi_support::to_mesh<Mesh>(c.b);
     Options cg, direct;
     cg.frame_solver = ISI::Frame_solver::CONJUGATE_GRADIENT;
     direct.frame_solver = ISI::Frame_solver::DIRECT;
@@ -105,8 +105,8 @@ TEST(Frame_solvers, Automatic_choice_keeps_the_accuracy_of_the_direct_solve_far_
 {
   // Poses that differ in proportions: conjugate gradients converge slowly there, and the
   // automatic choice solves directly; near isometry it keeps them.
-  const Mesh a = ISI_support::to_mesh<Mesh>(ISI_support::proportioned_tube(16, 64, 0.3, 4., 3., 0.));
-  const Mesh b = ISI_support::to_mesh<Mesh>(ISI_support::proportioned_tube(16, 64, 0.3, 4., 3., 1.));
+  const Mesh a = isi_support::to_mesh<Mesh>(isi_support::proportioned_tube(16, 64, 0.3, 4., 3., 0.));
+  const Mesh b = isi_support::to_mesh<Mesh>(isi_support::proportioned_tube(16, 64, 0.3, 4., 3., 1.));
   Options direct;
   direct.frame_solver = ISI::Frame_solver::DIRECT;
   const double diagonal = bbox_diagonal(positions(b));
@@ -124,7 +124,7 @@ TEST(Frame_solvers, Automatic_choice_keeps_the_accuracy_of_the_direct_solve_far_
 
   // Near isometry the conjugate gradients give the frames, within the tolerance of the direct solve.
   const Key_frame_pair tube = cases()[0];
-  const Mesh ta = ISI_support::to_mesh<Mesh>(tube.a), tb = ISI_support::to_mesh<Mesh>(tube.b);
+  const Mesh ta = isi_support::to_mesh<Mesh>(tube.a), tb = isi_support::to_mesh<Mesh>(tube.b);
   Report report;
   const Positions P = in_between<Interpolation>(ta, tb, Options(), 0.5, &report);
   EXPECT_EQ(report.frame_solver_used, ISI::Frame_solver::CONJUGATE_GRADIENT) << report.frame_solver_choice;
@@ -140,8 +140,8 @@ TEST(Frame_solvers, Automatic_choice_on_small_meshes_wastes_no_iterations)
   direct.frame_solver = ISI::Frame_solver::DIRECT;
   {
     // Far from isometry: the gauge frames' residual says so before any iteration.
-    const Mesh a = ISI_support::to_mesh<Mesh>(ISI_support::proportioned_tube(8, 24, 0.3, 4., 3., 0.));
-    const Mesh b = ISI_support::to_mesh<Mesh>(ISI_support::proportioned_tube(8, 24, 0.3, 4., 3., 1.));
+    const Mesh a = isi_support::to_mesh<Mesh>(isi_support::proportioned_tube(8, 24, 0.3, 4., 3., 0.));
+    const Mesh b = isi_support::to_mesh<Mesh>(isi_support::proportioned_tube(8, 24, 0.3, 4., 3., 1.));
     ASSERT_EQ(a.number_of_faces(), 384u);
     for(double t : {0.25, 0.5, 0.75}) {
       Report report;
@@ -156,7 +156,7 @@ TEST(Frame_solvers, Automatic_choice_on_small_meshes_wastes_no_iterations)
     // Nearly isometric but slow to converge (ten iterations and more): the gauge defect, or
     // the rate of the first iteration, already predicts more than the direct solve costs.
     const Key_frame_pair bar = cases()[1];
-    const Mesh a = ISI_support::to_mesh<Mesh>(bar.a), b = ISI_support::to_mesh<Mesh>(bar.b);
+    const Mesh a = isi_support::to_mesh<Mesh>(bar.a), b = isi_support::to_mesh<Mesh>(bar.b);
     Report report;
     const Positions P = in_between<Interpolation>(a, b, Options(), 0.5, &report);
     EXPECT_EQ(report.frame_solver_used, ISI::Frame_solver::DIRECT) << report.frame_solver_choice;
@@ -168,8 +168,8 @@ TEST(Frame_solvers, Automatic_choice_on_small_meshes_wastes_no_iterations)
     // Nearly isometric at 1k faces (the speed ladder's smallest bent tube): the defect's lower
     // bound of the iterations stays below the budget, and the conjugate gradients, twice as fast
     // as the direct solve there, run.
-    const Mesh a = ISI_support::to_mesh<Mesh>(ISI_support::bent_tube(16, 32, 1., 4. * PI, 0.));
-    const Mesh b = ISI_support::to_mesh<Mesh>(ISI_support::bent_tube(16, 32, 1., 4. * PI, 1.5 * PI));
+    const Mesh a = isi_support::to_mesh<Mesh>(isi_support::bent_tube(16, 32, 1., 4. * PI, 0.));
+    const Mesh b = isi_support::to_mesh<Mesh>(isi_support::bent_tube(16, 32, 1., 4. * PI, 1.5 * PI));
     for(double t : {0.25, 0.5, 0.75}) {
       Report report;
       in_between<Interpolation>(a, b, Options(), t, &report);
@@ -180,9 +180,9 @@ TEST(Frame_solvers, Automatic_choice_on_small_meshes_wastes_no_iterations)
   }
   {
     // A rigid motion: the gauge is exact, one iteration converges, far cheaper than a direct solve.
-    const Triangle_soup s = ISI_support::bent_tube(8, 24, 0.5, 4., 1.);
-    const Mesh a = ISI_support::to_mesh<Mesh>(s);
-    const Mesh b = ISI_support::to_mesh<Mesh>(ISI_support::rotated(s, 0., 0., 1., 1.));
+    const Triangle_soup s = isi_support::bent_tube(8, 24, 0.5, 4., 1.);
+    const Mesh a = isi_support::to_mesh<Mesh>(s);
+    const Mesh b = isi_support::to_mesh<Mesh>(isi_support::rotated(s, 0., 0., 1., 1.));
     Report report;
     in_between<Interpolation>(a, b, Options(), 0.5, &report);
     EXPECT_EQ(report.frame_solver_used, ISI::Frame_solver::CONJUGATE_GRADIENT) << report.frame_solver_choice;
@@ -193,7 +193,7 @@ TEST(Frame_solvers, Automatic_choice_on_small_meshes_wastes_no_iterations)
 TEST(Frame_solvers, Refinement_iterations_agree_across_frame_solvers)
 {
   const Key_frame_pair c = cases()[0];
-  const Mesh a = ISI_support::to_mesh<Mesh>(c.a), b = ISI_support::to_mesh<Mesh>(c.b);
+  const Mesh a = isi_support::to_mesh<Mesh>(c.a), b = isi_support::to_mesh<Mesh>(c.b);
   Options cg, direct;
   cg.refinement_iterations = direct.refinement_iterations = 2;
   direct.frame_solver = ISI::Frame_solver::DIRECT;
@@ -207,8 +207,8 @@ TEST(Concurrency, Parallel_runs_give_identical_positions)
   typedef CGAL::Isometric_shape_interpolation<Mesh, CGAL::Default, CGAL::Default, CGAL::Parallel_tag>
     Parallel_interpolation;
   // Large enough for the parallel loops to split (they stay sequential below 1024 elements).
-  const Mesh a = ISI_support::to_mesh<Mesh>(ISI_support::bent_tube(32, 96, 0.5, 10., 0.));
-  const Mesh b = ISI_support::to_mesh<Mesh>(ISI_support::bent_tube(32, 96, 0.5, 10., 1.5 * PI));
+  const Mesh a = isi_support::to_mesh<Mesh>(isi_support::bent_tube(32, 96, 0.5, 10., 0.));
+  const Mesh b = isi_support::to_mesh<Mesh>(isi_support::bent_tube(32, 96, 0.5, 10., 1.5 * PI));
   for(ISI::Frame_solver solver : {ISI::Frame_solver::CONJUGATE_GRADIENT, ISI::Frame_solver::DIRECT}) {
     Options options;
     options.frame_solver = solver;
@@ -231,7 +231,7 @@ TEST(Solver_traits, Cholmod_agrees_with_the_default)
   typedef CGAL::Isometric_shape_interpolation<Mesh, CGAL::Default, ISI::Cholmod_supernodal_solver_traits>
     Cholmod_interpolation;
   for(const Key_frame_pair& c : cases()) {
-    const Mesh a = ISI_support::to_mesh<Mesh>(c.a), b = ISI_support::to_mesh<Mesh>(c.b);
+    const Mesh a = isi_support::to_mesh<Mesh>(c.a), b = isi_support::to_mesh<Mesh>(c.b);
     for(ISI::Frame_solver solver : {ISI::Frame_solver::CONJUGATE_GRADIENT, ISI::Frame_solver::DIRECT}) {
       Options options;
       options.frame_solver = solver;
@@ -331,8 +331,8 @@ TEST(Polish, Dihedral_gradient_matches_finite_differences)
 
 TEST(Polish, Lowers_the_energy_monotonically_and_the_length_error)
 {
-  const Mesh a = ISI_support::to_mesh<Mesh>(rolled_square(12, 0.8 * PI, false));
-  const Mesh b = ISI_support::to_mesh<Mesh>(rolled_square(12, 0.8 * PI, true));
+  const Mesh a = isi_support::to_mesh<Mesh>(rolled_square(12, 0.8 * PI, false));
+  const Mesh b = isi_support::to_mesh<Mesh>(rolled_square(12, 0.8 * PI, true));
   Interpolation linear(a);
   linear.add_key_frame(a);
   linear.add_key_frame(b);
@@ -368,8 +368,8 @@ TEST(Polish, Does_not_depend_on_how_the_key_frames_are_oriented)
 {
   // Damping by Marquardt's diag(J^T J) did: an edge along an axis puts nothing on the other two
   // entries of its vertices, and plate121 rolledA -> rolledB stopped at E = 2.24 instead of 0.018.
-  const Mesh a = ISI_support::to_mesh<Mesh>(rolled_square(12, 0.8 * PI, false));
-  const Mesh b = ISI_support::to_mesh<Mesh>(rolled_square(12, 0.8 * PI, true));
+  const Mesh a = isi_support::to_mesh<Mesh>(rolled_square(12, 0.8 * PI, false));
+  const Mesh b = isi_support::to_mesh<Mesh>(rolled_square(12, 0.8 * PI, true));
   auto polish = [&](const Eigen::Matrix3d& R, Mesh& out) {
     Options options;
     options.polish = true;
@@ -400,8 +400,8 @@ TEST(Polish, Does_not_depend_on_how_the_key_frames_are_oriented)
 
 TEST(Polish, Keeps_key_frames_and_extrapolations_finite)
 {
-  const Mesh a = ISI_support::to_mesh<Mesh>(ISI_support::bent_tube(12, 30, 0.5, 6., 0.));
-  const Mesh b = ISI_support::to_mesh<Mesh>(ISI_support::bent_tube(12, 30, 0.5, 6., PI));
+  const Mesh a = isi_support::to_mesh<Mesh>(isi_support::bent_tube(12, 30, 0.5, 6., 0.));
+  const Mesh b = isi_support::to_mesh<Mesh>(isi_support::bent_tube(12, 30, 0.5, 6., PI));
   Options options;
   options.polish = true;
   Interpolation interpolation(a, options);
@@ -421,10 +421,10 @@ TEST(Polish, Keeps_key_frames_and_extrapolations_finite)
 
 TEST(Polish, Chooses_the_factorization_by_the_work_it_predicts)
 {
-  const Mesh small_a = ISI_support::to_mesh<Mesh>(rolled_square(12, 0.8 * PI, false));
-  const Mesh small_b = ISI_support::to_mesh<Mesh>(rolled_square(12, 0.8 * PI, true));
-  const Mesh large_a = ISI_support::to_mesh<Mesh>(ISI_support::bent_tube(24, 48, 1., 4. * PI, 0.));
-  const Mesh large_b = ISI_support::to_mesh<Mesh>(ISI_support::bent_tube(24, 48, 1., 4. * PI, PI));
+  const Mesh small_a = isi_support::to_mesh<Mesh>(rolled_square(12, 0.8 * PI, false));
+  const Mesh small_b = isi_support::to_mesh<Mesh>(rolled_square(12, 0.8 * PI, true));
+  const Mesh large_a = isi_support::to_mesh<Mesh>(isi_support::bent_tube(24, 48, 1., 4. * PI, 0.));
+  const Mesh large_b = isi_support::to_mesh<Mesh>(isi_support::bent_tube(24, 48, 1., 4. * PI, PI));
   Options options;
   options.polish = true;
   Report small, large;
@@ -464,8 +464,8 @@ TEST(Polish, Leaves_the_callers_thread_settings_alone)
   const int callers_dynamic = get_dynamic(), callers_blas = get_blas ? get_blas() : 0;
   const int cores = int(std::thread::hardware_concurrency());
 
-  const Mesh a = ISI_support::to_mesh<Mesh>(ISI_support::bent_tube(24, 48, 1., 4. * CGAL_PI, 0.));
-  const Mesh b = ISI_support::to_mesh<Mesh>(ISI_support::bent_tube(24, 48, 1., 4. * CGAL_PI, CGAL_PI));
+  const Mesh a = isi_support::to_mesh<Mesh>(isi_support::bent_tube(24, 48, 1., 4. * CGAL_PI, 0.));
+  const Mesh b = isi_support::to_mesh<Mesh>(isi_support::bent_tube(24, 48, 1., 4. * CGAL_PI, CGAL_PI));
   Options options;
   options.polish = true;
   for(int setting : {0, 1}) {
@@ -514,8 +514,8 @@ int Failing_solver_traits::failures_left = 0;
 TEST(Errors, A_failed_factorization_is_a_numerical_failure_and_the_object_stays_usable)
 {
   typedef CGAL::Isometric_shape_interpolation<Mesh, CGAL::Default, Failing_solver_traits> Interpolation_type;
-  const Mesh a = ISI_support::to_mesh<Mesh>(ISI_support::bent_tube(8, 16, 0.5, 4., 0.));
-  const Mesh b = ISI_support::to_mesh<Mesh>(ISI_support::bent_tube(8, 16, 0.5, 4., 0.5 * CGAL_PI));
+  const Mesh a = isi_support::to_mesh<Mesh>(isi_support::bent_tube(8, 16, 0.5, 4., 0.));
+  const Mesh b = isi_support::to_mesh<Mesh>(isi_support::bent_tube(8, 16, 0.5, 4., 0.5 * CGAL_PI));
   Options options;
   options.frame_solver = ISI::Frame_solver::DIRECT; // one factorization per in-between
 

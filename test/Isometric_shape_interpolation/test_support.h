@@ -38,10 +38,6 @@
 #include <string>
 #include <vector>
 
-// The test files that still spell the support library's namespace the old way (they belong to
-// the library's tests, which change on their own schedule).
-namespace ISI_support = isi_support;
-
 namespace ISI_test {
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel Kernel;

@@ -577,6 +577,26 @@ reduced)
   expect_status 0
   json_check w.json "r['reduced_model']['domain'] == 'convex_hull'" "r['shapes'][0]['reduced_model']['used'] is True" \
     "r['shapes'][0]['reduced_model']['deviation'] is None"
+  # A tolerance it cannot reach: by default the shapes between the key-frames are full solves,
+  # and the report says why; accepted explicitly, they come from the model, each with a warning.
+  run -n 5 --reduced-tolerance 1e-12 --no-self-intersections -o strict --report s.json "$k0" "$k1"
+  expect_status 0
+  json_check s.json "r['reduced_model']['reached_tolerance'] is False" \
+    "not any(s['reduced_model']['used'] for s in r['shapes'][1:-1])" \
+    "all('above its tolerance 1e-12' in s['reduced_model']['choice'] for s in r['shapes'][1:-1])" \
+    "all(s['reduced_model']['used'] and s['reduced_model']['certified'] for s in (r['shapes'][0], r['shapes'][-1]))"
+  ! grep -q '^warning:' err.txt || fail "a warning without --reduced-uncertified: $(cat err.txt)"
+  run -n 5 --reduced-tolerance 1e-12 --reduced-uncertified --no-self-intersections -o loose --report l.json "$k0" "$k1"
+  expect_status 0
+  json_check l.json "all(s['reduced_model']['used'] for s in r['shapes'])" \
+    "[s['reduced_model']['certified'] for s in r['shapes']] == [True, False, False, False, True]"
+  [ "$(grep -c '^warning: the shape at .* above its tolerance' err.txt)" -eq 3 ] || fail "not one warning per uncertified shape: $(cat err.txt)"
+  grep -q "(3 above its tolerance)" err.txt || fail "the summary does not count the uncertified shapes: $(cat err.txt)"
+  run -n 5 -q --reduced-uncertified --reduced-tolerance 1e-12 -o quiet "$k0" "$k1"
+  expect_status 0
+  [ ! -s err.txt ] || fail "-q still printed: $(cat err.txt)"
+  run --reduced-tolerance -1 -o x.off "$k0" "$k1"
+  expect_error "tolerance"
   # Weights outside the hull: the full solve, and the report says why.
   run -w -0.25,1.25 --reduced -o outside.off --report o.json "$k0" "$k1"
   expect_status 0

@@ -32,9 +32,14 @@ struct Mesh_with_coordinates
   Coordinate_arrays coordinates;
 };
 
-template <typename TriangleMesh, typename NamedParameters>
+/// The connectivity and coordinates of `tm`, for a public function `f(tm, edge_map, np)`:
+/// `EdgeCoordinateMap` is the type of its second argument, which a caller who forgot it would
+/// fill with the named parameters (the error would then come from deep inside).
+template <typename EdgeCoordinateMap, typename TriangleMesh, typename NamedParameters>
 Mesh_with_coordinates<TriangleMesh> compute_coordinate_arrays(const TriangleMesh& tm, const NamedParameters& np)
 {
+  static_assert(!Is_named_parameters<EdgeCoordinateMap>::value,
+                "the second argument is the edge property map of Edge_coordinates; the named parameters come third");
   using parameters::choose_parameter;
   using parameters::get_parameter;
   const auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point), get_const_property_map(vertex_point, tm));
@@ -91,10 +96,7 @@ template <typename TriangleMesh, typename EdgeCoordinateMap,
 void compute_isometry_invariant_coordinates(const TriangleMesh& tm, EdgeCoordinateMap ecm,
                                             const NamedParameters& np = parameters::default_values())
 {
-  static_assert(!internal::Is_named_parameters<EdgeCoordinateMap>::value,
-                "compute_isometry_invariant_coordinates(tm, ecm, np): the second argument is the edge property map "
-                "that receives the coordinates; the named parameters come third");
-  const internal::Mesh_with_coordinates<TriangleMesh> m = internal::compute_coordinate_arrays(tm, np);
+  const internal::Mesh_with_coordinates<TriangleMesh> m = internal::compute_coordinate_arrays<EdgeCoordinateMap>(tm, np);
   internal::write_coordinates(m.coordinates, m.descriptors.edges, ecm);
 }
 

@@ -67,10 +67,7 @@ template <typename TriangleMesh, typename EdgeCoordinateMap,
 Distortion measure_distortion(const TriangleMesh& tm, EdgeCoordinateMap target,
                               const NamedParameters& np = parameters::default_values())
 {
-  static_assert(!internal::Is_named_parameters<EdgeCoordinateMap>::value,
-                "measure_distortion(tm, target, np): the second argument is the edge property map of the target "
-                "coordinates; the named parameters come third");
-  const internal::Mesh_with_coordinates<TriangleMesh> m = internal::compute_coordinate_arrays(tm, np);
+  const internal::Mesh_with_coordinates<TriangleMesh> m = internal::compute_coordinate_arrays<EdgeCoordinateMap>(tm, np);
   const internal::Mesh_topology& topo = m.topology;
   const internal::Coordinate_arrays& x = m.coordinates;
   Distortion distortion;
