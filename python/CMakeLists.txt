@@ -21,10 +21,14 @@ if(NOT pybind11_FOUND)
   return()
 endif()
 message(STATUS "Python module: for ${Python3_EXECUTABLE} (Python ${Python3_VERSION}, pybind11 ${pybind11_VERSION})")
+# The compiled module runs on this minor version of Python only: the Debian package says so.
+set(ISI_PYTHON_MINOR_VERSION ${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR} PARENT_SCOPE)
 
 set(isi_python_package_dir ${CMAKE_CURRENT_BINARY_DIR}/isometric_shape_interpolation)
 
-pybind11_add_module(_isometric_shape_interpolation MODULE src/module.cpp)
+# No link-time optimisation (pybind11's default in Release): the module is one translation unit,
+# so it has nothing to gain, and its link ran 27 LTO jobs one after the other.
+pybind11_add_module(_isometric_shape_interpolation MODULE NO_EXTRAS src/module.cpp)
 target_link_libraries(_isometric_shape_interpolation PRIVATE Isometric_shape_interpolation isi_support isi_warnings)
 if(TARGET Isometric_shape_interpolation_CHOLMOD)
   target_link_libraries(_isometric_shape_interpolation PRIVATE Isometric_shape_interpolation_CHOLMOD)

@@ -29,6 +29,7 @@
 #endif
 
 #include <isi_support/errors.h>
+#include <isi_support/frame_solver_names.h>
 #include <isi_support/read_key_frame.h>
 #include <isi_support/write_mesh.h>
 
@@ -448,9 +449,7 @@ const Choices<ISI::In_plane_angle> in_plane_angles{{{"consistent", ISI::In_plane
                                                     {"blended", ISI::In_plane_angle::BLENDED}}};
 const Choices<ISI::Placement> placements{{{"align", ISI::Placement::KEY_FRAME_ALIGNMENT},
                                           {"anchor", ISI::Placement::ANCHOR}}};
-const Choices<ISI::Frame_solver> frame_solvers{{{"auto", ISI::Frame_solver::AUTOMATIC},
-                                                {"cg", ISI::Frame_solver::CONJUGATE_GRADIENT},
-                                                {"direct", ISI::Frame_solver::DIRECT}}};
+const Choices<ISI::Frame_solver> frame_solvers{isi_support::frame_solver_choices()};
 const Choices<ISI::Polish_start> polish_starts{{{"linear_in_between", ISI::Polish_start::LINEAR_IN_BETWEEN},
                                                 {"key_frame_0", ISI::Polish_start::KEY_FRAME_0}}};
 const Choices<ISI::Reduced_domain> reduced_domains{{{"time_curve", ISI::Reduced_domain::TIME_CURVE},
@@ -523,65 +522,47 @@ Settings parse_options(const py::kwargs& kwargs)
   return s;
 }
 
+// The dicts name their entries as the C++ structures name their members (a test reads the
+// headers to check it).
 py::dict options_dict(const Settings& s)
 {
+  using namespace py::literals;
   const ISI::Options& o = s.options;
-  py::dict d;
-  d["time_curve"] = time_curves.name_of(o.time_curve);
-  d["in_plane_angle"] = in_plane_angles.name_of(o.in_plane_angle);
-  d["placement"] = placements.name_of(o.placement);
-  d["refinement_iterations"] = o.refinement_iterations;
-  d["refinement_weight"] = o.refinement_weight;
-  d["frame_solver"] = frame_solvers.name_of(o.frame_solver);
-  d["frame_solver_tolerance"] = o.frame_solver_tolerance;
-  d["polish"] = o.polish;
-  d["polish_start"] = polish_starts.name_of(o.polish_start);
-  d["polish_iterations"] = o.polish_iterations;
-  d["polish_tolerance"] = o.polish_tolerance;
-  d["bending_weight"] = o.bending_weight;
-  d["solver"] = s.solver;
-  d["count_self_intersections"] = o.count_self_intersections;
-  return d;
+  return py::dict("time_curve"_a = time_curves.name_of(o.time_curve),
+                  "in_plane_angle"_a = in_plane_angles.name_of(o.in_plane_angle), "placement"_a = placements.name_of(o.placement), "refinement_iterations"_a = o.refinement_iterations,
+                  "refinement_weight"_a = o.refinement_weight, "frame_solver"_a = frame_solvers.name_of(o.frame_solver),
+                  "frame_solver_tolerance"_a = o.frame_solver_tolerance, "polish"_a = o.polish,
+                  "polish_start"_a = polish_starts.name_of(o.polish_start), "polish_iterations"_a = o.polish_iterations,
+                  "polish_tolerance"_a = o.polish_tolerance, "bending_weight"_a = o.bending_weight, "solver"_a = s.solver,
+                  "count_self_intersections"_a = o.count_self_intersections);
 }
 
 py::dict report_dict(const ISI::Report& r, bool counts_self_intersections)
 {
-  py::dict d;
-  d["number_of_clamped_faces"] = r.number_of_clamped_faces;
-  d["frame_solver_iterations"] = r.frame_solver_iterations;
-  d["frame_solver_used"] = r.frame_solver_used == ISI::Frame_solver::DIRECT ? "direct" : "cg";
-  d["frame_solver_choice"] = r.frame_solver_choice;
-  d["used_direct_frame_solver_fallback"] = r.used_direct_frame_solver_fallback;
-  d["polish_iterations"] = r.polish_iterations;
-  d["polish_factorizations"] = r.polish_factorizations;
-  d["polish_solver_choice"] = r.polish_solver_choice;
-  d["polish_initial_energy"] = r.polish_initial_energy;
-  d["polish_final_energy"] = r.polish_final_energy;
-  d["polish_energies"] = r.polish_energies;
-  d["number_of_flipped_faces"] = r.number_of_flipped_faces;
+  using namespace py::literals;
   // None, as the tool's report gives null, when not counted (the C++ field is then 0).
-  if(counts_self_intersections) d["number_of_self_intersecting_face_pairs"] = r.number_of_self_intersecting_face_pairs;
-  else d["number_of_self_intersecting_face_pairs"] = py::none();
-  d["placement_weights"] = r.placement_weights;
-  d["used_reduced_model"] = r.used_reduced_model;
-  d["reduced_model_choice"] = r.reduced_model_choice;
-  d["reduced_model_is_certified"] = r.reduced_model_is_certified;
-  d["reduced_model_estimated_deviation"] = r.reduced_model_estimated_deviation;
-  return d;
+  const py::object self_intersections =
+    counts_self_intersections ? py::object(py::int_(r.number_of_self_intersecting_face_pairs)) : py::object(py::none());
+  return py::dict(
+    "number_of_clamped_faces"_a = r.number_of_clamped_faces, "frame_solver_iterations"_a = r.frame_solver_iterations,
+    "frame_solver_used"_a = frame_solvers.name_of(r.frame_solver_used), "frame_solver_choice"_a = r.frame_solver_choice,
+    "used_direct_frame_solver_fallback"_a = r.used_direct_frame_solver_fallback, "polish_iterations"_a = r.polish_iterations,
+    "polish_factorizations"_a = r.polish_factorizations, "polish_solver_choice"_a = r.polish_solver_choice,
+    "polish_initial_energy"_a = r.polish_initial_energy, "polish_final_energy"_a = r.polish_final_energy,
+    "polish_energies"_a = r.polish_energies, "number_of_flipped_faces"_a = r.number_of_flipped_faces,
+    "number_of_self_intersecting_face_pairs"_a = self_intersections, "placement_weights"_a = r.placement_weights,
+    "used_reduced_model"_a = r.used_reduced_model, "reduced_model_choice"_a = r.reduced_model_choice,
+    "reduced_model_is_certified"_a = r.reduced_model_is_certified,
+    "reduced_model_estimated_deviation"_a = r.reduced_model_estimated_deviation);
 }
 
 py::dict reduced_report_dict(const ISI::Reduced_model_report& r)
 {
-  py::dict d;
-  d["number_of_samples"] = r.number_of_samples;
-  d["sample_budget"] = r.sample_budget;
-  d["number_of_modes"] = r.number_of_modes;
-  d["degrees"] = r.degrees;
-  d["estimated_max_deviation"] = r.estimated_max_deviation;
-  d["reached_tolerance"] = r.reached_tolerance;
-  d["memory_bytes"] = r.memory_bytes;
-  d["seconds"] = r.seconds;
-  return d;
+  using namespace py::literals;
+  return py::dict("number_of_samples"_a = r.number_of_samples, "sample_budget"_a = r.sample_budget,
+                  "number_of_modes"_a = r.number_of_modes, "degrees"_a = r.degrees,
+                  "estimated_max_deviation"_a = r.estimated_max_deviation, "reached_tolerance"_a = r.reached_tolerance,
+                  "memory_bytes"_a = r.memory_bytes, "seconds"_a = r.seconds);
 }
 
 // ----- The class -------------------------------------------------------------------------
@@ -922,14 +903,10 @@ py::dict measure_distortion(py::handle V, py::handle F, py::handle target_coordi
     if(target_mesh) ISI::compute_isometry_invariant_coordinates(*target_mesh, Coordinate_map{target.data()});
     d = ISI::measure_distortion(*mesh, Coordinate_map{target.data()});
   }
-  py::dict r;
-  r["edge_length_mean"] = d.edge_length_mean;
-  r["edge_length_rms"] = d.edge_length_rms;
-  r["edge_length_max"] = d.edge_length_max;
-  r["dihedral_mean"] = d.dihedral_mean;
-  r["dihedral_max"] = d.dihedral_max;
-  r["number_of_flipped_faces"] = d.number_of_flipped_faces;
-  return r;
+  using namespace py::literals;
+  return py::dict("edge_length_mean"_a = d.edge_length_mean, "edge_length_rms"_a = d.edge_length_rms,
+                  "edge_length_max"_a = d.edge_length_max, "dihedral_mean"_a = d.dihedral_mean,
+                  "dihedral_max"_a = d.dihedral_max, "number_of_flipped_faces"_a = d.number_of_flipped_faces);
 }
 
 py::array_t<double> isometry_invariant_coordinates(py::handle V, py::handle F)

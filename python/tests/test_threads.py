@@ -1,6 +1,7 @@
 # Two objects on two Python threads give the sequential results, and the GIL is released
 # while they compute (a Python thread keeps running meanwhile); calls on one object from two
 # threads are serialized, not corrupted.
+import contextlib
 import threading
 import time
 
@@ -26,6 +27,27 @@ def sequence(F, V0, V1, **options):
     return shapes
 
 
+@contextlib.contextmanager
+def python_thread_counting(period):
+    """A Python thread that counts every `period` seconds while the block runs; yields the count
+    (a one-element list), which only grows while no call holds the GIL."""
+    ticks = [0]
+    done = threading.Event()
+
+    def counter():
+        while not done.is_set():
+            ticks[0] += 1
+            time.sleep(period)
+
+    thread = threading.Thread(target=counter)
+    thread.start()
+    try:
+        yield ticks
+    finally:
+        done.set()
+        thread.join()
+
+
 def test_two_objects_on_two_threads_match_the_sequential_runs():
     inputs = [key_frames(1), key_frames(2)]
     options = [dict(), dict(frame_solver="direct", polish_iterations=2)]
@@ -39,23 +61,12 @@ def test_two_objects_on_two_threads_match_the_sequential_runs():
         except Exception as e:  # reported below: an assertion in a thread is lost
             errors.append(e)
 
-    ticks = [0]
-    done = threading.Event()
-
-    def counter():
-        while not done.is_set():
-            ticks[0] += 1
-            time.sleep(0.001)
-
     threads = [threading.Thread(target=work, args=(i,)) for i in range(2)]
-    ticking = threading.Thread(target=counter)
-    ticking.start()
-    for t in threads:
-        t.start()
-    for t in threads:
-        t.join()
-    done.set()
-    ticking.join()
+    with python_thread_counting(0.001) as ticks:
+        for t in threads:
+            t.start()
+        for t in threads:
+            t.join()
     assert not errors, errors
     for i in range(2):
         for a, b in zip(results[i], sequential[i]):
@@ -91,21 +102,10 @@ def test_a_python_thread_runs_during_one_long_call():
     V0, F = bent_tube(40, 80)
     V1, _ = bent_tube(40, 80, bend=2.0)
     interpolation = isi.Interpolation(F, [V0, V1])
-    ticks = [0]
-    done = threading.Event()
-
-    def counter():
-        while not done.is_set():
-            ticks[0] += 1
-            time.sleep(0.0005)
-
-    ticking = threading.Thread(target=counter)
-    ticking.start()
-    time.sleep(0.01)
-    before, start = ticks[0], time.perf_counter()
-    interpolation.precompute_reduced_model(tolerance=1e-9)  # one call, the whole sample budget
-    during, seconds = ticks[0] - before, time.perf_counter() - start
-    done.set()
-    ticking.join()
+    with python_thread_counting(0.0005) as ticks:
+        time.sleep(0.01)
+        before, start = ticks[0], time.perf_counter()
+        interpolation.precompute_reduced_model(tolerance=1e-9)  # one call, the whole sample budget
+        during, seconds = ticks[0] - before, time.perf_counter() - start
     # Holding the GIL, the counter would get at most a tick per switch interval (5 ms).
     assert during > 3 * seconds / 0.005 or during > 50, (during, seconds)
