@@ -16,6 +16,18 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+# The installed layout (GNUInstallDirs) is known before the subdirectories add their install()
+# rules. Documentation goes under the Debian package's name, which a user looks for.
+set(ISI_PACKAGE_NAME isometric-shape-interpolation)
+include(GNUInstallDirs)
+if("$CACHE{CMAKE_INSTALL_DOCDIR}" STREQUAL "") # not chosen by the user: not the CMake project's name
+  set(CMAKE_INSTALL_DOCDIR ${CMAKE_INSTALL_DATAROOTDIR}/doc/${ISI_PACKAGE_NAME})
+endif()
+set(ISI_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/${ISI_PACKAGE_NAME})
+# Directories made by `cmake --install` do not depend on the installing user's umask.
+set(CMAKE_INSTALL_DEFAULT_DIRECTORY_PERMISSIONS
+    OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
@@ -93,7 +105,8 @@ endif()
 
 # Installation: headers and a CMake package configuration. Each target has its own export
 # set: the configuration loads the optional ones only when the consumer finds their dependency.
-include(GNUInstallDirs)
+# (The tool, its man page, the Python module, the add-on and the manual are installed by their
+# own directories; the examples, the copyright and the Debian package are in cmake/Packaging.cmake.)
 include(CMakePackageConfigHelpers)
 set(ISI_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/Isometric_shape_interpolation)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
@@ -115,11 +128,19 @@ endif()
 configure_package_config_file(cmake/Isometric_shape_interpolationConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/Isometric_shape_interpolationConfig.cmake
   INSTALL_DESTINATION ${ISI_INSTALL_CMAKEDIR})
+# Before 1.0 a minor release may change the API (CHANGELOG.md), so only the same 0.y is compatible.
+if(PROJECT_VERSION_MAJOR EQUAL 0)
+  set(isi_compatibility SameMinorVersion)
+else()
+  set(isi_compatibility SameMajorVersion)
+endif()
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/Isometric_shape_interpolationConfigVersion.cmake
-  COMPATIBILITY SameMajorVersion ARCH_INDEPENDENT)
+  COMPATIBILITY ${isi_compatibility} ARCH_INDEPENDENT)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/Isometric_shape_interpolationConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/Isometric_shape_interpolationConfigVersion.cmake
         DESTINATION ${ISI_INSTALL_CMAKEDIR})
+
+include(cmake/Packaging.cmake)
 
 # The installed package used from an outside project, as the README tells a user to: the test
 # installs into <build>/downstream/prefix and builds test/Isometric_shape_interpolation/downstream

@@ -37,6 +37,7 @@ add_custom_command(OUTPUT ${isi_addon_zip}
   COMMENT "Packaging the Blender add-on isometric_shape_keys.zip"
   VERBATIM)
 add_custom_target(isometric_shape_keys_zip ALL DEPENDS ${isi_addon_zip})
+install(FILES ${isi_addon_zip} DESTINATION ${ISI_INSTALL_DATADIR}/blender)
 
 # A build with the project's tests off still gets `ctest --test-dir <build>/blender`.
 enable_testing()

@@ -36,3 +36,22 @@ if(TARGET interpolate_two_meshes)
            WORKING_DIRECTORY ${isi_runs}/examples)
   set_tests_properties(example_interpolate_two_meshes PROPERTIES FIXTURES_REQUIRED isi_demo_key_frames)
 endif()
+
+# Installed as bin/isometric_interpolation, with its man page made from --help and --version
+# (help2man: the page cannot drift from the options), plus the sections of the .h2m file.
+install(TARGETS isometric_interpolation RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+find_program(ISI_HELP2MAN help2man)
+if(ISI_HELP2MAN)
+  set(isi_man_page ${CMAKE_CURRENT_BINARY_DIR}/isometric_interpolation.1)
+  add_custom_command(OUTPUT ${isi_man_page}
+    COMMAND ${ISI_HELP2MAN} --no-info --section 1 --source "Isometric_shape_interpolation ${PROJECT_VERSION}"
+            --manual "User Commands" --include ${CMAKE_CURRENT_SOURCE_DIR}/isometric_interpolation.h2m
+            --output ${isi_man_page} $<TARGET_FILE:isometric_interpolation>
+    DEPENDS isometric_interpolation ${CMAKE_CURRENT_SOURCE_DIR}/isometric_interpolation.h2m
+    COMMENT "Writing the man page isometric_interpolation.1 (help2man)"
+    VERBATIM)
+  add_custom_target(isometric_interpolation_man ALL DEPENDS ${isi_man_page})
+  install(FILES ${isi_man_page} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+else()
+  message(WARNING "help2man not found: no man page for isometric_interpolation (Debian: apt-get install help2man)")
+endif()

@@ -74,6 +74,7 @@ file(WRITE ${ISI_DOC_OUTPUT_DIR}/Doxyfile
   "WARN_LOGFILE = \"${ISI_DOC_LOG}\"\n"
   "IMAGE_PATH = ${isi_image_path}\n"
   "ENABLED_SECTIONS = ${isi_enabled_sections}\n"
+  "PROJECT_NUMBER = ${PROJECT_VERSION}\n"
   "${isi_mathjax_line}\n")
 
 set(isi_run_doxygen
@@ -95,6 +96,11 @@ add_custom_target(doc
 if(isi_preview_args)
   add_dependencies(doc isometric_interpolation)
 endif()
+
+# Installed when it has been built: the `doc` target is not part of the default build (doxygen
+# takes a while and its test runs it anyway). The Debian package checks that it is there
+# (cmake/Packaging.cmake), so a .deb never lacks its manual.
+install(DIRECTORY ${ISI_DOC_OUTPUT_DIR}/html/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/html OPTIONAL)
 
 # The test rebuilds the manual from the current sources; it needs the tool only to make the
 # demo figure, which `ctest` does not build: run the `doc` target (or a full build) first.

@@ -4,6 +4,7 @@
 /*!
 \ingroup PkgIsometricShapeInterpolationConcepts
 \cgalConcept
+\headerfile Isometric_shape_interpolation.h <CGAL/Isometric_shape_interpolation.h>
 
 The edge property maps through which the package reads and writes the isometry-invariant
 coordinates of a mesh (manual section \ref isi_coordinates), one

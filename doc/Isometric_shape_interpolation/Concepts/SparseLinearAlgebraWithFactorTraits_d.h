@@ -4,6 +4,7 @@
 /*!
 \ingroup PkgIsometricShapeInterpolationConcepts
 \cgalConcept
+\headerfile Isometric_shape_interpolation.h <CGAL/Isometric_shape_interpolation.h>
 
 The concept of the `SolverTraits` parameter of `CGAL::Isometric_shape_interpolation`: %CGAL's
 concept <a href="https://doc.cgal.org/latest/Solver_interface/classSparseLinearAlgebraWithFactorTraits__d.html">`SparseLinearAlgebraWithFactorTraits_d`</a>

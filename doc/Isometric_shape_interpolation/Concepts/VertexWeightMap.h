@@ -4,6 +4,7 @@
 /*!
 \ingroup PkgIsometricShapeInterpolationConcepts
 \cgalConcept
+\headerfile Isometric_shape_interpolation.h <CGAL/Isometric_shape_interpolation.h>
 
 The painted weights of `CGAL::Isometric_shape_interpolation::blend_painted()` and
 `CGAL::Isometric_shape_interpolation::painted_coordinates()` (manual section \ref isi_painted):
