@@ -36,6 +36,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <optional>
@@ -570,7 +571,37 @@ inline double worst_rms(const Run_record& run, bool is_lerp)
   return worst;
 }
 
-inline void print_summary(const Plan& plan, const Run_record& run, std::ostream& out)
+/// How to run this same tool again from where it was run: its bare name when the PATH finds this
+/// very binary, else the path it was run by (a fresh clone's build/bin/... is on no PATH).
+inline std::string invocation(const char* argv0, const std::string& program)
+{
+  namespace fs = std::filesystem;
+  const std::string given = argv0 != nullptr ? argv0 : "";
+  if(given.empty()) return program;
+  std::error_code ec;
+  fs::path self = "/proc/self/exe";
+  if(!fs::exists(self, ec)) self = given.find('/') != std::string::npos ? fs::path(given) : fs::path();
+  if(const char* path = std::getenv("PATH"); path != nullptr && !self.empty()) {
+    std::istringstream dirs(path);
+    std::string dir;
+    while(std::getline(dirs, dir, ':')) {
+      const fs::path candidate = fs::path(dir.empty() ? "." : dir) / program;
+      if(!fs::is_regular_file(candidate, ec)) continue;
+      // The first hit is what the shell would run; it is either this binary or another one.
+      if(fs::equivalent(candidate, self, ec)) return program;
+      break;
+    }
+  }
+  if(given.find('/') == std::string::npos) return program; // found by the shell, yet not by the lookup above
+  // Quoted for a shell when the path has characters a shell would split or expand.
+  if(given.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789/._-+") == std::string::npos)
+    return given;
+  std::string quoted = "'";
+  for(char c : given) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return quoted + "'";
+}
+
+inline void print_summary(const Plan& plan, const Run_record& run, const std::string& tool, std::ostream& out)
 {
   const auto at = [](double x) { std::ostringstream o; o.precision(3); o << 100. * x << " %"; return o.str(); };
   if(plan.is_demo) {
@@ -585,7 +616,7 @@ inline void print_summary(const Plan& plan, const Run_record& run, std::ostream&
         << "  at " << parameter_label(middle) << ":        isometric " << percent(middle.method) << "   vertex LERP "
         << percent(middle.lerp) << "\n"
         << "  worst in-between: isometric " << at(worst_rms(run, false)) << "   vertex LERP " << at(worst_rms(run, true)) << "\n"
-        << "Your own key-frames: isometric_interpolation -n 7 -o DIR --preview DIR/preview.svg A.off B.off\n";
+        << "Your own key-frames: " << tool << " -n 7 -o DIR --preview DIR/preview.svg A.off B.off\n";
     return;
   }
   if(plan.is_sequence) {
@@ -697,7 +728,7 @@ inline int main_with_exit_codes(int argc, char* argv[])
     });
     output_directory.keep();
     // The demo's summary is its main output; elsewhere stdout is kept for `--report -`.
-    if(!a.is_quiet) print_summary(plan, record, plan.is_demo && plan.report != "-" ? std::cout : std::cerr);
+    if(!a.is_quiet) print_summary(plan, record, invocation(argc > 0 ? argv[0] : nullptr, program), plan.is_demo && plan.report != "-" ? std::cout : std::cerr);
     return status;
   } catch(const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";

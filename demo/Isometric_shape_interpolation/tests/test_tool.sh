@@ -468,9 +468,10 @@ demo_next_step)
   # key-frames as A.off and B.off: -o DIR makes DIR, and the preview goes into it.
   cp "$k0" A.off
   cp "$k1" B.off
+  # The demo ran the tool by its path, which is on no PATH: the hint names that path.
   line=$(sed -n 's/^Your own key-frames: //p' "$work/demo/out.txt")
   read -r -a words <<<"$line"
-  [ "${words[0]:-}" = isometric_interpolation ] || fail "the demo does not end with a command line: '$line'"
+  [ "${words[0]:-}" = "$tool" ] || fail "the demo's hint does not run the tool it was run by ($tool): '$line'"
   run "${words[@]:1}"
   expect_status 0
   for i in 0 1 2 3 4 5 6; do [ -s "DIR/frame_000$i.off" ] || fail "DIR/frame_000$i.off missing: $last"; done
@@ -486,6 +487,19 @@ demo_next_step)
   expect_error bad.off
   [ -e DIR3 ] && fail "a failed run left the directory DIR3: $last"
   expect_only A.off B.off bad.off DIR DIR2
+  # Found on the PATH, the tool names itself; run by a relative path, it names that path.
+  bin_dir=$(cd "$(dirname "$tool")" && pwd)
+  mkdir path_run relative_run
+  (cd path_run && PATH="$bin_dir:$PATH" isometric_interpolation >out.txt 2>err.txt) ||
+    fail "the demo found on the PATH failed: $(cat path_run/err.txt)"
+  grep -q '^Your own key-frames: isometric_interpolation -n 7 ' path_run/out.txt ||
+    fail "the demo found on the PATH does not name the tool by its name: $(grep '^Your own' path_run/out.txt)"
+  relative=$(python3 -c 'import os, sys; print(os.path.relpath(sys.argv[1]))' "$bin_dir/$(basename "$tool")")
+  case $relative in */*) ;; *) relative=./$relative ;; esac
+  (cd relative_run && PATH=/usr/bin:/bin "../$relative" >out.txt 2>err.txt) ||
+    fail "the demo run by a relative path failed: $(cat relative_run/err.txt)"
+  grep -qF "Your own key-frames: ../$relative -n 7 " relative_run/out.txt ||
+    fail "the demo run by ../$relative does not name that path: $(grep '^Your own' relative_run/out.txt)"
   ;;
 certificate)
   # Per shape, for the method and for vertex LERP: flipped faces and self-intersecting face
