@@ -4,7 +4,8 @@
 set -euo pipefail
 packages=(cmake ninja-build g++ libcgal-dev libeigen3-dev libboost-dev libgmp-dev libmpfr-dev
           libgtest-dev libbenchmark-dev libsuitesparse-dev libopenblas-dev libtbb-dev doxygen libjs-mathjax clang libclang-rt-14-dev
-          pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib blender "$@")
+          pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib blender
+          help2man lintian "$@")
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
