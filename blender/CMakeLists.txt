@@ -47,6 +47,15 @@ if(BLENDER_EXECUTABLE)
            COMMAND ${BLENDER_EXECUTABLE} -b --factory-startup --python-exit-code 1
                    --python ${CMAKE_CURRENT_SOURCE_DIR}/tests/run_tests.py -- --zip ${isi_addon_zip})
   set_tests_properties(blender_addon PROPERTIES TIMEOUT 900 LABELS blender)
+  # The panel drawn by the UI, the modal bake and Esc need a display: a virtual one.
+  find_program(ISI_XVFB_RUN xvfb-run)
+  if(ISI_XVFB_RUN)
+    add_test(NAME blender_addon_ui
+             COMMAND ${ISI_XVFB_RUN} -a -s "-screen 0 1000x1150x24"
+                     ${BLENDER_EXECUTABLE} --factory-startup --enable-event-simulate
+                     --python ${CMAKE_CURRENT_SOURCE_DIR}/tests/ui_smoke.py -- --zip ${isi_addon_zip})
+    set_tests_properties(blender_addon_ui PROPERTIES TIMEOUT 600 LABELS blender RUN_SERIAL ON)
+  endif()
   message(STATUS "Blender add-on: tests with ${BLENDER_EXECUTABLE}")
 else()
   message(STATUS "Blender add-on: packaged; its tests are skipped (blender not found)")

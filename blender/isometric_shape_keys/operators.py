@@ -53,6 +53,14 @@ class OBJECT_OT_isometric_shape_key_from_mix(bpy.types.Operator):
         return {"FINISHED"}
 
 
+def _describe(e):
+    if isinstance(e, core.Problem):
+        return str(e)
+    if isinstance(e, OSError):
+        return "cannot write the point cache: %s" % e
+    return "internal error: %s: %s" % (type(e).__name__, e)
+
+
 def write_pc2_header(f, number_of_points, start_frame, number_of_samples):
     f.write(struct.pack("<12siiffi", b"POINTCACHE2\0", 1, number_of_points, float(start_frame), 1.0,
                         number_of_samples))
@@ -67,7 +75,7 @@ class OBJECT_OT_isometric_bake(bpy.types.Operator):
 
     filepath: bpy.props.StringProperty(name="File Path", subtype="FILE_PATH", default="")
     filter_glob: bpy.props.StringProperty(default="*.pc2", options={"HIDDEN"})
-    modal: bpy.props.BoolProperty(default=False, options={"HIDDEN", "SKIP_SAVE"})
+    run_modal: bpy.props.BoolProperty(default=False, options={"HIDDEN", "SKIP_SAVE"})
 
     _timer = None
 
@@ -155,7 +163,7 @@ class OBJECT_OT_isometric_bake(bpy.types.Operator):
     def execute(self, context):
         if not self._start(context):
             return {"CANCELLED"}
-        if self.modal and not bpy.app.background:
+        if self.run_modal and not bpy.app.background:
             wm = context.window_manager
             self._timer = wm.event_timer_add(0.001, window=context.window)
             wm.modal_handler_add(self)
@@ -163,14 +171,14 @@ class OBJECT_OT_isometric_bake(bpy.types.Operator):
         try:
             while self.done < len(self.frames):
                 self._step(context)
-        except core.Problem as p:
-            return self._finish(context, error=str(p))
+        except Exception as e:  # noqa: BLE001  (the file and the live update are restored)
+            return self._finish(context, error=_describe(e))
         return self._finish(context)
 
     def invoke(self, context, event):
         if not self.filepath:
             self.filepath = "//%s_isometric.pc2" % bpy.path.clean_name(context.object.name)
-        self.modal = True
+        self.run_modal = True
         context.window_manager.fileselect_add(self)
         return {"RUNNING_MODAL"}
 
@@ -182,9 +190,9 @@ class OBJECT_OT_isometric_bake(bpy.types.Operator):
             return {"PASS_THROUGH"}
         try:
             self._step(context)
-        except core.Problem as p:
+        except Exception as e:  # noqa: BLE001
             self._end_timer(context)
-            return self._finish(context, error=str(p))
+            return self._finish(context, error=_describe(e))
         context.workspace.status_text_set("Baking the isometric mix: frame %d of %d (Esc cancels)"
                                           % (self.done, len(self.frames)))
         if self.done >= len(self.frames):

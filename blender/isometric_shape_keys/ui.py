@@ -40,82 +40,77 @@ class DATA_PT_isometric_shape_keys(bpy.types.Panel):
 
         col = layout.column()
         col.prop(settings, "enabled")
-        row = col.row(align=True)
-        row.prop(settings, "interactive")
-        sub = row.row()
+        col.prop(settings, "interactive")
+        sub = col.column(align=True)
         sub.active = settings.interactive
-        sub.prop(settings, "tolerance", text="Tolerance")
-        sub.prop(settings, "max_samples", text="Samples")
+        sub.prop(settings, "tolerance")
+        sub.prop(settings, "max_samples")
 
         if settings.message:
             box = layout.box()
             box.label(text="Blender's linear mix is shown:", icon="ERROR")
-            for line in _wrap(settings.message, 60):
+            for line in _wrap(settings.message, 38):
                 box.label(text=line)
 
         if settings.enabled and not settings.interactive:
             faces = triangles if triangles is not None else sum(len(p.vertices) - 2 for p in obj.data.polygons)
+            col = layout.column(align=True)
             if faces > core.FULL_SOLVE_FACE_LIMIT:
-                layout.label(text="%d triangles: each update is a full solve (fine up to ~10k);" % faces,
-                             icon="INFO")
-                layout.label(text="switch Interactive on for slider moves at this size.")
+                col.label(text="A full solve per update: %dk" % (faces // 1000), icon="ERROR")
+                col.label(text="triangles, slow beyond ~10k:")
+                col.label(text="switch Interactive on.")
             else:
-                layout.label(text="Each update is a full solve (fine up to ~10k faces).", icon="INFO")
+                col.label(text="A full solve per update", icon="INFO")
+                col.label(text="(fine up to ~10k faces).")
 
         if settings.enabled and model is not None and not settings.message:
             status = model.status
             box = layout.box()
+            col = box.column(align=True)
             if model.reduced is not None:
                 r = model.reduced
-                box.label(text="Interactive model: %d samples, %d modes, %.1f MB, %.1f s"
-                          % (r["number_of_samples"], r["number_of_modes"], r["memory_bytes"] / 1e6, r["seconds"]))
+                col.label(text="Interactive model: %d samples," % r["number_of_samples"])
+                col.label(text="%d modes, %.1f MB, %.1f s" % (r["number_of_modes"], r["memory_bytes"] / 1e6, r["seconds"]))
                 if not r["reached_tolerance"]:
-                    box.label(text="Its estimate (%s) is above the tolerance: full solves run instead;"
-                              % _percent(r["estimated_max_deviation"]), icon="ERROR")
-                    box.label(text="raise Samples or Tolerance.")
+                    col.label(text="Estimate %s > tolerance:" % _percent(r["estimated_max_deviation"]), icon="ERROR")
+                    col.label(text="full solves run; raise Samples")
+                    col.label(text="or Tolerance.")
             solve = status.get("solve")
             if solve == "reduced":
-                box.label(text="Last update: interactive model, %.1f ms" % (1e3 * status["seconds"]))
+                col.label(text="Last update: interactive, %.1f ms" % (1e3 * status["seconds"]), icon="CHECKMARK")
             elif solve == "full":
-                box.label(text="Last update: full solve, %.0f ms" % (1e3 * status["seconds"]))
+                col.label(text="Last update: full solve, %.0f ms" % (1e3 * status["seconds"]))
                 if settings.interactive and status.get("choice"):
-                    box.label(text="Interactive mode fell back:", icon="ERROR")
-                    for line in _wrap(status["choice"], 60):
-                        box.label(text=line)
+                    col.label(text="Interactive mode fell back:", icon="ERROR")
+                    for line in _wrap(status["choice"], 38):
+                        col.label(text=line)
             elif solve == "key":
-                box.label(text="Last update: a key itself (no solve)")
+                col.label(text="Last update: a key itself, no solve")
             if status.get("painted"):
-                box.label(text="Vertex groups: per-vertex weights, always a full solve", icon="INFO")
+                col.label(text="Vertex groups: always a full solve", icon="INFO")
 
             q = model.quality
+            col = box.column(align=True)
             if q is not None:
                 iso, lin = q["iso"], q["lin"]
-                grid = box.grid_flow(columns=3, even_columns=True, row_major=True)
-                grid.label(text="Edge-length error")
-                grid.label(text="Isometric")
-                grid.label(text="Linear")
-                grid.label(text="rms")
-                grid.label(text=_percent(iso.get("edge_length_rms")))
-                grid.label(text=_percent(lin.get("edge_length_rms")))
-                grid.label(text="max")
-                grid.label(text=_percent(iso.get("edge_length_max")))
-                grid.label(text=_percent(lin.get("edge_length_max")))
-                grid.label(text="Folded faces")
-                grid.label(text=str(iso.get("number_of_flipped_faces", "n/a")))
-                grid.label(text=str(lin.get("number_of_flipped_faces", "n/a")))
+                col.label(text="Edge-length error, rms / max:")
+                for name, d in (("Isometric", iso), ("Linear", lin)):
+                    if "error" in d:
+                        col.label(text="%s: %s" % (name, d["error"]), icon="ERROR")
+                    else:
+                        col.label(text="  %s: %s / %s" % (name, _percent(d["edge_length_rms"]),
+                                                           _percent(d["edge_length_max"])))
+                col.label(text="Folded faces: %s isometric, %s linear"
+                          % (iso.get("number_of_flipped_faces", "n/a"), lin.get("number_of_flipped_faces", "n/a")))
                 if iso.get("number_of_flipped_faces", 0) > 0:
-                    box.label(text="%d faces fold in the isometric mix" % iso["number_of_flipped_faces"],
+                    col.label(text="%d faces fold in the isometric mix" % iso["number_of_flipped_faces"],
                               icon="ERROR")
-                for name in ("iso", "lin"):
-                    if "error" in q[name]:
-                        box.label(text="%s: %s" % ("Isometric" if name == "iso" else "Linear", q[name]["error"]),
-                                  icon="ERROR")
             elif model.quality_pending:
-                box.label(text="Quality: measured when the sliders rest")
+                col.label(text="Quality: measured when sliders rest")
 
-        row = layout.row(align=True)
-        row.operator("object.isometric_shape_key_from_mix", icon="SHAPEKEY_DATA")
-        row.operator("object.isometric_bake", text="Bake...", icon="FILE_CACHE")
+        col = layout.column(align=True)
+        col.operator("object.isometric_shape_key_from_mix", icon="SHAPEKEY_DATA")
+        col.operator("object.isometric_bake", text="Bake to Point Cache...", icon="FILE_CACHE")
         row = layout.row(align=True)
         row.operator("object.isometric_shape_keys_measure", icon="DRIVER_DISTANCE")
         row.operator("object.isometric_shape_keys_rebuild", icon="FILE_REFRESH")
