@@ -173,12 +173,13 @@ def read_key(kb, n):
     return a.reshape(n, 3)
 
 
-def fingerprint_of(obj):
+def fingerprint_of(obj, keys=None):
+    """A hash of the key coordinates (keys: those already read) and the polygons' vertices."""
     h = hashlib.blake2b(digest_size=16)
     me = obj.data
     n = len(me.vertices)
-    for kb in user_frames(me.shape_keys):
-        h.update(read_key(kb, n).tobytes())
+    for V in keys if keys is not None else (read_key(kb, n) for kb in user_frames(me.shape_keys)):
+        h.update(V.tobytes())
     loops = np.empty(len(me.loops), dtype=np.int32)
     me.loops.foreach_get("vertex_index", loops)
     h.update(loops.tobytes())
@@ -232,7 +233,8 @@ def build(obj, model, progress=None):
     n = len(me.vertices)
     frames = user_frames(key)
     model.names = [kb.name for kb in frames]
-    model.V = np.stack([read_key(kb, n) for kb in frames]).astype(np.float64)
+    keys = [read_key(kb, n) for kb in frames]
+    model.V = np.stack(keys).astype(np.float64)
     model.F, model.tri_poly = triangulate(me)
     if len(model.F) == 0:
         raise Problem("the mesh has no faces")
@@ -252,7 +254,7 @@ def build(obj, model, progress=None):
         raise Problem(explain(str(e), model)) from None
     model.interp = interp
     model.signature = signature_of(obj)
-    model.fingerprint = fingerprint_of(obj)
+    model.fingerprint = fingerprint_of(obj, keys)
     model.error = None
 
 
@@ -530,6 +532,9 @@ def update(obj, depsgraph, force=False, check_data=False):
             model_of(obj).last_state = None
         set_message(obj, "")
         return removed
+    if obj.show_only_shape_key:
+        # Pinned: Blender shows the active key alone, the correction does not apply.
+        return False
     if obj.mode in EDITING_MODES:
         # The key coordinates are Blender's to edit now; checked again after.
         model_of(obj, create=True).last_mode = obj.mode

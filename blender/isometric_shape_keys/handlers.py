@@ -160,7 +160,9 @@ def on_save_pre(*args):
     _busy = True
     try:
         for obj in bpy.data.objects:
-            if obj.type == "MESH" and core.correction_key(obj) is not None:
+            # In Edit Mode the keys live in the edit mesh, which Blender writes back after
+            # save_pre: removing one under it is not safe, so such a file keeps the key.
+            if obj.type == "MESH" and obj.mode != "EDIT" and core.correction_key(obj) is not None:
                 core.remove_correction(obj)
                 _saved.append(obj.name_full)
     finally:
@@ -252,7 +254,7 @@ def unregister():
     # Without the add-on the mesh is Blender's mix again; the settings stay on the objects.
     for obj in bpy.data.objects:
         try:
-            if obj.type == "MESH" and core.correction_key(obj) is not None:
+            if obj.type == "MESH" and obj.mode != "EDIT" and core.correction_key(obj) is not None:
                 core.remove_correction(obj)
         except (ReferenceError, RuntimeError):
             pass

@@ -617,6 +617,46 @@ def undo_restores_mix():
 
 
 @test
+def edit_mode_changes_are_picked_up():
+    clear_scene()
+    obj = bent_tube(along=12, around=10)
+    kb = obj.data.shape_keys.key_blocks["Bend"]
+    kb.value = 0.5
+    enable(obj)
+    evaluated(obj)
+    import bmesh
+    obj.active_shape_key_index = obj.data.shape_keys.key_blocks.find("Bend")
+    bpy.ops.object.mode_set(mode="EDIT")
+    evaluated(obj)
+    bm = bmesh.from_edit_mesh(obj.data)
+    for v in bm.verts:  # the active key, Bend, edited: stretched along z
+        v.co.z *= 1.2
+    bmesh.update_edit_mesh(obj.data)
+    bpy.ops.object.mode_set(mode="OBJECT")
+    Vk, F = keys_of(obj)
+    check(abs(Vk[1][:, 2].max() - 1.2 * bend(tube(along=12, around=10)[0], math.pi)[:, 2].max()) < 1e-4,
+          "the edit did not reach the key")
+    assert_close(evaluated(obj), isi.Interpolation(F, Vk).blend([0.5, 0.5]), "mix after the edit")
+
+
+@test
+def pinned_key_shows_the_key_alone():
+    clear_scene()
+    obj = bent_tube(along=8, around=8)
+    kb = obj.data.shape_keys.key_blocks["Bend"]
+    kb.value = 0.5
+    enable(obj)
+    obj.active_shape_key_index = 1
+    obj.show_only_shape_key = True
+    Vk, _ = keys_of(obj)
+    assert_close(evaluated(obj), Vk[1], "pinned key")
+    obj.show_only_shape_key = False
+    kb.value = 0.7
+    _, F = keys_of(obj)
+    assert_close(evaluated(obj), isi.Interpolation(F, Vk).blend([0.3, 0.7]), "after unpinning")
+
+
+@test
 def interactive_mode_and_its_fallback():
     clear_scene()
     obj = bent_tube()
