@@ -525,6 +525,37 @@ def driven_value_follows_its_driver():
 
 
 @test
+def animation_render_follows_the_frames():
+    clear_scene()
+    obj, kb = animated_tube(frames=(1, 4))
+    enable(obj)
+    scene = bpy.context.scene
+    scene.render.engine = "CYCLES"
+    scene.cycles.samples = 1
+    scene.cycles.use_denoising = False
+    scene.render.resolution_x = scene.render.resolution_y = 8
+    scene.render.filepath = os.path.join(TMP, "anim", "frame_")
+    cam = bpy.data.objects.new("Camera", bpy.data.cameras.new("Camera"))
+    scene.collection.objects.link(cam)
+    scene.camera = cam
+    seen = {}
+
+    def record(scene_, *args):
+        # What the render of this frame reads: the correction key's weights.
+        seen[scene_.frame_current] = core.model_of(obj).last_state.copy()
+    bpy.app.handlers.render_post.append(record)
+    try:
+        bpy.ops.render.render(animation=True)
+    finally:
+        bpy.app.handlers.render_post.remove(record)
+    check(sorted(seen) == [1, 2, 3, 4], "frames rendered %s" % sorted(seen))
+    fc = obj.data.shape_keys.animation_data.action.fcurves[0]
+    for f, w in seen.items():
+        v = fc.evaluate(f)
+        check(abs(w[1] - v) < 1e-6, "frame %d rendered with weight %g, animated %g" % (f, w[1], v))
+
+
+@test
 def bake_point_cache_and_modifier():
     clear_scene()
     obj, kb = animated_tube(frames=(3, 14))
