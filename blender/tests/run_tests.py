@@ -67,7 +67,7 @@ TMP = os.environ["ISK_TEST_DIR"]
 bpy.ops.preferences.addon_install(filepath=ARGS.zip, overwrite=True)
 bpy.ops.preferences.addon_enable(module=ADDON)
 import isometric_shape_keys as addon  # noqa: E402
-from isometric_shape_keys import core, handlers  # noqa: E402
+from isometric_shape_keys import core  # noqa: E402
 from isometric_shape_keys import isometric_shape_interpolation as isi  # noqa: E402
 
 results = []
