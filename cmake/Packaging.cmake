@@ -11,9 +11,7 @@
 #   hardening-no-bindnow, hardening-no-fortify-functions: the binaries are built with the
 #     project's own flags (CMAKE_BUILD_TYPE Release), not with dpkg-buildflags' hardening;
 #   binary-has-unneeded-section .comment: CPack strips with plain `strip`, dh_strip would also
-#     drop the .comment section;
-#   possible-documentation-but-no-doc-base-registration: doc-base registration needs a
-#     maintainer script (install-docs), which this one-file package does without.
+#     drop the .comment section.
 
 # The examples' sources, with the one support header five of them include for their generated
 # key-frames and a CMakeLists.txt that builds them against the installed package.
@@ -77,8 +75,8 @@ set(CPACK_DEBIAN_PACKAGE_DEPENDS "${isi_depends}")
 set(CPACK_DEBIAN_PACKAGE_SUGGESTS "blender, libsuitesparse-dev, libtbb-dev")
 
 # After CPack has installed into its staging directory: what Debian wants there and a generic
-# installation does not (compressed man page and changelog, a relative link to MathJax), and
-# the check that the manual was built.
+# installation does not (compressed man page and changelog, a relative link to MathJax, the
+# doc-base registration of the manual), and the check that the manual was built.
 find_program(ISI_GZIP gzip)
 set(ISI_PACKAGE_DOCDIR ${CMAKE_INSTALL_DOCDIR})
 set(ISI_PACKAGE_MANDIR ${CMAKE_INSTALL_MANDIR})
