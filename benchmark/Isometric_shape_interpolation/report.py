@@ -90,17 +90,29 @@ def method_plots(plt, directory, rows, cases, methods, table, value):
     bars("dihedral_mean", 1., "mean dihedral error (rad)", "quality_dihedral.png",
          "Mean dihedral error at s = 0.5 against the blended target")
 
+    # One colour and one marker per method, the same in every panel (a panel that lacks some
+    # methods must not hand their colours to others), and one legend for the figure. Lines that
+    # coincide (ISI, ISI-CG and ISI-direct often agree to 1e-12) are told apart by their hollow
+    # markers, drawn smaller for later methods so that the earlier ones show around them.
+    style = method_styles(methods)
     n = len(cases)
     cols = min(4, n)
     nrows = (n + cols - 1) // cols
-    fig, axes = plt.subplots(nrows, cols, figsize=(4 * cols, 3.2 * nrows), squeeze=False)
+    spare = nrows * cols - n  # empty cells take the legend; else a row of it below the panels
+    bottom = 0. if spare else 0.8
+    fig, axes = plt.subplots(nrows, cols, figsize=(4 * cols, 3.2 * nrows + bottom), squeeze=False)
+    drawn = []
     for k, c in enumerate(cases):
         ax = axes[k // cols][k % cols]
         for m in methods:
             pts = sorted((float(r["s"]), max(100. * value(r, "edge_length_rms"), floor))
                          for r in rows if r["case"] == c and r["method"] == m and r["status"] == "ok")
             if pts:
-                ax.plot([p[0] for p in pts], [p[1] for p in pts], "o-", label=m, markersize=4)
+                colour, marker, size = style[m]
+                ax.plot([p[0] for p in pts], [p[1] for p in pts], "-", marker=marker, color=colour, label=m,
+                        markersize=size, fillstyle="none", linewidth=1.2)
+                if m not in drawn:
+                    drawn.append(m)
         ax.set_yscale("log")
         ax.set_title(c, fontsize=10)
         ax.set_xlabel("s (fraction of the sequence)")
@@ -109,9 +121,25 @@ def method_plots(plt, directory, rows, cases, methods, table, value):
         ax.grid(alpha=0.3)
     for k in range(n, nrows * cols):
         axes[k // cols][k % cols].axis("off")
-    axes[0][0].legend(fontsize=7)
-    fig.tight_layout()
+    handles = [plt.Line2D([], [], color=style[m][0], marker=style[m][1], markersize=style[m][2], fillstyle="none",
+                          label=m) for m in methods if m in drawn]
+    if spare:
+        legend_ax = axes[nrows - 1][cols - spare]
+        legend_ax.legend(handles=handles, loc="center", ncol=2 if spare > 1 else 1, fontsize=9, title="method",
+                         frameon=False)
+        fig.tight_layout()
+    else:
+        fig.legend(handles=handles, loc="lower center", ncol=min(len(handles), 9), fontsize=9, frameon=False)
+        fig.tight_layout(rect=(0, bottom / (3.2 * nrows + bottom), 1, 1))
     save(fig, plt, directory, "quality_along_t.png", 110)
+
+
+MARKERS = ["o", "s", "^", "v", "D", "P", "X", "*", "<", ">", "h", "d"]
+
+
+def method_styles(methods):
+    """method -> (colour, marker, marker size): fixed by the method's place in the list."""
+    return {m: ("C%d" % (i % 10), MARKERS[i % len(MARKERS)], max(3., 8. - 0.6 * i)) for i, m in enumerate(methods)}
 
 
 def quality(directory):
@@ -267,13 +295,15 @@ def speed(directory):
         out.append("")
 
     out.append("## Set-up (ms)\n")
-    out.append("ISI: construction + add_key_frame() of both key-frames. DG: topology, polar decompositions, "
+    out.append("ISI: construction + add_key_frame() of both key-frames. ISI-reduced: ISI's set-up plus the "
+               "reduced model's precomputation. DG: topology, polar decompositions, "
                "factorization of the Laplacian. The first in-between after set-up may do one-time "
                "work (the direct frame solve analyses the sparsity pattern there): see the probes below.\n")
-    out.append("| family | faces | ISI set-up | DG set-up |")
-    out.append("|---|---|---|---|")
+    out.append("| family | faces | ISI set-up | ISI-reduced set-up | DG set-up |")
+    out.append("|---|---|---|---|---|")
     for r in rungs:
-        out.append("| %s | %d | %s | %s |" % (r[0], r[1], ms(r, "setup/ISI"), ms(r, "setup/DG")))
+        out.append("| %s | %d | %s | %s | %s |" % (r[0], r[1], ms(r, "setup/ISI"), ms(r, "setup/ISI-reduced"),
+                                               ms(r, "setup/DG")))
 
     if memory:
         out.append("\n## Peak memory and cold times (one fresh process per size and method)\n")
@@ -363,38 +393,61 @@ def speed(directory):
     plt = load_pyplot()
     if plt is None:
         return
-    fig, ax = plt.subplots(figsize=(10, 5.5))
-    styles = {"tube": "-", "proportioned": "--"}
-    # One colour per series, the same in both families (solid: bent tube, dashed: proportioned).
-    series = [("inbetween/" + m, "in-between " + m, "o") for m in methods]
-    series += [("floor/backsub3", "3-RHS back-substitution", "."), ("setup/ISI", "set-up ISI", "s"),
-               ("setup/DG", "set-up DG", "d")]
-    counters = [("automatic_ms", "frame solvers: default", "^"), ("cg_ms", "frame solvers: CG forced", "v"),
-                ("direct_ms", "frame solvers: direct forced", "x")]
-    colours = {key: "C%d" % (i % 10) for i, (key, _, _) in enumerate(series + counters)}
-    for family in families:
-        fr = [r for r in rungs if r[0] == family]
-        tag = "" if len(families) == 1 else " (%s)" % family
-        line = styles.get(family, ":")
-        for key, label, marker in series:
-            pts = [(r[1], cpu[r][key]) for r in fr if key in cpu[r]]
-            if pts:
-                ax.plot([p[0] for p in pts], [p[1] for p in pts], marker + line, color=colours[key], label=label + tag)
-        for key, label, marker in counters:
-            pts = [(r[1], 1e-3 * solvers[r][key]) for r in fr if r in solvers]
-            if pts:
-                ax.plot([p[0] for p in pts], [p[1] for p in pts], marker + line, color=colours[key], label=label + tag,
-                        markersize=8, fillstyle="none")
-    ax.set_xscale("log")
-    ax.set_yscale("log")
-    ax.set_xlabel("faces")
-    ax.set_ylabel("CPU time (s)")
-    ax.set_title("Speed ladder (solid: tube bent by 270 degrees; dashed: proportioned tube)", fontsize=10)
-    ax.grid(which="both", alpha=0.3)
-    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.))
+    speed_plot(plt, directory, rungs, families, cpu)
+
+
+def speed_plot(plt, directory, rungs, families, cpu):
+    """speed.png: one panel per question, CPU time against faces, log-log. Colour and marker
+    are the series' own in every panel; the family is the line (solid: bent tube, dashed:
+    proportioned tube) and the marker's fill (filled, hollow)."""
+    panels = [
+        ("One in-between", [("inbetween/ISI", "ISI (default)"),
+                            ("inbetween/ISI-reduced", "ISI-reduced (interactive mode)"),
+                            ("inbetween/ISI-direct", "ISI-direct (the paper's direct solve)"),
+                            ("inbetween/DG", "DG"), ("inbetween/LERP", "LERP"),
+                            ("floor/backsub3", "floor: 3-RHS back-substitution")]),
+        ("Set-up (once per set of key-frames)", [("setup/ISI", "ISI set-up"),
+                                                 ("setup/ISI-reduced", "ISI-reduced set-up (+ precomputation)"),
+                                                 ("setup/DG", "DG set-up")]),
+        ("Nonlinear polish (in-between)", [("inbetween/ISI", "ISI (default, no polish)"),
+                                           ("inbetween/ISI-polish", "ISI-polish"),
+                                           ("inbetween/GN-key0", "GN-key0 (Gauss-Newton from key-frame 0)")]),
+    ]
+    # A panel is drawn when its own series ran (the polish panel's ISI is only its reference).
+    panels = [(title, [(k, l) for k, l in series if any(k in cpu[r] for r in rungs)]) for title, series in panels]
+    panels = [(title, series) for title, series in panels
+              if any(k != "inbetween/ISI" or title.startswith("One") for k, _ in series)]
+    keys = list(OrderedDict.fromkeys(k for _, series in panels for k, _ in series))
+    colour = {k: "C%d" % (i % 10) for i, k in enumerate(keys)}
+    marker = {k: MARKERS[i % len(MARKERS)] for i, k in enumerate(keys)}
+    lines = {"tube": "-", "proportioned": "--"}
+    fig, axes = plt.subplots(1, len(panels), figsize=(6.2 * len(panels), 5.6), squeeze=False)
+    for ax, (title, series) in zip(axes[0], panels):
+        handles = []
+        for key, label in series:
+            for family in families:
+                pts = [(r[1], cpu[r][key]) for r in rungs if r[0] == family and key in cpu[r]]
+                if pts:
+                    ax.plot([p[0] for p in pts], [p[1] for p in pts], lines.get(family, ":"), marker=marker[key],
+                            color=colour[key], markersize=6, fillstyle="full" if family == "tube" else "none")
+            handles.append(plt.Line2D([], [], color=colour[key], marker=marker[key], markersize=6, label=label))
+        if len(families) > 1:
+            for family in families:
+                handles.append(plt.Line2D([], [], color="0.3", linestyle=lines.get(family, ":"), marker="o",
+                                          markersize=6, fillstyle="full" if family == "tube" else "none",
+                                          label=FAMILY_LABELS.get(family, family)))
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlabel("faces")
+        ax.set_ylabel("CPU time (s)")
+        ax.set_title(title, fontsize=11)
+        ax.grid(which="both", alpha=0.3)
+        ax.legend(handles=handles, fontsize=8, loc="upper left")
     fig.tight_layout()
     save(fig, plt, directory, "speed.png", 120)
 
+
+FAMILY_LABELS = {"tube": "bent tube (solid, filled)", "proportioned": "proportioned tube (dashed, hollow)"}
 
 if __name__ == "__main__":
     args = sys.argv[1:]
