@@ -4,7 +4,7 @@
 set -euo pipefail
 packages=(cmake ninja-build g++ libcgal-dev libeigen3-dev libboost-dev libgmp-dev libmpfr-dev
           libgtest-dev libbenchmark-dev libsuitesparse-dev libopenblas-dev libtbb-dev doxygen libjs-mathjax clang libclang-rt-14-dev
-          pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib blender
+          pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib xvfb xauth blender
           help2man lintian "$@")
 missing=()
 for p in "${packages[@]}"; do

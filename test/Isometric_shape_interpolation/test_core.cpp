@@ -321,6 +321,41 @@ TEST(Key_frames, Three_key_frames_reproduced_at_zero_one_and_two)
   EXPECT_TRUE(all_finite(a));
 }
 
+// The in-betweens move continuously along the time curve: no step between neighbouring
+// in-betweens (t step 1e-3) more than 3 times both its neighbours', except at the key-frames of
+// the piecewise-linear curve, where the speed changes by design. The sequence (straight, bent by
+// 180 degrees, bent by -90) has in-betweens whose alignment onto the far key-frame is nearly
+// ambiguous: the placement faded it out instead of letting it jump.
+TEST(Key_frames, In_betweens_move_continuously_along_the_time_curve)
+{
+  const Mesh k0 = mesh(isi_support::bent_tube(8, 16, 0.3, 4., 0.));
+  const Mesh k1 = mesh(isi_support::bent_tube(8, 16, 0.3, 4., PI));
+  const Mesh k2 = mesh(isi_support::bent_tube(8, 16, 0.3, 4., -0.5 * PI));
+  Interpolation interpolation(k0);
+  for(const Mesh* k : {&k0, &k1, &k2}) interpolation.add_key_frame(*k);
+  const double diagonal = bbox_diagonal(positions(k0));
+  std::vector<double> steps;
+  std::vector<double> times;
+  Positions previous = in_between(interpolation, k0, 0.);
+  for(int i = 1; i <= 2000; ++i) {
+    const double t = 1e-3 * double(i);
+    const Positions P = in_between(interpolation, k0, t);
+    steps.push_back(max_distance(P, previous) / diagonal);
+    times.push_back(t - 0.5e-3);
+    previous = P;
+  }
+  double worst = 0., largest = 0.;
+  for(std::size_t i = 1; i + 1 < steps.size(); ++i) {
+    largest = (std::max)(largest, steps[i]);
+    if(std::abs(times[i] - 1.) < 2e-3) continue; // the key-frame in the middle
+    worst = (std::max)(worst, steps[i] / (std::max)(steps[i - 1], steps[i + 1]));
+  }
+  report_figure("tube_0_180_m90_largest_step_over_diagonal", largest);
+  report_figure("tube_0_180_m90_largest_step_over_its_neighbours", worst);
+  EXPECT_LE(worst, 3.);
+  EXPECT_LE(largest, 0.02);
+}
+
 TEST(Key_frames, Each_component_is_placed_on_its_own)
 {
   const Triangle_soup s0 = two_components();

@@ -183,16 +183,33 @@ inline Matrix3 blend_rotations(const std::vector<Matrix3>& rotations, const std:
   return R;
 }
 
-/// Least-squares rigid alignment (Kabsch, no scale) of the points `X.col(idx)` onto
-/// `Y.col(idx)`: returns R with Y ~ R (X - cX) + cY.
-inline Matrix3 kabsch_rotation(const Positions& X, const Vector3& cX,
-                               const Positions& Y, const Vector3& cY,
-                               const std::vector<std::size_t>& idx)
+/// The cross-covariance of the points `X.col(idx)` and `Y.col(idx)` about their centroids cX
+/// and cY: its nearest rotation R is the least-squares rigid alignment (Kabsch, no scale),
+/// Y ~ R (X - cX) + cY.
+inline Matrix3 kabsch_covariance(const Positions& X, const Vector3& cX,
+                                 const Positions& Y, const Vector3& cY,
+                                 const std::vector<std::size_t>& idx)
 {
   Matrix3 H = Matrix3::Zero();
   for(std::size_t v : idx)
     H += (Y.col(v) - cY) * (X.col(v) - cX).transpose();
-  return nearest_rotation(H);
+  return H;
+}
+
+/// How far the nearest rotation of H is from being ambiguous, in [0, 1]: with singular values
+/// s1 >= s2 >= s3 and d the sign of det H, min(1, 2 (s2 + d s3) / (s2 + s3)). The rotation is
+/// unique unless s2 + d s3 = 0, which happens only for det H < 0 (the best rotation of a
+/// reflection-like covariance) with s2 = s3; there it may jump between two rotations as H moves.
+/// This measure is 1 wherever det H >= 0 or s3 <= s2 / 3, goes to 0 at the ambiguity, and is
+/// continuous in H (d s3 is: det H changes sign only where s3 = 0), so that a weight multiplied
+/// by it fades a jumping rotation out before it jumps.
+inline double rotation_definiteness(const Matrix3& H)
+{
+  const Eigen::JacobiSVD<Matrix3> svd(H);
+  const Vector3& s = svd.singularValues(); // descending
+  if(!(s[1] + s[2] > 0.)) return 0.; // rank one or zero: no unique rotation
+  const double d = H.determinant() < 0. ? -1. : 1.;
+  return std::clamp(2. * (s[1] + d * s[2]) / (s[1] + s[2]), 0., 1.);
 }
 
 /// The length of the diagonal of the bounding box of the points P (one column per point), the

@@ -11,6 +11,9 @@
 #include <CGAL/Isometric_shape_interpolation/internal/Mesh_topology.h>
 #include <CGAL/Isometric_shape_interpolation/internal/Vertex_weights.h>
 
+#include <algorithm>
+#include <cmath>
+#include <numeric>
 #include <vector>
 
 namespace CGAL {
@@ -58,24 +61,52 @@ inline void blend_anchors(const Mesh_topology& topo, const std::vector<Key_frame
   }
 }
 
+/// Scales the weight of every rotation more than 0.9 pi away from the rotation of largest
+/// weight, where the weighted mean starts, linearly down to 0 at pi: the logarithm the mean
+/// takes of it flips its axis at pi, so that a rotation passing through the opposite of the
+/// mean's start would pull the mean one way, then the other (a jump of twice its weight times pi).
+inline void fade_opposite_rotations(const std::vector<Matrix3>& rotations, std::vector<double>& weights)
+{
+  const std::size_t start = std::size_t(std::max_element(weights.begin(), weights.end()) - weights.begin());
+  for(std::size_t i = 0; i < rotations.size(); ++i) {
+    if(weights[i] == 0. || i == start) continue;
+    const double angle = rotation_log(rotations[start].transpose() * rotations[i]).norm();
+    weights[i] *= std::clamp((CGAL_PI - angle) / (0.1 * CGAL_PI), 0., 1.);
+  }
+}
+
 /// Moves every component of P rigidly by the blend of its alignments onto the key-frames,
-/// with the component's placement weights.
+/// with the component's placement weights. An alignment onto a key-frame far from the shape can
+/// be nearly ambiguous (two rotations fit about as well, and the best one jumps from one to the
+/// other as the shape moves): its weight in the rotation blend is scaled by how definite it is
+/// (`rotation_definiteness()`), 1 but near such an ambiguity, and so is the weight of an
+/// alignment nearly opposite to that of largest weight (`fade_opposite_rotations()`), so that
+/// the placement stays continuous in the weights (manual section isi_placement). The weights are
+/// renormalized; a key-frame's own alignment is definite, so key-frames are reproduced.
 inline void align_to_key_frames(const Mesh_topology& topo, const std::vector<Key_frame_pose>& keys,
                                 const Placement_weights& placement, Positions& P)
 {
   std::vector<Matrix3> rotations(keys.size(), Matrix3::Identity());
   for(std::size_t c = 0; c < topo.number_of_components; ++c) {
     const std::vector<double> weights = placement.components.row_vector(c);
+    std::vector<double> rotation_weights(weights.size(), 0.);
     const std::vector<std::size_t>& idx = topo.component_vertices[c];
     const Vector3 cP = centroid(P, idx);
     Vector3 target_centroid = Vector3::Zero();
     for(std::size_t i = 0; i < keys.size(); ++i) {
       if(weights[i] == 0.) continue; // plays no part in the blend
       const Vector3& cK = keys[i].component_centroids[c];
-      rotations[i] = kabsch_rotation(P, cP, keys[i].positions, cK, idx);
+      const Matrix3 H = kabsch_covariance(P, cP, keys[i].positions, cK, idx);
+      rotations[i] = nearest_rotation(H);
+      rotation_weights[i] = weights[i] * rotation_definiteness(H);
       target_centroid += weights[i] * cK;
     }
-    const Matrix3 R = blend_rotations(rotations, weights);
+    fade_opposite_rotations(rotations, rotation_weights);
+    const double sum = std::accumulate(rotation_weights.begin(), rotation_weights.end(), 0.);
+    // Every alignment ambiguous (not seen): the blend weights as they are.
+    if(std::abs(sum) > 1e-9) for(double& w : rotation_weights) w /= sum;
+    else rotation_weights = weights;
+    const Matrix3 R = blend_rotations(rotations, rotation_weights);
     for(std::size_t v : idx) P.col(v) = R * (P.col(v) - cP) + target_centroid;
   }
 }
