@@ -14,16 +14,17 @@ tests do.
 import argparse
 import math
 import os
-import shutil
-import subprocess
 import sys
-import tempfile
 
 import bpy
 
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import fresh_blender  # noqa: E402
+
 
 def parse_args():
-    argv = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else []
+    argv = fresh_blender.script_arguments()
     p = argparse.ArgumentParser(prog="render_figure.py")
     p.add_argument("--zip", required=True)
     p.add_argument("--out", required=True)
@@ -34,22 +35,11 @@ def parse_args():
 
 
 ARGS = parse_args()
-if "ISK_RENDER_DIR" not in os.environ:
-    tmp = tempfile.mkdtemp(prefix="isometric_shape_keys_render_")
-    env = dict(os.environ, BLENDER_USER_SCRIPTS=os.path.join(tmp, "scripts"),
-               BLENDER_USER_CONFIG=os.path.join(tmp, "config"), ISK_RENDER_DIR=tmp)
-    argv = sys.argv[sys.argv.index("--") + 1:]
-    try:
-        status = subprocess.call([bpy.app.binary_path, "-b", "--factory-startup", "--python-exit-code", "1",
-                                  "--python", os.path.abspath(__file__), "--"] + argv, env=env)
-    finally:
-        shutil.rmtree(tmp, ignore_errors=True)
-    os._exit(status)
+fresh_blender.run_in_fresh_blender(__file__, ["-b", "--factory-startup", "--python-exit-code", "1"])
 
 import numpy as np  # noqa: E402
 
-bpy.ops.preferences.addon_install(filepath=os.path.abspath(ARGS.zip), overwrite=True)
-bpy.ops.preferences.addon_enable(module="isometric_shape_keys")
+fresh_blender.install_add_on(ARGS.zip)
 from isometric_shape_keys import core  # noqa: E402
 
 for o in list(bpy.data.objects):

@@ -136,8 +136,9 @@ if [ -f "$cgal6/CGALConfig.cmake" ]; then
       -DCMAKE_CXX_FLAGS=-DCGAL_NO_DEPRECATED_CODE \
       -DISI_BUILD_BENCHMARKS=OFF -DISI_BUILD_DOC=OFF -DISI_BUILD_PYTHON=OFF
   fi
-  examples=(interpolate_two_meshes polyhedron_with_property_maps blend_key_frames animation_sequence
-            choose_solver painted_weights)
+  # Every example the package has (their names from the examples' CMakeLists.txt).
+  mapfile -t examples < <(sed -n 's/^isi_add_example(\([A-Za-z0-9_]*\)).*/\1/p' \
+                            "$root/examples/Isometric_shape_interpolation/CMakeLists.txt")
   cmake --build "$root/build-cgal6" --parallel "$(nproc)" --target "${examples[@]}" isometric_interpolation test_core
   # The unit tests of test_core (the test executables not built here show as *_NOT_BUILT),
   # then the tool's and the examples' tests.

@@ -14,17 +14,18 @@ Like run_tests.py it starts a second Blender with a temporary user directory. Pr
 import argparse
 import math
 import os
-import shutil
-import subprocess
 import sys
-import tempfile
 import traceback
 
 import bpy
 
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import fresh_blender  # noqa: E402
+
 
 def parse_args():
-    argv = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else []
+    argv = fresh_blender.script_arguments()
     p = argparse.ArgumentParser(prog="ui_smoke.py")
     p.add_argument("--zip", required=True)
     p.add_argument("--screenshot", default="")
@@ -32,23 +33,11 @@ def parse_args():
 
 
 ARGS = parse_args()
-if "ISK_UI_DIR" not in os.environ:
-    tmp = tempfile.mkdtemp(prefix="isometric_shape_keys_ui_")
-    env = dict(os.environ, BLENDER_USER_SCRIPTS=os.path.join(tmp, "scripts"),
-               BLENDER_USER_CONFIG=os.path.join(tmp, "config"), ISK_UI_DIR=tmp)
-    try:
-        status = subprocess.call([bpy.app.binary_path, "--factory-startup", "--enable-event-simulate",
-                                  "--python", os.path.abspath(__file__), "--"] + sys.argv[sys.argv.index("--") + 1:],
-                                 env=env)
-    finally:
-        shutil.rmtree(tmp, ignore_errors=True)
-    os._exit(status)
+TMP = fresh_blender.run_in_fresh_blender(__file__, ["--factory-startup", "--enable-event-simulate"])
 
 import numpy as np  # noqa: E402
 
-TMP = os.environ["ISK_UI_DIR"]
-bpy.ops.preferences.addon_install(filepath=os.path.abspath(ARGS.zip), overwrite=True)
-bpy.ops.preferences.addon_enable(module="isometric_shape_keys")
+fresh_blender.install_add_on(ARGS.zip)
 from isometric_shape_keys import core, handlers, ui  # noqa: E402
 
 passed, failed = [], []
