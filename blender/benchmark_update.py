@@ -14,7 +14,6 @@ values moved stay in the convex hull of the keys, where the interactive model se
 tests/run_tests.py it installs the add-on into a temporary user directory.
 """
 
-import argparse
 import math
 import os
 import statistics
@@ -23,21 +22,18 @@ import time
 
 import bpy
 
-sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # fresh_blender
 import fresh_blender  # noqa: E402
 
 
 def parse_args():
-    argv = fresh_blender.script_arguments()
-    p = argparse.ArgumentParser(prog="benchmark_update.py")
-    p.add_argument("--zip", required=True)
+    p = fresh_blender.argument_parser("benchmark_update.py")
     p.add_argument("--faces", type=int, default=100000)
     p.add_argument("--moves", type=int, default=40, help="slider moves timed per variant")
     p.add_argument("--bend", type=float, default=90.0, help="degrees the Bend key bends the tube")
     p.add_argument("--twist", type=float, default=90.0, help="degrees the Twist key twists it (0: no Twist key)")
     p.add_argument("--no-full", action="store_true", help="skip the full-solve variant")
-    return p.parse_args(argv)
+    return p.parse_args(fresh_blender.script_arguments())
 
 
 ARGS = parse_args()

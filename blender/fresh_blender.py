@@ -4,6 +4,7 @@
 again in a Blender of its own whose user directory is temporary, and installs the add-on there
 from its zip as a user does, so that none of them touches the machine's Blender configuration."""
 
+import argparse
 import os
 import shutil
 import subprocess
@@ -18,6 +19,13 @@ _MARKER = "ISK_FRESH_BLENDER_DIR"
 def script_arguments():
     """The arguments after `--` on Blender's command line."""
     return sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else []
+
+
+def argument_parser(prog):
+    """A parser of the script's arguments, with the add-on's zip (--zip) they all need."""
+    parser = argparse.ArgumentParser(prog=prog)
+    parser.add_argument("--zip", required=True, help="the add-on's zip, <build>/blender/isometric_shape_keys.zip")
+    return parser
 
 
 def run_in_fresh_blender(script, blender_options):

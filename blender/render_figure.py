@@ -11,27 +11,23 @@ Cycles on the CPU, denoising off. Installs the add-on into a temporary user dire
 tests do.
 """
 
-import argparse
 import math
 import os
 import sys
 
 import bpy
 
-sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # fresh_blender
 import fresh_blender  # noqa: E402
 
 
 def parse_args():
-    argv = fresh_blender.script_arguments()
-    p = argparse.ArgumentParser(prog="render_figure.py")
-    p.add_argument("--zip", required=True)
+    p = fresh_blender.argument_parser("render_figure.py")
     p.add_argument("--out", required=True)
     p.add_argument("--samples", type=int, default=24)
     p.add_argument("--width", type=int, default=1200)
     p.add_argument("--height", type=int, default=560)
-    return p.parse_args(argv)
+    return p.parse_args(fresh_blender.script_arguments())
 
 
 ARGS = parse_args()

@@ -11,7 +11,6 @@ Like run_tests.py it starts a second Blender with a temporary user directory. Pr
 "N passed, M failed" and exits with the failures' status.
 """
 
-import argparse
 import math
 import os
 import sys
@@ -19,17 +18,14 @@ import traceback
 
 import bpy
 
-sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))  # fresh_blender
 import fresh_blender  # noqa: E402
 
 
 def parse_args():
-    argv = fresh_blender.script_arguments()
-    p = argparse.ArgumentParser(prog="ui_smoke.py")
-    p.add_argument("--zip", required=True)
+    p = fresh_blender.argument_parser("ui_smoke.py")
     p.add_argument("--screenshot", default="")
-    return p.parse_args(argv)
+    return p.parse_args(fresh_blender.script_arguments())
 
 
 ARGS = parse_args()
