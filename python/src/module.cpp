@@ -621,26 +621,29 @@ public:
     std::visit([&](auto& e) { e->add_key_frame(*m_mesh); }, m_engine);
   }
 
-  py::array_t<double> interpolate(py::handle t_object, py::object out)
+  /// The shape `make(engine, point_map)` writes into `out` (or a new array), made without the
+  /// GIL and under the object's lock; its report kept for `report`. The inputs are read before.
+  template <typename Make>
+  py::array_t<double> in_between(py::object out, const Make& make)
   {
-    const double t = read_number(t_object, "t");
     py::array_t<double> result = output_array(out, m_number_of_vertices);
     double* data = result.mutable_data();
     py::gil_scoped_release release;
     std::lock_guard<std::mutex> lock(m_mutex);
-    m_report = std::visit([&](auto& e) { return e->interpolate(t, Output_point_map{data}); }, m_engine);
+    m_report = std::visit([&](auto& e) { return make(*e, Output_point_map{data}); }, m_engine);
     return result;
+  }
+
+  py::array_t<double> interpolate(py::handle t_object, py::object out)
+  {
+    const double t = read_number(t_object, "t");
+    return in_between(out, [&](auto& e, Output_point_map m) { return e.interpolate(t, m); });
   }
 
   py::array_t<double> blend(py::handle weights_object, py::object out)
   {
     const std::vector<double> weights = read_vector(weights_object, "weights");
-    py::array_t<double> result = output_array(out, m_number_of_vertices);
-    double* data = result.mutable_data();
-    py::gil_scoped_release release;
-    std::lock_guard<std::mutex> lock(m_mutex);
-    m_report = std::visit([&](auto& e) { return e->blend(weights, Output_point_map{data}); }, m_engine);
-    return result;
+    return in_between(out, [&](auto& e, Output_point_map m) { return e.blend(weights, m); });
   }
 
   py::array_t<double> blend_painted(py::handle W_object, py::object out)
@@ -656,13 +659,8 @@ public:
     std::vector<double> weights(std::size_t(W.rows) * K);
     for(py::ssize_t i = 0; i < W.rows; ++i)
       for(py::ssize_t j = 0; j < W.cols; ++j) weights[std::size_t(i) * K + std::size_t(j)] = W.real(i, j);
-    py::array_t<double> result = output_array(out, m_number_of_vertices);
-    double* data = result.mutable_data();
-    py::gil_scoped_release release;
-    std::lock_guard<std::mutex> lock(m_mutex);
-    m_report = std::visit(
-      [&](auto& e) { return e->blend_painted(Weight_map{weights.data(), K}, Output_point_map{data}); }, m_engine);
-    return result;
+    return in_between(out,
+                      [&](auto& e, Output_point_map m) { return e.blend_painted(Weight_map{weights.data(), K}, m); });
   }
 
   py::array_t<double> time_weights(py::handle t_object) const

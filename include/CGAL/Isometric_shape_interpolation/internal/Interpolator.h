@@ -214,6 +214,18 @@ private:
     return report;
   }
 
+  /// Why the part of the reduced model at `coverage` is not certified, for the report (only
+  /// formatted where the report says it: not on the certified in-betweens' path).
+  std::string uncertified_reason(const Reduced_coverage& coverage, const char* what) const
+  {
+    std::ostringstream out;
+    if(std::isnan(coverage.estimated_deviation)) out << "has no estimate of its deviation";
+    else out << "has an estimated deviation of " << coverage.estimated_deviation;
+    out << " where it covers " << what << ", above its tolerance " << m_reduced->tolerance()
+        << " (the sample budget ran out)";
+    return out.str();
+  }
+
   /// The reduced model's in-between where it covers `weights` within its tolerance (or
   /// beyond, if it was told to accept that), else the full solve, with the reason in the report.
   /// `what` names the weights in the reason ("these weights", "this time").
@@ -221,13 +233,8 @@ private:
   {
     if(!coverage.is_covered())
       return full_blend(weights, std::string("the full solve: the reduced model does not cover ") + what);
-    std::ostringstream estimate;
-    if(std::isnan(coverage.estimated_deviation)) estimate << "has no estimate of its deviation";
-    else estimate << "has an estimated deviation of " << coverage.estimated_deviation;
-    estimate << " where it covers " << what << ", above its tolerance " << m_reduced->tolerance()
-             << " (the sample budget ran out)";
     if(!coverage.is_certified && !m_reduced->accepts_uncertified())
-      return full_blend(weights, "the full solve: the reduced model " + estimate.str());
+      return full_blend(weights, "the full solve: the reduced model " + uncertified_reason(coverage, what));
     m_reduced->evaluate(coverage, weights, m_positions);
     Report report;
     report.used_reduced_model = true;
@@ -235,7 +242,8 @@ private:
     report.reduced_model_estimated_deviation = coverage.estimated_deviation;
     report.reduced_model_choice =
       coverage.is_certified ? std::string("the reduced model")
-                            : "the reduced model, uncertified (accepted by the options): it " + estimate.str();
+                            : "the reduced model, uncertified (accepted by the options): it " +
+                                uncertified_reason(coverage, what);
     for(std::size_t c = 0; c < m_topology.number_of_components; ++c) report.placement_weights.push_back(weights);
     if(!m_positions.allFinite())
       throw Numerical_failure("the reduced model produced positions that are not finite");

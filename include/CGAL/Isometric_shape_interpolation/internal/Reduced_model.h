@@ -483,8 +483,7 @@ private:
     Positions E;
     for(std::size_t i = 0; i < key_samples.size(); ++i) {
       const Eigen::VectorXf a = m_coefficients.col(Eigen::Index(key_samples[i])).cast<float>();
-      m_corrections.clear();
-      expand_modes(a, E);
+      expand_modes(a, std::vector<Correction>(), E);
       m_residual_of_sample[key_samples[i]] = m_key_residuals.size();
       m_key_residuals.push_back(key_positions[i] - Eigen::Map<const Eigen::VectorXd>(E.data(), E.size()));
     }
@@ -506,11 +505,18 @@ private:
       if(m_lagrange[j] != 0. && residual != Reduced_coverage::NOT_COVERED)
         m_corrections.push_back({m_lagrange[j], &m_key_residuals[residual]});
     }
-    expand_modes(a, P);
+    expand_modes(a, m_corrections, P);
   }
 
-  /// P = mean + basis * a + the corrections in m_corrections.
-  void expand_modes(const Eigen::VectorXf& a, Positions& P) const
+  /// A key-frame's residual and its Lagrange weight in an in-between.
+  struct Correction
+  {
+    double weight;
+    const Eigen::VectorXd* residual;
+  };
+
+  /// P = mean + basis * a + the weighted residuals of `corrections`.
+  void expand_modes(const Eigen::VectorXf& a, const std::vector<Correction>& corrections, Positions& P) const
   {
     const Eigen::Index r = m_basis.cols();
     P.resize(3, m_mean.size() / 3);
@@ -526,7 +532,7 @@ private:
       for(Eigen::Index c = 0; c < r; ++c) sum += a[c] * m_basis.col(c).segment(begin, length);
       auto out = Eigen::Map<Eigen::VectorXd>(P.data() + begin, length);
       out = m_mean.segment(begin, length) + sum.cast<double>();
-      for(const Correction& c : m_corrections) out += c.weight * c.residual->segment(begin, length);
+      for(const Correction& c : corrections) out += c.weight * c.residual->segment(begin, length);
     });
   }
 
@@ -552,11 +558,6 @@ private:
   // for the key-frames).
   std::vector<Eigen::VectorXd> m_key_residuals;
   std::vector<std::size_t> m_residual_of_sample;
-  struct Correction
-  {
-    double weight;
-    const Eigen::VectorXd* residual;
-  };
   mutable std::vector<Correction> m_corrections; // of an in-between: its key-frames' residuals
 };
 
