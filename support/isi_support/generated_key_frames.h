@@ -134,6 +134,110 @@ inline Triangle_soup proportioned_tube(std::size_t n_around, std::size_t n_along
   return s;
 }
 
+/// The pose of one joint of `articulated_tube()`: the angle its segment swings by (radians), the
+/// direction of the swing about the tube's axis (radians: 0 bends towards the local x axis), and
+/// the twist about the axis across the joint (radians).
+struct Joint_pose
+{
+  double swing = 0., direction = 0., twist = 0.;
+};
+
+/// A limb: a tube of radius r and length L around the z axis (n_around x n_along quads, open
+/// ends) made of `joints.size() + 1` equal parts, each joint swinging and twisting the rest
+/// of the tube as `joints` says. A joint bends the axis into a circular arc over half a part's
+/// length (centred on the joint) and twists uniformly over the same stretch, so that the axis
+/// keeps its length and the rest of each part stays rigid; the skin stretches on the outside of
+/// a joint and shrinks on the inside, as a limb's does. With L = 8, r = 0.5 and three joints,
+/// swings up to 60 degrees keep the inside of a joint from folding (bend radius 0.95 > r).
+inline Triangle_soup articulated_tube(std::size_t n_around, std::size_t n_along, double r, double L,
+                                      const std::vector<Joint_pose>& joints)
+{
+  const double segment = L / double(joints.size() + 1), zone = 0.5 * segment;
+  // The joint whose zone holds the stretch of axis [s, s + ds), if any.
+  auto joint_at = [&](double s) -> const Joint_pose* {
+    for(std::size_t j = 0; j < joints.size(); ++j) {
+      const double centre = double(j + 1) * segment;
+      if(s >= centre - 0.5 * zone && s < centre + 0.5 * zone) return &joints[j];
+    }
+    return nullptr;
+  };
+  typedef std::array<double, 3> V;
+  typedef std::array<V, 3> M; // columns: the frame's x, y and z (the axis' tangent)
+  auto rotate_columns = [](M& Q, const V& axis_local, double angle) {
+    // Q <- Q * rotation(axis_local, angle): a rotation about an axis given in Q's own frame.
+    const double c = std::cos(angle), si = std::sin(angle), t = 1. - c;
+    const double ux = axis_local[0], uy = axis_local[1], uz = axis_local[2];
+    const double R[3][3] = {{t * ux * ux + c, t * ux * uy - si * uz, t * ux * uz + si * uy},
+                            {t * ux * uy + si * uz, t * uy * uy + c, t * uy * uz - si * ux},
+                            {t * ux * uz - si * uy, t * uy * uz + si * ux, t * uz * uz + c}};
+    M out;
+    for(int col = 0; col < 3; ++col)
+      for(int row = 0; row < 3; ++row)
+        out[col][row] = Q[0][row] * R[0][col] + Q[1][row] * R[1][col] + Q[2][row] * R[2][col];
+    Q = out;
+  };
+  // The axis and its frame at every ring, integrated in small steps (exact rotations per step).
+  const std::size_t steps_per_ring = 16;
+  const double ds = L / double(n_along * steps_per_ring);
+  M Q = {V{1., 0., 0.}, V{0., 1., 0.}, V{0., 0., 1.}};
+  V c = {0., 0., 0.};
+  Triangle_soup s;
+  for(std::size_t j = 0; j <= n_along; ++j) {
+    for(std::size_t i = 0; i < n_around; ++i) {
+      const double phi = 2. * PI * double(i) / double(n_around);
+      const double x = r * std::cos(phi), y = r * std::sin(phi);
+      s.points.push_back({c[0] + x * Q[0][0] + y * Q[1][0], c[1] + x * Q[0][1] + y * Q[1][1],
+                          c[2] + x * Q[0][2] + y * Q[1][2]});
+    }
+    if(j == n_along) break;
+    for(std::size_t k = 0; k < steps_per_ring; ++k) {
+      const double at = double(j * steps_per_ring + k) * ds;
+      const Joint_pose* joint = joint_at(at + 0.5 * ds);
+      // Half a step's rotation, the step along the mid-step tangent, the other half.
+      M half = Q;
+      if(joint != nullptr) {
+        const V bend_axis = {-std::sin(joint->direction), std::cos(joint->direction), 0.};
+        rotate_columns(half, bend_axis, 0.5 * joint->swing * ds / zone);
+        rotate_columns(half, V{0., 0., 1.}, 0.5 * joint->twist * ds / zone);
+      }
+      for(int d = 0; d < 3; ++d) c[d] += ds * half[2][d];
+      if(joint != nullptr) {
+        const V bend_axis = {-std::sin(joint->direction), std::cos(joint->direction), 0.};
+        rotate_columns(Q, bend_axis, joint->swing * ds / zone);
+        rotate_columns(Q, V{0., 0., 1.}, joint->twist * ds / zone);
+      }
+    }
+  }
+  for(std::size_t j = 0; j < n_along; ++j)
+    for(std::size_t i = 0; i < n_around; ++i) {
+      const std::size_t a = j * n_around + i, b = j * n_around + (i + 1) % n_around;
+      const std::size_t cc = b + n_around, d = a + n_around;
+      s.triangles.push_back({a, b, cc});
+      s.triangles.push_back({a, cc, d});
+    }
+  return s;
+}
+
+/// Pose `k` of a sequence of articulated motion for `articulated_tube()` with `joints` joints:
+/// every joint swings by 30 to 120 degrees from one pose to the next (alternating in sign, in
+/// directions and by amounts that vary from joint to joint and from pose to pose), and twists
+/// by up to 50 degrees. Deterministic: the same (k, joints) gives the same pose on every
+/// platform.
+inline std::vector<Joint_pose> articulated_motion(std::size_t k, std::size_t joints)
+{
+  std::vector<Joint_pose> pose(joints);
+  for(std::size_t j = 0; j < joints; ++j) {
+    // Swings of 30 to 120 degrees between consecutive poses: the angle alternates in sign about
+    // a magnitude of 15 to 60 degrees.
+    const double u = 0.5 + 0.5 * std::sin(1.9 * double(k) + 2.7 * double(j) + 0.4);
+    const double magnitude = (15. + 45. * u) * PI / 180.;
+    pose[j].swing = ((k + j) % 2 == 0 ? 1. : -1.) * magnitude;
+    pose[j].direction = 0.6 * std::sin(1.3 * double(k) + 0.9 * double(j));
+    pose[j].twist = (25. * PI / 180.) * std::sin(2.3 * double(k) + 1.1 * double(j) + 1.);
+  }
+  return pose;
+}
+
 /// A closed bar of square cross-section (side a, length L) twisted by `twist` radians.
 inline Triangle_soup twisted_bar(std::size_t n_along, double a, double L, double twist)
 {
