@@ -1,6 +1,7 @@
-# Benchmarks: `quality` (the methods against the blended target coordinates) and
-# `speed` (the speed ladder, Google Benchmark). Run them with run_quality.sh and run_speed.sh;
-# ctest runs a quick mode of both so that they cannot rot. See README.md.
+# Benchmarks: `quality` (the methods against the blended target coordinates),
+# `speed` (the speed ladder, Google Benchmark) and `reduced_many_keys` (the interactive mode with
+# many key-frames). Run the first two with run_quality.sh and run_speed.sh; ctest runs a quick
+# mode of all three so that they cannot rot. See README.md.
 
 function(isi_add_benchmark name)
   add_executable(${name} ${name}.cpp)
@@ -20,6 +21,13 @@ target_compile_definitions(quality PRIVATE ISI_SOURCE_DIR="${PROJECT_SOURCE_DIR}
 add_test(NAME benchmark_quality_quick
          COMMAND quality --quick --check --out ${CMAKE_CURRENT_BINARY_DIR}/quality-quick)
 set_tests_properties(benchmark_quality_quick PROPERTIES TIMEOUT 600 LABELS benchmark)
+
+isi_add_benchmark(reduced_many_keys)
+# The real key-frames are looked up in <source>/../shared/data unless --data is given.
+target_compile_definitions(reduced_many_keys PRIVATE ISI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME benchmark_reduced_many_keys_quick
+         COMMAND reduced_many_keys --quick --sweeps --large --out ${CMAKE_CURRENT_BINARY_DIR}/reduced-many-keys-quick)
+set_tests_properties(benchmark_reduced_many_keys_quick PROPERTIES TIMEOUT 300 LABELS benchmark)
 
 find_package(benchmark QUIET) # Debian: libbenchmark-dev
 if(benchmark_FOUND)
