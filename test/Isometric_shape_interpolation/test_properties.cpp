@@ -664,13 +664,13 @@ TEST(Reduced, Three_key_frames_on_the_time_curve_and_over_the_convex_hull)
   EXPECT_TRUE(on_curve.reached_tolerance) << on_curve.estimated_max_deviation;
   ISI::Reduced_model_options hull_options;
   hull_options.domain = ISI::Reduced_domain::CONVEX_HULL;
-  // Within the default budget the hull's interpolation reaches degree 4, whose deviation is
-  // estimated by that of degree 2 (1.7e-2 here): above the tolerance, so the model is not used
-  // by default. It is within the targets all the same (the estimate is conservative).
-  hull_options.accept_uncertified = true;
+  // Within the default budget: the lattice of order 4, then batches inside the simplex until
+  // one of them finds the model within the tolerance.
   const ISI::Reduced_model_report on_hull = hull.precompute_reduced_model(hull_options);
   EXPECT_EQ(on_hull.degrees.size(), 1u);
-  EXPECT_FALSE(on_hull.reached_tolerance) << on_hull.estimated_max_deviation;
+  EXPECT_EQ(on_hull.degrees.front(), 4u);
+  EXPECT_TRUE(on_hull.reached_tolerance) << on_hull.estimated_max_deviation;
+  EXPECT_GT(on_hull.number_of_samples, 15u); // more than the lattice: a batch measured it
   EXPECT_LE(on_hull.number_of_samples, on_hull.sample_budget);
   for(double s = 0.1; s < 0.95; s += 0.1) {
     const std::vector<double> w = full.time_weights(2. * s);
@@ -725,6 +725,144 @@ TEST(Reduced, Eight_key_frames_on_the_time_curve)
     for(double s = 0.1; s < 0.95; s += 0.2)
       expect_within_targets(reduced, full, keys[0], full.time_weights(double(segment) + s), 5e-3,
                             "segment " + std::to_string(segment) + ", s = " + std::to_string(s));
+}
+
+namespace {
+
+/// K key-frames of a limb whose three joints swing by 30 to 120 degrees from one to the next
+/// (isi_support::articulated_motion()), 1 728 faces.
+std::vector<Mesh> articulated_key_frames(std::size_t K)
+{
+  std::vector<Mesh> keys;
+  for(std::size_t k = 0; k < K; ++k)
+    keys.push_back(isi_support::to_mesh<Mesh>(
+      isi_support::articulated_tube(12, 72, 0.5, 8., isi_support::articulated_motion(k, 3))));
+  return keys;
+}
+
+/// Weights drawn uniformly on the simplex of K key-frames.
+std::vector<double> random_hull_weights(std::size_t K, std::mt19937& rng)
+{
+  std::exponential_distribution<double> exponential(1.);
+  std::vector<double> w(K);
+  double sum = 0.;
+  for(double& x : w) sum += (x = exponential(rng));
+  for(double& x : w) x /= sum;
+  return w;
+}
+
+} // namespace
+
+// Sixteen key-frames of articulated motion on the time curve: the budget (196 full in-betweens)
+// grows with the segments, every segment reaches the tolerance, and in-betweens the model did not
+// sample are within the targets.
+TEST(Reduced, Sixteen_key_frames_of_articulated_motion_on_the_time_curve)
+{
+  const std::vector<Mesh> keys = articulated_key_frames(16);
+  Interpolation reduced(keys[0]), full(keys[0]);
+  for(const Mesh& k : keys) {
+    reduced.add_key_frame(k);
+    full.add_key_frame(k);
+  }
+  const ISI::Reduced_model_report report = reduced.precompute_reduced_model();
+  EXPECT_EQ(report.sample_budget, 196u);
+  EXPECT_LE(report.number_of_samples, 196u);
+  EXPECT_EQ(report.degrees.size(), 15u);
+  EXPECT_TRUE(report.reached_tolerance) << report.estimated_max_deviation;
+  for(std::size_t segment = 0; segment < 15; ++segment)
+    for(double s : {0.15, 0.55, 0.85})
+      expect_within_targets(reduced, full, keys[0], full.time_weights(double(segment) + s), 5e-3,
+                            "segment " + std::to_string(segment) + ", s = " + std::to_string(s));
+}
+
+// Eight and sixteen key-frames of articulated motion over the convex hull: within the budget the
+// model does not reach the default tolerance, so by default its in-betweens are full solves and
+// the report says why; accepted all the same, at weights it did not sample, it is within the
+// targets for eight key-frames and far from the vertex blend for sixteen. At the key-frames it
+// is exact.
+TEST(Reduced, Eight_and_sixteen_key_frames_of_articulated_motion_over_the_convex_hull)
+{
+  for(std::size_t K : {std::size_t(8), std::size_t(16)}) {
+    SCOPED_TRACE(std::to_string(K) + " key-frames");
+    const std::vector<Mesh> keys = articulated_key_frames(K);
+    const double diagonal = bbox_diagonal(positions(keys[0]));
+    Interpolation by_default(keys[0]), accepting(keys[0]), full(keys[0]);
+    for(const Mesh& k : keys)
+      for(Interpolation* i : {&by_default, &accepting, &full}) i->add_key_frame(k);
+    ISI::Reduced_model_options options;
+    options.domain = ISI::Reduced_domain::CONVEX_HULL;
+    const ISI::Reduced_model_report model = by_default.precompute_reduced_model(options);
+    EXPECT_EQ(model.sample_budget, 13 * (K - 1) + 1);
+    EXPECT_LE(model.number_of_samples, model.sample_budget);
+    EXPECT_GT(model.number_of_samples, K * (K + 1) / 2); // the lattice of order 2 and more inside
+    EXPECT_FALSE(model.reached_tolerance) << model.estimated_max_deviation;
+    options.accept_uncertified = true;
+    accepting.precompute_reduced_model(options);
+    std::mt19937 rng(20261221);
+    Mesh a(keys[0]), b(keys[0]), c(keys[0]);
+    for(int trial = 0; trial < 6; ++trial) {
+      SCOPED_TRACE("random weights " + std::to_string(trial));
+      const std::vector<double> w = random_hull_weights(K, rng);
+      const Report r = by_default.blend(w, a);
+      EXPECT_FALSE(r.used_reduced_model);
+      EXPECT_NE(r.reduced_model_choice.find("above its tolerance"), std::string::npos) << r.reduced_model_choice;
+      full.blend(w, b);
+      EXPECT_LE(max_distance(positions(a), positions(b)), 1e-13 * diagonal);
+      const Report accepted = accepting.blend(w, c);
+      EXPECT_TRUE(accepted.used_reduced_model);
+      EXPECT_FALSE(accepted.reduced_model_is_certified);
+      const Positions C = positions(c), B = positions(b);
+      Positions lerp_blend = Positions::Zero(3, B.cols());
+      for(std::size_t k = 0; k < K; ++k) lerp_blend += w[k] * positions(keys[k]);
+      const double model_max = max_distance(C, B) / diagonal;
+      const double model_rms = std::sqrt((C - B).colwise().squaredNorm().mean()) / diagonal;
+      if(K == 8) {
+        EXPECT_LE(model_max, 5e-3);
+        EXPECT_LE(model_rms, 1e-3);
+      } else {
+        EXPECT_LE(model_max, 0.1 * max_distance(lerp_blend, B) / diagonal);
+      }
+    }
+    for(std::size_t key = 0; key < K; key += 5) {
+      std::vector<double> own(K, 0.);
+      own[key] = 1.;
+      EXPECT_TRUE(by_default.blend(own, a).used_reduced_model);
+      EXPECT_LE(max_distance(positions(a), positions(keys[key])), 1e-12 * diagonal) << "key-frame " << key;
+    }
+  }
+}
+
+// Along a straight line of weights that leaves the convex hull, the in-betweens move on without
+// a jump where the model hands over to the full solve: no step between neighbouring in-betweens
+// is three times both of its neighbours.
+TEST(Reduced, No_jump_where_the_convex_hull_model_hands_over_to_the_full_solve)
+{
+  const std::vector<Mesh> keys = articulated_key_frames(3);
+  Interpolation hull(keys[0]);
+  for(const Mesh& k : keys) hull.add_key_frame(k);
+  ISI::Reduced_model_options options;
+  options.domain = ISI::Reduced_domain::CONVEX_HULL;
+  ASSERT_TRUE(hull.precompute_reduced_model(options).reached_tolerance);
+  // From the centroid through (0.4, 0.6, 0) on the hull's boundary (not a node) and beyond.
+  const std::vector<double> centroid = {1. / 3., 1. / 3., 1. / 3.}, boundary = {0.4, 0.6, 0.};
+  std::vector<double> steps;
+  std::vector<bool> by_model;
+  Mesh out(keys[0]);
+  Positions previous;
+  for(int i = 0; i <= 200; ++i) {
+    const double lambda = 0.9 + 1e-3 * double(i);
+    std::vector<double> w(3);
+    for(int k = 0; k < 3; ++k) w[k] = centroid[k] + lambda * (boundary[k] - centroid[k]);
+    by_model.push_back(hull.blend(w, out).used_reduced_model);
+    const Positions P = positions(out);
+    if(i > 0) steps.push_back(max_distance(P, previous));
+    previous = P;
+  }
+  EXPECT_TRUE(by_model.front());
+  EXPECT_FALSE(by_model.back());
+  for(std::size_t i = 1; i + 1 < steps.size(); ++i)
+    EXPECT_FALSE(steps[i] > 3. * steps[i - 1] && steps[i] > 3. * steps[i + 1])
+      << "step " << i << ": " << steps[i] << " against " << steps[i - 1] << " and " << steps[i + 1];
 }
 
 // Where the model cannot certify its tolerance, the in-between is the full solve unless the

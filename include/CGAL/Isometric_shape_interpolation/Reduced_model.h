@@ -25,11 +25,16 @@ enum class Reduced_domain {
   /// sample count grows linearly with the number of key-frames (the default).
   TIME_CURVE,
   /// Every blend of the key-frames with non-negative weights (their convex hull), for `blend()`
-  /// and `interpolate()`. Its sample count grows with the dimension of the hull, `K-1`: within
-  /// the default sample budget the interpolation is of degree at most 4 for three key-frames, 2
-  /// for four to six and 1 (vertex interpolation of the key-frames, which has no estimate of its
-  /// deviation and so is not used unless `Reduced_model_options::accept_uncertified`) for seven
-  /// and eight; for two key-frames it is the time curve's.
+  /// and `interpolate()`: an interpolation over the weights of full in-betweens at the points
+  /// of a lattice of the simplex (of order 4 for three and four key-frames, 2 for five to sixteen
+  /// within the default budget: the key-frames and the midpoints of every pair), then at points
+  /// inside it, in batches that each measure the model before they join it. For two key-frames
+  /// it is the time curve's. Its accuracy is that of an interpolation over a simplex of
+  /// dimension `K-1` from a number of samples that grows about linearly with K: within the
+  /// default budget it meets the default tolerance for three key-frames of strongly bent
+  /// limbs, but not beyond (about 4e-3 of the diagonal at most, 7e-4 rms, inside the hull of
+  /// eight such key-frames; manual section \ref isi_reduced), where by default its in-betweens
+  /// are then full solves.
   CONVEX_HULL
 };
 
@@ -78,11 +83,14 @@ struct Reduced_model_report
   /// `Reduced_domain::TIME_CURVE`, one for `Reduced_domain::CONVEX_HULL`.
   std::vector<unsigned int> degrees;
   /// The estimated largest vertex deviation from the full in-between, as a fraction of the
-  /// bounding-box diagonal of key-frame 0: the deviation, at the samples of the finest level,
-  /// of the interpolation of the level before it (which the finest level refines, so this
-  /// overestimates its error where the interpolation converges); for a segment of the time curve
-  /// left at its first level, the size of its last two Chebyshev coefficients (an overestimate
-  /// too). NaN for a convex hull left at its first level (the key-frames only).
+  /// bounding-box diagonal of key-frame 0. On a segment of the time curve: the deviation, at the
+  /// samples of the finest level, of the interpolation of the level before it (which the finest
+  /// level refines, so this overestimates its error where the interpolation converges); for a
+  /// segment left at its first level, the size of its last two Chebyshev coefficients (an
+  /// overestimate too). Over the convex hull: the largest deviation of the model at the last
+  /// samples it took, measured before they joined it (the last batch inside the simplex, or the
+  /// nodes of the finest lattice); a measurement at a few weights, not a bound. NaN for a convex
+  /// hull left with the key-frames only (a budget of K samples).
   double estimated_max_deviation = 0.;
   /// Whether `estimated_max_deviation` is at most `Reduced_model_options::tolerance`; if not,
   /// the sample budget was spent first.

@@ -12,11 +12,16 @@
 // a few Lagrange weights, one small matrix-vector product and the expansion of the positions.
 //
 // Pieces: along the time curve, one Chebyshev-Lobatto interpolation per key-frame segment, in
-// the segment's parameter, of degree 3, 6, 12, 24...; over the convex hull of K >= 3 key-frames,
-// one interpolation of total degree L = 1, 2, 4... on the principal lattice of the simplex. Both
-// refine by doubling the degree,
-// which keeps every node of the coarser level, so that the full in-betweens at the new nodes
-// both extend the model and measure the error of the coarser one.
+// the segment's parameter, of degree 3, 6, 12, 24..., refined by doubling the degree, which
+// keeps every node of the coarser level, so that the full in-betweens at the new nodes both
+// extend the model and measure the error of the coarser one. Over the convex hull of K >= 3
+// key-frames, one interpolation on the principal lattice of the simplex of order L = 1, 2, 4...
+// (as far as the budget allows a lattice; it holds the key-frames and, from L = 2, the
+// midpoints of every pair), then nodes inside the simplex, added in batches at the candidate
+// weights farthest from the nodes so far: every batch measures the model before it joins it.
+// The interpolation over the nodes is a polyharmonic spline (|w - w_j|^5) with the
+// polynomials of total degree L: exact at the nodes, of degree L where they are the lattice
+// only, and continuously differentiable in the weights.
 
 #include <CGAL/Isometric_shape_interpolation/Options.h>
 #include <CGAL/Isometric_shape_interpolation/Reduced_model.h>
@@ -32,6 +37,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <map>
 #include <numeric>
@@ -99,7 +105,10 @@ struct Reduced_piece
   std::size_t segment = 0;                          // time curve: key-frame segment [segment, segment + 1]
   std::vector<std::size_t> nodes;                   // sample of every node
   std::vector<std::vector<unsigned int>> exponents; // convex hull: the monomials, in w_1 ... w_{K-1}
-  Eigen::MatrixXd inverse_vandermonde;              // convex hull: monomial coefficients of the Lagrange polynomials
+  // Convex hull: the rows of the inverse of the interpolation matrix that give the Lagrange
+  // weights of the nodes from the kernel values and the monomials at the weights.
+  Eigen::MatrixXd lagrange_operator;
+  unsigned int lattice_order = 0;                   // convex hull: the order of the lattice among the nodes
   std::vector<std::size_t> key_frame_node;          // convex hull: the node of every key-frame (a vertex of the simplex)
   // Of the level before this one; for the first level of a segment, from its Chebyshev coefficients.
   double estimated_deviation = std::numeric_limits<double>::quiet_NaN();
@@ -366,32 +375,64 @@ private:
     }
   }
 
+  /// The interpolation kernel between weights at squared distance r2: r^5 with the polynomials
+  /// of degree L >= 2, r^3 with L = 1; each is conditionally positive definite of the order that
+  /// makes the interpolation with these polynomials unique. r^5 (four times continuously
+  /// differentiable) came out about 1.4 times as accurate as r^3 inside the simplex of eight
+  /// key-frames of articulated motion.
+  static double kernel(unsigned int lattice_order, double r2)
+  {
+    return lattice_order >= 2 ? r2 * r2 * std::sqrt(r2) : r2 * std::sqrt(r2);
+  }
+
   void lattice_weights(const Reduced_piece& piece, const std::vector<double>& w, std::vector<double>& l) const
   {
-    // At a key-frame the Lagrange weights are exactly one-hot (the inverse Vandermonde matrix
-    // gives them to rounding only), so that the model reproduces the key-frame (see compress()).
+    // At a key-frame the Lagrange weights are exactly one-hot (the inverse of the interpolation
+    // matrix gives them to rounding only), so that the model reproduces the key-frame (see
+    // compress()).
+    const std::size_t N = piece.nodes.size();
     const std::size_t key = key_frame_of(w);
     if(key != Reduced_coverage::NOT_COVERED) {
-      l.assign(std::size_t(piece.inverse_vandermonde.cols()), 0.);
+      l.assign(N, 0.);
       l[piece.key_frame_node[key]] = 1.;
       return;
     }
     monomials(piece, w, m_monomials);
-    l.resize(std::size_t(piece.inverse_vandermonde.cols()));
-    Eigen::Map<Eigen::VectorXd>(l.data(), Eigen::Index(l.size())).noalias() =
-      piece.inverse_vandermonde.transpose() * m_monomials;
+    m_kernel_values.resize(Eigen::Index(N + piece.exponents.size()));
+    for(std::size_t j = 0; j < N; ++j) m_kernel_values[Eigen::Index(j)] = kernel(piece.lattice_order, squared_distance(w, m_sample_weights[piece.nodes[j]]));
+    m_kernel_values.tail(m_monomials.size()) = m_monomials;
+    l.resize(N);
+    Eigen::Map<Eigen::VectorXd>(l.data(), Eigen::Index(N)).noalias() = piece.lagrange_operator * m_kernel_values;
+  }
+
+  /// The Lagrange operator of the piece's nodes (lattice and interior): the first N rows of
+  /// the inverse of [Phi P; P^T 0], Phi the kernel between the nodes and P their monomials.
+  void set_interpolation(Reduced_piece& piece) const
+  {
+    const Eigen::Index N = Eigen::Index(piece.nodes.size()), M = Eigen::Index(piece.exponents.size());
+    Eigen::MatrixXd S = Eigen::MatrixXd::Zero(N + M, N + M);
+    Eigen::VectorXd phi;
+    for(Eigen::Index i = 0; i < N; ++i) {
+      const std::vector<double>& wi = m_sample_weights[piece.nodes[std::size_t(i)]];
+      for(Eigen::Index j = 0; j < i; ++j) S(i, j) = S(j, i) = kernel(piece.lattice_order, squared_distance(wi, m_sample_weights[piece.nodes[std::size_t(j)]]));
+      monomials(piece, wi, phi);
+      S.block(i, N, 1, M) = phi.transpose();
+      S.block(N, i, M, 1) = phi;
+    }
+    // The lattice among the nodes is unisolvent for the polynomials of degree L: S is invertible.
+    piece.lagrange_operator = S.fullPivLu().inverse().topRows(N);
   }
 
   template <typename FullInBetween>
   void set_lattice_level(Reduced_piece& piece, unsigned int L, FullInBetween& full)
   {
     piece.degree = L;
+    piece.lattice_order = L;
     std::vector<std::vector<unsigned int>> points;
     integer_tuples(m_K, L, true, points);
     integer_tuples(m_K - 1, L, false, piece.exponents);
     piece.nodes.clear();
     piece.key_frame_node.assign(m_K, 0);
-    Eigen::MatrixXd V(Eigen::Index(points.size()), Eigen::Index(points.size()));
     for(std::size_t i = 0; i < points.size(); ++i) {
       std::vector<double> w(m_K);
       for(std::size_t k = 0; k < m_K; ++k) {
@@ -399,31 +440,95 @@ private:
         if(points[i][k] == L) piece.key_frame_node[k] = i;
       }
       piece.nodes.push_back(sample(w, full));
-      Eigen::VectorXd phi;
-      monomials(piece, w, phi);
-      V.row(Eigen::Index(i)) = phi.transpose();
     }
-    // The lattice is unisolvent for the polynomials of total degree L: V is invertible.
-    piece.inverse_vandermonde = V.fullPivLu().inverse();
+    set_interpolation(piece);
   }
+
+  /// Nodes per batch of the interior of the simplex: each batch measures the model first.
+  std::size_t interior_batch() const { return (std::max)(std::size_t(4), (m_K + 1) / 2); }
 
   template <typename FullInBetween>
   void build_convex_hull(std::size_t max_samples, FullInBetween& full)
   {
     m_pieces.resize(1);
     Reduced_piece& piece = m_pieces.front();
+    const std::size_t batch = interior_batch();
     set_lattice_level(piece, 1, full);
-    while(!(piece.estimated_deviation <= m_tolerance) && lattice_size(2 * piece.degree) <= max_samples) {
+    // Finer lattices while one leaves room for a batch inside.
+    while(!(piece.estimated_deviation <= m_tolerance) && lattice_size(2 * piece.lattice_order) + batch <= max_samples) {
       const Reduced_piece coarse = piece;
       const std::size_t known = m_samples.size();
-      set_lattice_level(piece, 2 * coarse.degree, full);
-      double error = 0.;
-      for(std::size_t s = known; s < m_samples.size(); ++s) {
-        lattice_weights(coarse, m_sample_weights[s], m_lagrange);
-        error = (std::max)(error, deviation(coarse, m_lagrange, s));
-      }
-      piece.estimated_deviation = error;
+      set_lattice_level(piece, 2 * coarse.lattice_order, full);
+      piece.estimated_deviation = largest_deviation(coarse, known);
     }
+    // Batches inside: the farthest candidates from the nodes so far, measured, then joined.
+    const std::vector<std::vector<double>> candidates = interior_candidates();
+    std::vector<double> distance(candidates.size(), std::numeric_limits<double>::infinity());
+    std::size_t measured = 0; // nodes whose distance to the candidates is accounted for
+    while(!(piece.estimated_deviation <= m_tolerance) && m_samples.size() + batch <= max_samples) {
+      const Reduced_piece before = piece;
+      const std::size_t known = m_samples.size();
+      for(std::size_t b = 0; b < batch; ++b) {
+        for(; measured < m_samples.size(); ++measured)
+          for(std::size_t c = 0; c < candidates.size(); ++c)
+            distance[c] = (std::min)(distance[c], squared_distance(candidates[c], m_sample_weights[measured]));
+        const std::size_t farthest = std::size_t(std::max_element(distance.begin(), distance.end()) - distance.begin());
+        if(!(distance[farthest] > 0.)) break; // every candidate is a node
+        piece.nodes.push_back(sample(candidates[farthest], full));
+      }
+      if(m_samples.size() == known) break;
+      piece.estimated_deviation = largest_deviation(before, known);
+      set_interpolation(piece);
+    }
+  }
+
+  /// Largest deviation/diagonal of `piece` at the samples from `first` on (not among its nodes).
+  double largest_deviation(const Reduced_piece& piece, std::size_t first)
+  {
+    double error = 0.;
+    for(std::size_t s = first; s < m_samples.size(); ++s) {
+      lattice_weights(piece, m_sample_weights[s], m_lagrange);
+      error = (std::max)(error, deviation(piece, m_lagrange, s));
+    }
+    return error;
+  }
+
+  static double squared_distance(const std::vector<double>& a, const std::vector<double>& b)
+  {
+    double d2 = 0.;
+    for(std::size_t k = 0; k < a.size(); ++k) d2 += (a[k] - b[k]) * (a[k] - b[k]);
+    return d2;
+  }
+
+  /// Where the interior nodes may go: weights uniform on the simplex (where a blend of all the
+  /// key-frames lies) and on its edges and triangles (blends of two or three key-frames, as
+  /// sliders give), from a fixed pseudo-random sequence so that a model is reproducible.
+  std::vector<std::vector<double>> interior_candidates() const
+  {
+    const std::size_t count = 64 * m_K;
+    std::vector<std::vector<double>> out;
+    std::uint64_t state = 0x9E3779B97F4A7C15ull;
+    auto uniform = [&state] { // splitmix64, in (0, 1)
+      std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
+      z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+      z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+      z ^= z >> 31;
+      return (double(z >> 11) + 0.5) / 9007199254740992.;
+    };
+    for(std::size_t i = 0; i < count; ++i) {
+      std::vector<double> w(m_K, 0.);
+      // Two in three uniform on the whole simplex, the others on an edge or a triangle of it.
+      const std::size_t support = (i % 3 != 2) ? m_K : (std::min)(m_K, std::size_t(2 + (i / 3) % 2));
+      std::vector<std::size_t> keys(m_K);
+      std::iota(keys.begin(), keys.end(), std::size_t(0));
+      for(std::size_t j = 0; j < support; ++j) // a partial Fisher-Yates shuffle picks the support
+        std::swap(keys[j], keys[j + std::size_t(uniform() * double(m_K - j)) % (m_K - j)]);
+      double sum = 0.;
+      for(std::size_t j = 0; j < support; ++j) sum += (w[keys[j]] = -std::log(uniform()));
+      for(double& x : w) x /= sum;
+      out.push_back(std::move(w));
+    }
+    return out;
   }
 
   // --- compression and expansion --------------------------------------------------------------
@@ -542,10 +647,11 @@ private:
   double m_tolerance = 0., m_diagonal = 1.;
   bool m_accepts_uncertified = false;
   std::vector<Reduced_piece> m_pieces;
-  // Set-up only: the full in-betweens, their weights, and the sample of given weights.
+  // Set-up only: the full in-betweens and the sample of given weights.
   std::vector<Eigen::VectorXd> m_samples;
-  std::vector<std::vector<double>> m_sample_weights;
   std::map<std::vector<double>, std::size_t> m_index;
+  // The weights of every sample (the convex hull's interpolation needs them).
+  std::vector<std::vector<double>> m_sample_weights;
   // The model.
   Eigen::VectorXd m_mean;
   Basis m_basis;                 // 3 #V x modes, float: it is the memory traffic of every in-between
@@ -553,6 +659,7 @@ private:
   // Work arrays of an in-between.
   mutable std::vector<double> m_lagrange;
   mutable Eigen::VectorXd m_monomials;        // convex hull: the monomials at the weights
+  mutable Eigen::VectorXd m_kernel_values;    // convex hull: the kernel to every node, then the monomials
   mutable Eigen::VectorXf m_mode_coefficients; // the Lagrange-weighted coefficients of the nodes
   // The key-frames' residuals (compress()) and the residual of every sample (NOT_COVERED but
   // for the key-frames).
