@@ -5,7 +5,8 @@
 // The interactive mode (the reduced model, `precompute_reduced_model()`) with many key-frames,
 // through the public interface only.
 //
-//   reduced_many_keys [--quick] [--sweeps] [--large] [--data DIR] [--out DIR] [--case SUBSTRING]
+//   reduced_many_keys [--quick] [--sweeps] [--large] [--uncertified] [--data DIR] [--out DIR]
+//                     [--case SUBSTRING]
 //
 // Cases: `articulated8` and `articulated16` (isi_support::articulated_tube(40, 240, 0.5, 8, pose k)
 // with the poses isi_support::articulated_motion(k, 3), k = 0..K-1: 19 200 faces, K = 8 and 16),
@@ -18,6 +19,10 @@
 // key-frames) both make the in-between: the full one timed once, the model object's the best of
 // 5 CPU times (once when it handed over to the full solve). Deviations: rms and largest vertex
 // distance between the two, over the bounding-box diagonal of key-frame 0.
+//
+// --uncertified: where a model did not reach its tolerance (its in-betweens are full solves),
+// that domain again with Reduced_model_options::accept_uncertified, to measure the deviation of
+// the model it refused.
 //
 // --sweeps: the continuity sweeps, with the models in place (default options: uncertified parts
 // hand over to the full solve), on articulated8 at n_around 16, n_along 96 and on leaf: t from 0
@@ -300,9 +305,15 @@ struct Summary
   std::string case_name, status = "ok";
   std::size_t K = 0, faces = 0, vertices = 0;
   Reduced_domain domain = Reduced_domain::TIME_CURVE;
+  bool accept_uncertified = false; // --uncertified rows
   Reduced_model_report report;
   double precompute_cpu_s = NaN;
   std::vector<Evaluation> evaluations;
+
+  std::string domain_label() const
+  {
+    return domain_name(domain) + (accept_uncertified ? " (accept_uncertified)" : "");
+  }
 
   // Derived
   std::size_t served = 0, certified = 0;
@@ -389,9 +400,10 @@ Report timed_model_blend(Interpolation& model, const std::vector<double>& w, Mes
   return report;
 }
 
-Summary evaluate(const Case& c, Reduced_domain domain)
+Summary evaluate(const Case& c, Reduced_domain domain, bool accept_uncertified)
 {
   Summary s;
+  s.accept_uncertified = accept_uncertified;
   s.case_name = c.name;
   s.K = c.keys.size();
   s.faces = num_faces(c.keys.front());
@@ -408,6 +420,7 @@ Summary evaluate(const Case& c, Reduced_domain domain)
   add_key_frames(model, c.keys);
   Reduced_model_options options;
   options.domain = domain;
+  options.accept_uncertified = accept_uncertified;
   const double t0 = cpu_seconds();
   s.report = model.precompute_reduced_model(options);
   s.precompute_cpu_s = cpu_seconds() - t0;
@@ -785,7 +798,10 @@ void write_summary_markdown(std::ostream& md, const std::vector<Summary>& rows)
         "in-between to the full one at the same weights, over the bounding-box diagonal of "
         "key-frame 0, over the served weights. Full: mean CPU ms of a full in-between over all "
         "evaluation weights; reduced: mean over the served weights of the best of 5 CPU ms; "
-        "speed-up: mean full CPU over mean reduced CPU, both over the served weights.\n\n"
+        "speed-up: mean full CPU over mean reduced CPU, both over the served weights. Rows marked "
+        "accept_uncertified (--uncertified): the domain again with "
+        "`Reduced_model_options::accept_uncertified`, where the default's model did not reach its "
+        "tolerance, to measure the model it refused.\n\n"
         "Targets: rms <= " << number(TARGET_RMS) << ", max <= " << number(TARGET_MAX)
      << " of the diagonal; precompute <= 100 full in-betweens for K = 8, <= 200 for K = 16 (wall / wall); "
         "speed-up >= " << number(TARGET_SPEEDUP) << " at 20k faces (rows of " << SPEEDUP_TARGET_FACES
@@ -796,12 +812,12 @@ void write_summary_markdown(std::ostream& md, const std::vector<Summary>& rows)
   md << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for(const Summary& s : rows) {
     if(s.status != "ok") {
-      md << "| " << s.case_name << " | " << s.K << " | " << s.faces << " | " << domain_name(s.domain) << " | "
+      md << "| " << s.case_name << " | " << s.K << " | " << s.faces << " | " << s.domain_label() << " | "
          << s.status << " |||||||||||||||\n";
       continue;
     }
     const std::size_t n = s.evaluations.size();
-    md << "| " << s.case_name << " | " << s.K << " | " << s.faces << " | " << domain_name(s.domain) << " | "
+    md << "| " << s.case_name << " | " << s.K << " | " << s.faces << " | " << s.domain_label() << " | "
        << s.report.number_of_samples << " / " << s.report.sample_budget << " | " << degrees_string(s.report.degrees)
        << " | " << number(s.report.estimated_max_deviation) << " | " << (s.report.reached_tolerance ? "yes" : "no")
        << " | " << s.report.number_of_modes << " | " << fixed(double(s.report.memory_bytes) / 1e6, 2) << " | "
@@ -818,7 +834,7 @@ void write_summary_markdown(std::ostream& md, const std::vector<Summary>& rows)
     for(const Evaluation& e : s.evaluations)
       if(!e.used) ++reasons[e.choice];
     for(const auto& r : reasons)
-      why << "| " << s.case_name << " | " << domain_name(s.domain) << " | " << r.second << " | " << r.first << " |\n";
+      why << "| " << s.case_name << " | " << s.domain_label() << " | " << r.second << " | " << r.first << " |\n";
   }
   if(!why.str().empty())
     md << "Evaluation weights the model handed over to the full solve (`Report::reduced_model_choice`):\n\n"
@@ -832,7 +848,7 @@ std::string hand_over_list(const Sweep& s, std::size_t at_most)
   for(std::size_t i = 0; i < s.hand_overs.size() && i < at_most; ++i) {
     const Hand_over& h = s.hand_overs[i];
     list += (list.empty() ? "" : "; ") + s.step_where(h.step) + (h.to_model ? " full->model " : " model->full ") +
-            number(h.ratio) + (h.one_sided ? " (one-sided)" : "");
+            number(h.ratio, 4) + (h.one_sided ? " (one-sided)" : "");
   }
   if(s.hand_overs.size() > at_most) list += "; ... " + std::to_string(s.hand_overs.size() - at_most) + " more";
   return list.empty() ? "none" : list;
@@ -868,11 +884,11 @@ void write_sweeps_markdown(std::ostream& md, const std::vector<Sweep>& sweeps,
   for(const Sweep& s : sweeps) {
     const double dmax = s.d.empty() ? NaN : *std::max_element(s.d.begin(), s.d.end());
     md << "| " << s.case_name << " | " << s.faces << " | " << s.name << " | " << s.points << " | " << s.served << " | "
-       << number(dmax / s.diagonal) << " | " << number(s.largest) << " | " << (s.d.empty() ? "-" : s.step_where(s.largest_step)) << " | "
+       << number(dmax / s.diagonal) << " | " << number(s.largest, 4) << " | " << (s.d.empty() ? "-" : s.step_where(s.largest_step)) << " | "
        << s.above_3 << " | "
        << (std::isnan(s.largest_one_sided) ? std::string("-")
-                                           : number(s.largest_one_sided) + " at " + s.step_where(s.largest_one_sided_step))
-       << " | " << s.hand_overs.size() << " | " << number(s.largest_hand_over) << " | " << number(s.seconds_cpu) << " |\n";
+                                           : number(s.largest_one_sided, 4) + " at " + s.step_where(s.largest_one_sided_step))
+       << " | " << s.hand_overs.size() << " | " << number(s.largest_hand_over, 4) << " | " << number(s.seconds_cpu) << " |\n";
     if(!s.hand_overs.empty())
       details << "- " << s.case_name << ", " << s.name << ": " << hand_over_list(s, 12) << "\n";
   }
@@ -929,7 +945,7 @@ void write_csv(const std::vector<Summary>& rows, const std::string& name)
       const Evaluation& e = s.evaluations[i];
       std::string w;
       for(double x : e.point.weights) w += (w.empty() ? "" : " ") + number(x, 17);
-      f << s.case_name << "," << s.K << "," << s.faces << "," << s.vertices << "," << domain_name(s.domain) << "," << i
+      f << s.case_name << "," << s.K << "," << s.faces << "," << s.vertices << "," << s.domain_label() << "," << i
         << "," << csv_quoted(e.point.label) << "," << number(e.point.t, 6) << "," << csv_quoted(w) << ","
         << number(e.full_cpu_ms, 6) << "," << number(e.full_wall_ms, 6) << "," << number(e.reduced_cpu_ms, 6) << ","
         << (e.used ? 1 : 0) << "," << (e.certified ? 1 : 0) << "," << number(e.estimated, 6) << "," << number(e.rms, 6)
@@ -946,7 +962,7 @@ void write_summary_csv(const std::vector<Summary>& rows, const std::string& name
        "full_cpu_ms_served,reduced_cpu_ms_served,speedup,targets\n";
   for(const Summary& s : rows)
     f << s.case_name << "," << csv_quoted(s.status) << "," << s.K << "," << s.faces << "," << s.vertices << ","
-      << domain_name(s.domain) << "," << s.report.number_of_samples << "," << s.report.sample_budget << ","
+      << s.domain_label() << "," << s.report.number_of_samples << "," << s.report.sample_budget << ","
       << csv_quoted(degrees_string(s.report.degrees)) << "," << number(s.report.estimated_max_deviation, 6) << ","
       << (s.report.reached_tolerance ? 1 : 0) << "," << s.report.number_of_modes << "," << s.report.memory_bytes << ","
       << number(s.report.seconds, 6) << "," << number(s.precompute_cpu_s, 6) << ","
@@ -961,7 +977,7 @@ void write_summary_csv(const std::vector<Summary>& rows, const std::string& name
 void usage(const char* argv0)
 {
   std::cerr << "usage: " << argv0
-            << " [--quick] [--sweeps] [--large] [--data DIR] [--out DIR] [--case SUBSTRING]\n";
+            << " [--quick] [--sweeps] [--large] [--uncertified] [--data DIR] [--out DIR] [--case SUBSTRING]\n";
 }
 
 } // namespace
@@ -969,7 +985,7 @@ void usage(const char* argv0)
 int main(int argc, char* argv[])
 {
   isi_support::limit_solver_threads_for_this_program();
-  bool quick = false, sweeps = false, large = false;
+  bool quick = false, sweeps = false, large = false, uncertified = false;
   std::string data_dir = std::string(ISI_SOURCE_DIR) + "/../shared/data", out_dir = ".", only;
   std::string command = "reduced_many_keys";
   for(int i = 1; i < argc; ++i) {
@@ -995,6 +1011,7 @@ int main(int argc, char* argv[])
     if(a == "--quick") quick = true;
     else if(a == "--sweeps") sweeps = true;
     else if(a == "--large") large = true;
+    else if(a == "--uncertified") uncertified = true;
     else if(a == "--data") data_dir = value();
     else if(a == "--out") out_dir = value();
     else if(a == "--case") only = value();
@@ -1047,23 +1064,30 @@ int main(int argc, char* argv[])
       if(!quick && has_leaf && wanted("leaf")) cases.push_back(leaf);
     }
     for(const Case& c : cases)
-      for(Reduced_domain domain : {Reduced_domain::TIME_CURVE, Reduced_domain::CONVEX_HULL}) {
-        std::cerr << c.name << " (" << c.keys.size() << " key-frames, " << num_faces(c.keys.front()) << " faces) "
-                  << domain_name(domain) << " ..." << std::flush;
-        Summary s;
-        try {
-          s = evaluate(c, domain);
-        } catch(const ISI::Invalid_input& e) {
-          s.case_name = c.name;
-          s.K = c.keys.size();
-          s.faces = num_faces(c.keys.front());
+      for(Reduced_domain domain : {Reduced_domain::TIME_CURVE, Reduced_domain::CONVEX_HULL})
+        for(bool accept : {false, true}) {
+          // --uncertified: the same domain again with accept_uncertified, where the default's
+          // model did not reach its tolerance.
+          if(accept && !(uncertified && !rows.empty() && rows.back().status == "ok" &&
+                         !rows.back().report.reached_tolerance))
+            continue;
+          Summary s;
+          s.accept_uncertified = accept;
           s.domain = domain;
-          s.status = std::string("refused: ") + e.what();
+          std::cerr << c.name << " (" << c.keys.size() << " key-frames, " << num_faces(c.keys.front()) << " faces) "
+                    << s.domain_label() << " ..." << std::flush;
+          try {
+            s = evaluate(c, domain, accept);
+          } catch(const ISI::Invalid_input& e) {
+            s.case_name = c.name;
+            s.K = c.keys.size();
+            s.faces = num_faces(c.keys.front());
+            s.status = std::string("refused: ") + e.what();
+          }
+          std::cerr << " " << s.report.number_of_samples << " samples, " << s.served << " of " << s.evaluations.size()
+                    << " served\n";
+          rows.push_back(std::move(s));
         }
-        std::cerr << " " << s.report.number_of_samples << " samples, " << s.served << " of " << s.evaluations.size()
-                  << " served\n";
-        rows.push_back(std::move(s));
-      }
 
     // The sweeps.
     std::vector<Sweep> sweep_rows;
