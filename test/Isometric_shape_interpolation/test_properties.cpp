@@ -600,6 +600,28 @@ void expect_within_targets(Interpolation& r, Interpolation& full, const Mesh& re
   EXPECT_LE(d.edge_rms_excess, 1e-3);
 }
 
+/// The time curve's model of `keys` with the default settings: the automatic budget of
+/// 13 (K-1) + 1 samples, every segment within the tolerance, and at the parameters `s` of every
+/// segment (not samples of the model) the in-betweens within the targets.
+void expect_time_curve_within_targets(const std::vector<Mesh>& keys, const std::vector<double>& s)
+{
+  const std::size_t K = keys.size();
+  Interpolation reduced(keys[0]), full(keys[0]);
+  for(const Mesh& k : keys) {
+    reduced.add_key_frame(k);
+    full.add_key_frame(k);
+  }
+  const ISI::Reduced_model_report report = reduced.precompute_reduced_model();
+  EXPECT_EQ(report.sample_budget, 13 * (K - 1) + 1);
+  EXPECT_LE(report.number_of_samples, report.sample_budget);
+  EXPECT_EQ(report.degrees.size(), K - 1);
+  EXPECT_TRUE(report.reached_tolerance) << report.estimated_max_deviation;
+  for(std::size_t segment = 0; segment + 1 < K; ++segment)
+    for(double x : s)
+      expect_within_targets(reduced, full, keys[0], full.time_weights(double(segment) + x), 5e-3,
+                            "segment " + std::to_string(segment) + ", s = " + std::to_string(x));
+}
+
 } // namespace
 
 TEST(Reduced, Two_key_frames_reproduce_the_key_frames_and_the_full_solve_between_the_samples)
@@ -712,19 +734,7 @@ TEST(Reduced, Eight_key_frames_on_the_time_curve)
   const double twists[8] = {0., 0.3 * PI, 0., -0.4 * PI, 0.2 * PI, 0.5 * PI, 0., -0.3 * PI};
   std::vector<Mesh> keys;
   for(int k = 0; k < 8; ++k) keys.push_back(isi_support::to_mesh<Mesh>(isi_support::bent_tube(8, 24, 0.5, 6., bends[k], twists[k])));
-  Interpolation reduced(keys[0]), full(keys[0]);
-  for(const Mesh& k : keys) {
-    reduced.add_key_frame(k);
-    full.add_key_frame(k);
-  }
-  const ISI::Reduced_model_report report = reduced.precompute_reduced_model();
-  EXPECT_EQ(report.sample_budget, 92u);
-  EXPECT_LE(report.number_of_samples, 92u);
-  EXPECT_TRUE(report.reached_tolerance) << report.estimated_max_deviation;
-  for(std::size_t segment = 0; segment < 7; ++segment)
-    for(double s = 0.1; s < 0.95; s += 0.2)
-      expect_within_targets(reduced, full, keys[0], full.time_weights(double(segment) + s), 5e-3,
-                            "segment " + std::to_string(segment) + ", s = " + std::to_string(s));
+  expect_time_curve_within_targets(keys, {0.1, 0.3, 0.5, 0.7, 0.9});
 }
 
 namespace {
@@ -758,21 +768,7 @@ std::vector<double> random_hull_weights(std::size_t K, std::mt19937& rng)
 // sample are within the targets.
 TEST(Reduced, Sixteen_key_frames_of_articulated_motion_on_the_time_curve)
 {
-  const std::vector<Mesh> keys = articulated_key_frames(16);
-  Interpolation reduced(keys[0]), full(keys[0]);
-  for(const Mesh& k : keys) {
-    reduced.add_key_frame(k);
-    full.add_key_frame(k);
-  }
-  const ISI::Reduced_model_report report = reduced.precompute_reduced_model();
-  EXPECT_EQ(report.sample_budget, 196u);
-  EXPECT_LE(report.number_of_samples, 196u);
-  EXPECT_EQ(report.degrees.size(), 15u);
-  EXPECT_TRUE(report.reached_tolerance) << report.estimated_max_deviation;
-  for(std::size_t segment = 0; segment < 15; ++segment)
-    for(double s : {0.15, 0.55, 0.85})
-      expect_within_targets(reduced, full, keys[0], full.time_weights(double(segment) + s), 5e-3,
-                            "segment " + std::to_string(segment) + ", s = " + std::to_string(s));
+  expect_time_curve_within_targets(articulated_key_frames(16), {0.15, 0.55, 0.85});
 }
 
 // Eight and sixteen key-frames of articulated motion over the convex hull: within the budget the
