@@ -640,7 +640,7 @@ std::vector<Sweep> sweeps_of(const Case& c, std::size_t time_steps_per_unit, std
 
 struct Probe
 {
-  bool ok = false;
+  bool ok = false, used = false; // used: the reduced probe's in-between came from the model
   long hwm_kb = -1, rss_keys_kb = -1, maxrss_kb = -1;
   std::string output;
 };
@@ -702,6 +702,7 @@ Probe spawn_memory_probe(const std::string& spec)
     int used = 0, finite = 0;
     p.ok = std::sscanf(p.output.c_str() + at, "probe hwm_kb=%ld rss_keys_kb=%ld used=%d finite=%d", &p.hwm_kb,
                        &p.rss_keys_kb, &used, &finite) == 4 && finite == 1;
+    p.used = used != 0;
   }
   return p;
 }
@@ -925,7 +926,8 @@ void write_large_markdown(std::ostream& md, const Large_row& L)
      << " | " << number(TARGET_RMS) << "; " << number(TARGET_MAX) << " |\n";
   md << "| model memory (`memory_bytes`) | " << fixed(double(L.report.memory_bytes) / 1e6, 2) << " MB | |\n";
   auto mb = [](const Probe& p) { return p.ok ? number(double(p.hwm_kb) / 1024., 4) + " MB" : std::string("failed"); };
-  md << "| peak memory: set-up + precompute + one reduced in-between | " << mb(L.reduced_probe) << " | |\n";
+  md << "| peak memory: set-up + precompute + one reduced in-between | " << mb(L.reduced_probe)
+     << (L.reduced_probe.ok && !L.reduced_probe.used ? " (its in-between was a full solve)" : "") << " | |\n";
   md << "| peak memory: set-up + one full in-between | " << mb(L.full_probe) << " | |\n";
   md << "| ratio | **" << number(L.memory_ratio()) << "** | <= " << number(TARGET_LARGE_MEMORY) << " |\n";
   if(L.reduced_probe.ok && L.full_probe.ok)
