@@ -22,7 +22,7 @@
 //
 // --uncertified: where a model did not reach its tolerance (its in-betweens are full solves),
 // that domain again with Reduced_model_options::accept_uncertified, to measure the deviation of
-// the model it refused.
+// the model it refused; with --sweeps, also the convex-hull lines with that model.
 //
 // --sweeps: the continuity sweeps, with the models in place (default options: uncertified parts
 // hand over to the full solve), on articulated8 at n_around 16, n_along 96 and on leaf: t from 0
@@ -551,7 +551,7 @@ void run_sweep(Sweep& s, std::size_t n, Make make)
   s.seconds_cpu = cpu_seconds() - t0;
 }
 
-std::vector<Sweep> sweeps_of(const Case& c, std::size_t time_steps_per_unit, std::size_t line_points,
+std::vector<Sweep> sweeps_of(const Case& c, std::size_t time_steps_per_unit, std::size_t line_points, bool uncertified,
                              Reduced_model_report& curve_report, Reduced_model_report& hull_report)
 {
   std::vector<Sweep> sweeps;
@@ -587,13 +587,18 @@ std::vector<Sweep> sweeps_of(const Case& c, std::size_t time_steps_per_unit, std
     std::cerr << " " << number(s.seconds_cpu) << " s CPU\n";
     sweeps.push_back(std::move(s));
   }
-  // (b) lines in weight space, through blend() with the convex-hull model.
-  {
+  // (b) lines in weight space, through blend() with the convex-hull model; with `uncertified`,
+  // where that model did not reach its tolerance, again with accept_uncertified.
+  for(bool accept : {false, true}) {
+    if(accept && !(uncertified && !hull_report.reached_tolerance)) continue;
+    const std::string prefix = accept ? "accept_uncertified: " : "";
     Interpolation model(c.keys.front());
     add_key_frames(model, c.keys);
     Reduced_model_options options;
     options.domain = Reduced_domain::CONVEX_HULL;
-    hull_report = model.precompute_reduced_model(options);
+    options.accept_uncertified = accept;
+    const Reduced_model_report report = model.precompute_reduced_model(options);
+    if(!accept) hull_report = report;
     auto key = [&](std::size_t i) {
       std::vector<double> w(K, 0.);
       w[i] = 1.;
@@ -604,14 +609,14 @@ std::vector<Sweep> sweeps_of(const Case& c, std::size_t time_steps_per_unit, std
     for(std::size_t i = 0; i < K; ++i) lines.push_back({"centroid -> key " + std::to_string(i), std::vector<double>(K, 1. / double(K)), key(i)});
     for(std::size_t i = 0; i + 1 < K; ++i)
       lines.push_back({"key " + std::to_string(i) + " -> key " + std::to_string(i + 1), key(i), key(i + 1)});
-    std::cerr << "  sweep " << c.name << " convex hull, " << lines.size() << " lines of " << line_points
+    std::cerr << "  sweep " << c.name << " " << prefix << "convex hull, " << lines.size() << " lines of " << line_points
               << " points ..." << std::flush;
     double cpu = 0.;
     const int decimals = int(std::lround(std::log10(double(line_points - 1))));
     for(const Line& line : lines) {
       Sweep s;
       s.case_name = c.name;
-      s.name = line.name;
+      s.name = prefix + line.name;
       s.faces = num_faces(c.keys.front());
       s.diagonal = diagonal;
       for(std::size_t j = 0; j < line_points; ++j) s.where.push_back("s=" + fixed(double(j) / double(line_points - 1), decimals));
@@ -866,7 +871,9 @@ void write_sweeps_markdown(std::ostream& md, const std::vector<Sweep>& sweeps,
         "time curve changes speed by design); for those the ratio to the step on the same side of the "
         "integer is given apart (\"one-sided at integer t\"). Target: no step more than 3 times both "
         "neighbours. Hand-overs: where `Report::used_reduced_model` changes along the sweep, with the "
-        "jump ratio of that step.\n\n";
+        "jump ratio of that step. Sweeps marked accept_uncertified (--uncertified): the lines again "
+        "with `Reduced_model_options::accept_uncertified`, where the convex-hull model did not reach "
+        "its tolerance, so that the refused model itself is swept.\n\n";
   md << "Models: ";
   for(std::size_t i = 0; i < models.size(); ++i) {
     const auto& m = models[i];
@@ -1101,7 +1108,7 @@ int main(int argc, char* argv[])
       if(!quick && has_leaf && wanted("leaf")) sweep_cases.push_back(leaf);
       for(const Case& c : sweep_cases) {
         Reduced_model_report curve, hull;
-        for(Sweep& s : sweeps_of(c, quick ? 100 : 1000, quick ? 101 : 1001, curve, hull)) sweep_rows.push_back(std::move(s));
+        for(Sweep& s : sweeps_of(c, quick ? 100 : 1000, quick ? 101 : 1001, uncertified, curve, hull)) sweep_rows.push_back(std::move(s));
         sweep_models.push_back({c.name + " (" + std::to_string(num_faces(c.keys.front())) + " faces)", {curve, hull}});
       }
     }
