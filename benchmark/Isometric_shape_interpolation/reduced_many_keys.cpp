@@ -833,6 +833,35 @@ void write_summary_markdown(std::ostream& md, const std::vector<Summary>& rows)
        << number(s.speedup) << " | " << s.missed_targets() << " |\n";
   }
   md << "\n";
+  // The convex hull by kind of weight: the midpoints of pairs are nodes of the lattice from order 2 on.
+  std::ostringstream kinds;
+  for(const Summary& s : rows) {
+    if(s.domain != Reduced_domain::CONVEX_HULL) continue;
+    for(const std::string kind : {"random", "mid"}) {
+      std::size_t n = 0, served = 0, over = 0;
+      double rms_sum = 0., rms_max = 0., max_max = 0.;
+      for(const Evaluation& e : s.evaluations) {
+        if(e.point.label.rfind(kind, 0) != 0) continue;
+        ++n;
+        if(!e.used) continue;
+        ++served;
+        rms_sum += e.rms;
+        rms_max = (std::max)(rms_max, e.rms);
+        max_max = (std::max)(max_max, e.max);
+        if(!(e.rms <= TARGET_RMS && e.max <= TARGET_MAX)) ++over;
+      }
+      if(served == 0) continue;
+      kinds << "| " << s.case_name << " | " << s.domain_label() << " | "
+            << (kind == std::string("mid") ? "midpoints of pairs" : "random (uniform on the simplex)") << " | " << served
+            << " of " << n << " | " << number(rms_sum / double(served)) << " | " << number(rms_max) << " | "
+            << number(max_max) << " | " << over << " |\n";
+    }
+  }
+  if(!kinds.str().empty())
+    md << "Convex hull, by kind of weight (served weights):\n\n"
+          "| case | domain | weights | served | rms mean | rms max | max | beyond a target |\n"
+          "|---|---|---|---|---|---|---|---|\n"
+       << kinds.str() << "\n";
   // Why the others were full solves.
   std::ostringstream why;
   for(const Summary& s : rows) {
