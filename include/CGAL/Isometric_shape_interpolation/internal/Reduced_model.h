@@ -550,11 +550,19 @@ private:
     m_mean = Eigen::VectorXd::Zero(n3);
     for(const Eigen::VectorXd& s : m_samples) m_mean += s;
     m_mean /= double(N);
-    for(Eigen::VectorXd& s : m_samples) s -= m_mean;
-    Eigen::MatrixXd G(N, N);
-    for(Eigen::Index i = 0; i < N; ++i)
-      for(Eigen::Index j = 0; j <= i; ++j) G(i, j) = G(j, i) = m_samples[std::size_t(i)].dot(m_samples[std::size_t(j)]);
-    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(G);
+    // The deviations as the columns of one matrix, for the matrix products below (blocked, so
+    // several times faster than a loop of vector operations); each sample is released as it
+    // is copied, so that the samples are held once.
+    Eigen::MatrixXd S(n3, N);
+    for(Eigen::Index i = 0; i < N; ++i) {
+      S.col(i) = m_samples[std::size_t(i)] - m_mean;
+      Eigen::VectorXd().swap(m_samples[std::size_t(i)]);
+    }
+    m_samples.clear();
+    m_samples.shrink_to_fit();
+    Eigen::MatrixXd G = Eigen::MatrixXd::Zero(N, N);
+    G.selfadjointView<Eigen::Lower>().rankUpdate(S.transpose());
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(G); // reads the lower triangle
     const Eigen::VectorXd& lambda = eigen.eigenvalues(); // ascending
     const Eigen::MatrixXd& vectors = eigen.eigenvectors();
     // Sum over the samples of their squared distance to the basis = the discarded eigenvalues.
@@ -569,21 +577,27 @@ private:
       ++discarded;
     }
     const Eigen::Index r = N - discarded;
-    m_basis.resize(n3, r);
+    // Mode c (largest first) is S v / sigma for the eigenpair (sigma^2, v); sample s has the
+    // coefficient sigma v_s on it.
+    Eigen::MatrixXd to_basis(N, r);
     m_coefficients.resize(r, N);
     for(Eigen::Index c = 0; c < r; ++c) {
-      const Eigen::Index e = N - 1 - c; // largest first
+      const Eigen::Index e = N - 1 - c;
       const double sigma = std::sqrt(lambda[e]);
-      Eigen::VectorXd u = Eigen::VectorXd::Zero(n3);
-      for(Eigen::Index s = 0; s < N; ++s) u += vectors(s, e) * m_samples[std::size_t(s)];
-      m_basis.col(c) = (u / sigma).cast<float>();
-      for(Eigen::Index s = 0; s < N; ++s) m_coefficients(c, s) = sigma * vectors(s, e);
+      to_basis.col(c) = vectors.col(e) / sigma;
+      m_coefficients.row(c) = sigma * vectors.col(e).transpose();
+    }
+    m_basis.resize(n3, r);
+    constexpr Eigen::Index rows_per_block = 4096; // the double-precision product of a block stays small
+    for(Eigen::Index begin = 0; begin < n3; begin += rows_per_block) {
+      const Eigen::Index rows = (std::min)(rows_per_block, n3 - begin);
+      m_basis.middleRows(begin, rows) = (S.middleRows(begin, rows) * to_basis).cast<float>();
     }
     // What the truncation and the single precision of the basis lose at the key-frames, kept
     // in double and added with the key-frames' Lagrange weights: the model then reproduces
     // every key-frame (its expansion there is the one computed here, to the bit), and it stays
     // as smooth in the weights as the Lagrange weights are.
-    m_residual_of_sample.assign(m_samples.size(), Reduced_coverage::NOT_COVERED);
+    m_residual_of_sample.assign(std::size_t(N), Reduced_coverage::NOT_COVERED);
     m_key_residuals.clear();
     Positions E;
     for(std::size_t i = 0; i < key_samples.size(); ++i) {
@@ -592,8 +606,6 @@ private:
       m_residual_of_sample[key_samples[i]] = m_key_residuals.size();
       m_key_residuals.push_back(key_positions[i] - Eigen::Map<const Eigen::VectorXd>(E.data(), E.size()));
     }
-    m_samples.clear();
-    m_samples.shrink_to_fit();
     m_index.clear();
   }
 
