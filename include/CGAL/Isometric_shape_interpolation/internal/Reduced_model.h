@@ -272,15 +272,24 @@ private:
   }
 
   /// Largest vertex distance / diagonal between the interpolation of `piece` (samples as they
-  /// are, before compression) with the Lagrange weights `l`, and sample `s`.
-  double deviation(const Reduced_piece& piece, const std::vector<double>& l, std::size_t s) const
+  /// are, before compression) with the Lagrange weights of column b of `l`, and sample
+  /// `targets[b]`, over b: one pass over the nodes' samples for all the targets, by blocks of
+  /// whole vertices.
+  double largest_deviation(const Reduced_piece& piece, const Eigen::MatrixXd& l, const std::vector<std::size_t>& targets) const
   {
-    const Eigen::VectorXd& exact = m_samples[s];
-    Eigen::VectorXd P = Eigen::VectorXd::Zero(exact.size());
-    for(std::size_t j = 0; j < piece.nodes.size(); ++j) P += l[j] * m_samples[piece.nodes[j]];
+    const Eigen::Index n3 = m_samples.front().size(), B = l.cols();
+    constexpr Eigen::Index rows_per_block = 3 * 1024;
+    Eigen::MatrixXd P;
     double worst = 0.;
-    for(Eigen::Index v = 0; v < exact.size() / 3; ++v)
-      worst = (std::max)(worst, (P.segment<3>(3 * v) - exact.segment<3>(3 * v)).norm());
+    for(Eigen::Index begin = 0; begin < n3; begin += rows_per_block) {
+      const Eigen::Index rows = (std::min)(rows_per_block, n3 - begin);
+      P.setZero(rows, B);
+      for(std::size_t j = 0; j < piece.nodes.size(); ++j)
+        P.noalias() += m_samples[piece.nodes[j]].segment(begin, rows) * l.row(Eigen::Index(j));
+      for(Eigen::Index t = 0; t < B; ++t)
+        for(Eigen::Index v = 0; v < rows; v += 3)
+          worst = (std::max)(worst, (P.col(t).segment<3>(v) - m_samples[targets[std::size_t(t)]].segment<3>(begin + v)).norm());
+    }
     return worst / m_diagonal;
   }
 
@@ -326,12 +335,15 @@ private:
       if(worst == nullptr) return;
       const Reduced_piece coarse = *worst;
       set_segment_level(*worst, 2 * coarse.degree, full);
-      double error = 0.;
-      for(unsigned int j = 1; j < worst->degree; j += 2) { // the new nodes
+      // The coarser level at the new nodes.
+      Eigen::MatrixXd l(Eigen::Index(coarse.degree + 1), Eigen::Index(coarse.degree));
+      std::vector<std::size_t> targets;
+      for(unsigned int j = 1; j < worst->degree; j += 2) {
         chebyshev_lobatto_weights(coarse.degree, chebyshev_lobatto_node(j, worst->degree), m_lagrange);
-        error = (std::max)(error, deviation(coarse, m_lagrange, worst->nodes[j]));
+        l.col(Eigen::Index(targets.size())) = Eigen::Map<const Eigen::VectorXd>(m_lagrange.data(), l.rows());
+        targets.push_back(worst->nodes[j]);
       }
-      worst->estimated_deviation = error;
+      worst->estimated_deviation = largest_deviation(coarse, l, targets);
     }
   }
 
@@ -482,15 +494,18 @@ private:
     }
   }
 
-  /// Largest deviation/diagonal of `piece` at the samples from `first` on (not among its nodes).
+  /// Largest deviation/diagonal of the convex hull's `piece` at the samples from `first` on
+  /// (not among its nodes).
   double largest_deviation(const Reduced_piece& piece, std::size_t first)
   {
-    double error = 0.;
+    Eigen::MatrixXd l(Eigen::Index(piece.nodes.size()), Eigen::Index(m_samples.size() - first));
+    std::vector<std::size_t> targets;
     for(std::size_t s = first; s < m_samples.size(); ++s) {
       lattice_weights(piece, m_sample_weights[s], m_lagrange);
-      error = (std::max)(error, deviation(piece, m_lagrange, s));
+      l.col(Eigen::Index(targets.size())) = Eigen::Map<const Eigen::VectorXd>(m_lagrange.data(), l.rows());
+      targets.push_back(s);
     }
-    return error;
+    return largest_deviation(piece, l, targets);
   }
 
   static double squared_distance(const std::vector<double>& a, const std::vector<double>& b)
@@ -541,27 +556,25 @@ private:
     const Eigen::Index N = Eigen::Index(m_samples.size());
     const Eigen::Index n3 = m_samples.front().size();
     std::vector<std::size_t> key_samples;
-    std::vector<Eigen::VectorXd> key_positions;
     for(std::size_t i = 0; i < m_samples.size(); ++i)
-      if(key_frame_of(m_sample_weights[i]) != Reduced_coverage::NOT_COVERED) {
-        key_samples.push_back(i);
-        key_positions.push_back(m_samples[i]);
-      }
+      if(key_frame_of(m_sample_weights[i]) != Reduced_coverage::NOT_COVERED) key_samples.push_back(i);
     m_mean = Eigen::VectorXd::Zero(n3);
     for(const Eigen::VectorXd& s : m_samples) m_mean += s;
     m_mean /= double(N);
-    // The deviations as the columns of one matrix, for the matrix products below (blocked, so
-    // several times faster than a loop of vector operations); each sample is released as it
-    // is copied, so that the samples are held once.
-    Eigen::MatrixXd S(n3, N);
-    for(Eigen::Index i = 0; i < N; ++i) {
-      S.col(i) = m_samples[std::size_t(i)] - m_mean;
-      Eigen::VectorXd().swap(m_samples[std::size_t(i)]);
-    }
-    m_samples.clear();
-    m_samples.shrink_to_fit();
+    // The Gram matrix of the deviations from the mean and, below, the basis, by matrix products
+    // over blocks of rows of the deviations (several times faster than a loop of vector
+    // operations); a block is copied from the samples, so that they are never held twice.
+    constexpr Eigen::Index rows_per_block = 4096;
+    Eigen::MatrixXd block;
+    auto deviations = [&](Eigen::Index begin, Eigen::Index rows) -> const Eigen::MatrixXd& {
+      block.resize(rows, N);
+      for(Eigen::Index i = 0; i < N; ++i)
+        block.col(i) = m_samples[std::size_t(i)].segment(begin, rows) - m_mean.segment(begin, rows);
+      return block;
+    };
     Eigen::MatrixXd G = Eigen::MatrixXd::Zero(N, N);
-    G.selfadjointView<Eigen::Lower>().rankUpdate(S.transpose());
+    for(Eigen::Index begin = 0; begin < n3; begin += rows_per_block)
+      G.selfadjointView<Eigen::Lower>().rankUpdate(deviations(begin, (std::min)(rows_per_block, n3 - begin)).transpose());
     const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(G); // reads the lower triangle
     const Eigen::VectorXd& lambda = eigen.eigenvalues(); // ascending
     const Eigen::MatrixXd& vectors = eigen.eigenvectors();
@@ -588,10 +601,9 @@ private:
       m_coefficients.row(c) = sigma * vectors.col(e).transpose();
     }
     m_basis.resize(n3, r);
-    constexpr Eigen::Index rows_per_block = 4096; // the double-precision product of a block stays small
     for(Eigen::Index begin = 0; begin < n3; begin += rows_per_block) {
       const Eigen::Index rows = (std::min)(rows_per_block, n3 - begin);
-      m_basis.middleRows(begin, rows) = (S.middleRows(begin, rows) * to_basis).cast<float>();
+      m_basis.middleRows(begin, rows) = (deviations(begin, rows) * to_basis).template cast<float>();
     }
     // What the truncation and the single precision of the basis lose at the key-frames, kept
     // in double and added with the key-frames' Lagrange weights: the model then reproduces
@@ -604,8 +616,10 @@ private:
       const Eigen::VectorXf a = m_coefficients.col(Eigen::Index(key_samples[i])).cast<float>();
       expand_modes(a, std::vector<Correction>(), E);
       m_residual_of_sample[key_samples[i]] = m_key_residuals.size();
-      m_key_residuals.push_back(key_positions[i] - Eigen::Map<const Eigen::VectorXd>(E.data(), E.size()));
+      m_key_residuals.push_back(m_samples[key_samples[i]] - Eigen::Map<const Eigen::VectorXd>(E.data(), E.size()));
     }
+    m_samples.clear();
+    m_samples.shrink_to_fit();
     m_index.clear();
   }
 
