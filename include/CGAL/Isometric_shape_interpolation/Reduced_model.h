@@ -32,9 +32,9 @@ enum class Reduced_domain {
   /// it is the time curve's. Its accuracy is that of an interpolation over a simplex of
   /// dimension `K-1` from a number of samples that grows about linearly with K: within the
   /// default budget it meets the default tolerance for three key-frames of strongly bent
-  /// limbs, but not beyond (about 4e-3 of the diagonal at most, 7e-4 rms, inside the hull of
-  /// eight such key-frames; manual section \ref isi_reduced), where by default its in-betweens
-  /// are then full solves.
+  /// limbs, but not beyond (about 8e-3 of the diagonal at most and 7e-4 rms at random weights
+  /// inside the hull of eight such key-frames; manual section \ref isi_reduced), where by
+  /// default its in-betweens are then full solves.
   CONVEX_HULL
 };
 
