@@ -26,10 +26,10 @@
 #include "frame_solver_comparison.h"
 #include "key_frame_families.h"
 #include "methods.h"
+#include "program_support.h"
 
 #include <isi_support/generated_key_frames.h>
 #include <isi_support/program_threads.h>
-#include <isi_support/read_key_frame.h>
 
 #include <algorithm>
 #include <cmath>
@@ -96,12 +96,6 @@ double best_blend_ms(Interpolation_method& method, const std::vector<double>& we
     best = (std::min)(best, cpu_seconds() - t0);
   }
   return 1e3 * best;
-}
-
-bool file_exists(const std::string& name)
-{
-  struct stat st;
-  return ::stat(name.c_str(), &st) == 0;
 }
 
 /// The large non-isometric cases: the proportioned tube of the speed ladder at the named sizes.
@@ -187,13 +181,7 @@ std::vector<Case> data_cases(const std::string& data_dir, bool quick)
     if(quick && !d.is_small) continue;
     Case c{d.name, "data", d.description, {}, {}};
     try {
-      for(const std::string& f : d.files) {
-        const std::string path = data_dir + "/" + f;
-        if(!file_exists(path)) throw std::runtime_error(path + " not found");
-        Mesh m;
-        isi_support::read_key_frame(path, m);
-        c.keys.push_back(std::move(m));
-      }
+      c.keys = read_key_frames(data_dir, d.files);
     } catch(const std::exception& e) {
       std::cout << "skipping case " << d.name << ": " << e.what() << "\n";
       continue;

@@ -50,11 +50,11 @@
 
 #include "frame_solver_comparison.h"
 #include "methods.h"
+#include "program_support.h"
 
 #include <isi_support/generated_key_frames.h>
 #include <isi_support/positions.h>
 #include <isi_support/program_threads.h>
-#include <isi_support/read_key_frame.h>
 
 #include <algorithm>
 #include <chrono>
@@ -106,12 +106,6 @@ double wall_seconds()
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-bool file_exists(const std::string& name)
-{
-  struct stat st;
-  return ::stat(name.c_str(), &st) == 0;
-}
-
 std::string number(double x, int digits = 3)
 {
   if(std::isnan(x)) return "-";
@@ -137,16 +131,6 @@ std::string csv_quoted(const std::string& s)
 }
 
 std::string domain_name(Reduced_domain d) { return d == Reduced_domain::TIME_CURVE ? "TIME_CURVE" : "CONVEX_HULL"; }
-
-long status_kb(const char* field)
-{
-  std::ifstream in("/proc/self/status");
-  std::string line;
-  const std::size_t n = std::strlen(field);
-  while(std::getline(in, line))
-    if(line.compare(0, n, field) == 0) return std::atol(line.c_str() + n);
-  return -1;
-}
 
 std::string load_average()
 {
@@ -212,13 +196,7 @@ bool data_case(const std::string& data_dir, const std::string& name, const std::
 {
   c = Case{name, description, {}};
   try {
-    for(const std::string& f : files) {
-      const std::string path = data_dir + "/" + f;
-      if(!file_exists(path)) throw std::runtime_error(path + " not found");
-      Mesh m;
-      isi_support::read_key_frame(path, m);
-      c.keys.push_back(std::move(m));
-    }
+    c.keys = read_key_frames(data_dir, files);
   } catch(const std::exception& e) {
     why = e.what();
     return false;

@@ -36,6 +36,7 @@
 #include "frame_solver_comparison.h"
 #include "key_frame_families.h"
 #include "methods.h"
+#include "program_support.h"
 
 #include <isi_support/program_threads.h>
 
@@ -306,16 +307,6 @@ void register_benchmarks(const std::vector<Size>& sizes, const std::vector<Metho
       }
     }
   }
-}
-
-long status_kb(const char* field)
-{
-  std::ifstream in("/proc/self/status");
-  std::string line;
-  const std::size_t n = std::strlen(field);
-  while(std::getline(in, line))
-    if(line.compare(0, n, field) == 0) return std::atol(line.c_str() + n);
-  return -1;
 }
 
 double seconds_since(std::chrono::steady_clock::time_point start)
