@@ -28,6 +28,28 @@ struct Triangle_soup
   std::vector<std::array<std::size_t, 3>> triangles;
 };
 
+/// The rotation by `angle` about the unit axis (ux, uy, uz), row by row.
+inline std::array<std::array<double, 3>, 3> axis_rotation(double ux, double uy, double uz, double angle)
+{
+  const double c = std::cos(angle), si = std::sin(angle), t = 1. - c;
+  return {{{t * ux * ux + c, t * ux * uy - si * uz, t * ux * uz + si * uy},
+           {t * ux * uy + si * uz, t * uy * uy + c, t * uy * uz - si * ux},
+           {t * ux * uz - si * uy, t * uy * uz + si * ux, t * uz * uz + c}}};
+}
+
+/// The triangles of a tube of n_around x n_along quads whose points are rings of n_around, ring
+/// by ring (open ends).
+inline void add_tube_triangles(std::size_t n_around, std::size_t n_along, Triangle_soup& s)
+{
+  for(std::size_t j = 0; j < n_along; ++j)
+    for(std::size_t i = 0; i < n_around; ++i) {
+      const std::size_t a = j * n_around + i, b = j * n_around + (i + 1) % n_around;
+      const std::size_t c = b + n_around, d = a + n_around;
+      s.triangles.push_back({a, b, c});
+      s.triangles.push_back({a, c, d});
+    }
+}
+
 /// A (nx x ny)-quad grid of width W and height H, split into triangles, lying in z = 0, then
 /// rolled about the axis y by `roll` radians (0: flat; 2 pi: a full cylinder of circumference W).
 /// Rolling is an exact isometry of the flat strip.
@@ -76,13 +98,7 @@ inline Triangle_soup bent_tube(std::size_t n_around, std::size_t n_along, double
       s.points.push_back({c[0] + cx * n1[0], c[1] + cy, c[2] + cx * n1[2]});
     }
   }
-  for(std::size_t j = 0; j < n_along; ++j)
-    for(std::size_t i = 0; i < n_around; ++i) {
-      const std::size_t a = j * n_around + i, b = j * n_around + (i + 1) % n_around;
-      const std::size_t c = b + n_around, d = a + n_around;
-      s.triangles.push_back({a, b, c});
-      s.triangles.push_back({a, c, d});
-    }
+  add_tube_triangles(n_around, n_along, s);
   if(capped) {
     std::array<double, 3> c0, c1, n;
     axis_point(0., c0, n);
@@ -165,16 +181,18 @@ inline Triangle_soup articulated_tube(std::size_t n_around, std::size_t n_along,
   typedef std::array<V, 3> M; // columns: the frame's x, y and z (the axis' tangent)
   auto rotate_columns = [](M& Q, const V& axis_local, double angle) {
     // Q <- Q * rotation(axis_local, angle): a rotation about an axis given in Q's own frame.
-    const double c = std::cos(angle), si = std::sin(angle), t = 1. - c;
-    const double ux = axis_local[0], uy = axis_local[1], uz = axis_local[2];
-    const double R[3][3] = {{t * ux * ux + c, t * ux * uy - si * uz, t * ux * uz + si * uy},
-                            {t * ux * uy + si * uz, t * uy * uy + c, t * uy * uz - si * ux},
-                            {t * ux * uz - si * uy, t * uy * uz + si * ux, t * uz * uz + c}};
+    const std::array<std::array<double, 3>, 3> R = axis_rotation(axis_local[0], axis_local[1], axis_local[2], angle);
     M out;
     for(int col = 0; col < 3; ++col)
       for(int row = 0; row < 3; ++row)
         out[col][row] = Q[0][row] * R[0][col] + Q[1][row] * R[1][col] + Q[2][row] * R[2][col];
     Q = out;
+  };
+  // The frame turned by the joint's bend, then its twist, over `fraction` of a step of length ds.
+  auto turn = [&](M& Q, const Joint_pose& joint, double fraction, double ds) {
+    const V bend_axis = {-std::sin(joint.direction), std::cos(joint.direction), 0.};
+    rotate_columns(Q, bend_axis, fraction * joint.swing * ds / zone);
+    rotate_columns(Q, V{0., 0., 1.}, fraction * joint.twist * ds / zone);
   };
   // The axis and its frame at every ring, integrated in small steps (exact rotations per step).
   const std::size_t steps_per_ring = 16;
@@ -195,26 +213,12 @@ inline Triangle_soup articulated_tube(std::size_t n_around, std::size_t n_along,
       const Joint_pose* joint = joint_at(at + 0.5 * ds);
       // Half a step's rotation, the step along the mid-step tangent, the other half.
       M half = Q;
-      if(joint != nullptr) {
-        const V bend_axis = {-std::sin(joint->direction), std::cos(joint->direction), 0.};
-        rotate_columns(half, bend_axis, 0.5 * joint->swing * ds / zone);
-        rotate_columns(half, V{0., 0., 1.}, 0.5 * joint->twist * ds / zone);
-      }
+      if(joint != nullptr) turn(half, *joint, 0.5, ds);
       for(int d = 0; d < 3; ++d) c[d] += ds * half[2][d];
-      if(joint != nullptr) {
-        const V bend_axis = {-std::sin(joint->direction), std::cos(joint->direction), 0.};
-        rotate_columns(Q, bend_axis, joint->swing * ds / zone);
-        rotate_columns(Q, V{0., 0., 1.}, joint->twist * ds / zone);
-      }
+      if(joint != nullptr) turn(Q, *joint, 1., ds);
     }
   }
-  for(std::size_t j = 0; j < n_along; ++j)
-    for(std::size_t i = 0; i < n_around; ++i) {
-      const std::size_t a = j * n_around + i, b = j * n_around + (i + 1) % n_around;
-      const std::size_t cc = b + n_around, d = a + n_around;
-      s.triangles.push_back({a, b, cc});
-      s.triangles.push_back({a, cc, d});
-    }
+  add_tube_triangles(n_around, n_along, s);
   return s;
 }
 
@@ -248,10 +252,7 @@ inline Triangle_soup twisted_bar(std::size_t n_along, double a, double L, double
 /// Rotates the points of a soup by `angle` about the unit axis (ux, uy, uz).
 inline Triangle_soup rotated(Triangle_soup s, double ux, double uy, double uz, double angle)
 {
-  const double c = std::cos(angle), si = std::sin(angle), t = 1. - c;
-  const double R[3][3] = {{t * ux * ux + c, t * ux * uy - si * uz, t * ux * uz + si * uy},
-                          {t * ux * uy + si * uz, t * uy * uy + c, t * uy * uz - si * ux},
-                          {t * ux * uz - si * uy, t * uy * uz + si * ux, t * uz * uz + c}};
+  const std::array<std::array<double, 3>, 3> R = axis_rotation(ux, uy, uz, angle);
   for(auto& p : s.points) {
     const std::array<double, 3> q = p;
     for(int r = 0; r < 3; ++r) p[r] = R[r][0] * q[0] + R[r][1] * q[1] + R[r][2] * q[2];
