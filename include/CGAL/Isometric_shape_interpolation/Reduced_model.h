@@ -95,7 +95,8 @@ struct Reduced_model_report
   /// Whether `estimated_max_deviation` is at most `Reduced_model_options::tolerance`; if not,
   /// the sample budget was spent first.
   bool reached_tolerance = false;
-  /// Bytes of the model kept for the in-betweens (basis, mean shape and coefficients).
+  /// Bytes of the model kept for the in-betweens (basis, mean shape, coefficients, key-frame
+  /// residuals and the interpolation's operators).
   std::size_t memory_bytes = 0;
   /// Wall-clock seconds of the precomputation.
   double seconds = 0.;

@@ -101,16 +101,17 @@ inline void integer_tuples(std::size_t size, unsigned int total, bool exact_sum,
 /// Lagrange weights.
 struct Reduced_piece
 {
-  unsigned int degree = 0;
+  unsigned int degree = 0;                          // time curve: of the segment; convex hull: the lattice's order
   std::size_t segment = 0;                          // time curve: key-frame segment [segment, segment + 1]
   std::vector<std::size_t> nodes;                   // sample of every node
   std::vector<std::vector<unsigned int>> exponents; // convex hull: the monomials, in w_1 ... w_{K-1}
   // Convex hull: the rows of the inverse of the interpolation matrix that give the Lagrange
   // weights of the nodes from the kernel values and the monomials at the weights.
   Eigen::MatrixXd lagrange_operator;
-  unsigned int lattice_order = 0;                   // convex hull: the order of the lattice among the nodes
   std::vector<std::size_t> key_frame_node;          // convex hull: the node of every key-frame (a vertex of the simplex)
-  // Of the level before this one; for the first level of a segment, from its Chebyshev coefficients.
+  // Time curve: of the level before this one (for a segment's first level, from its Chebyshev
+  // coefficients); convex hull: at its last batch of interior nodes before they joined (or of the
+  // coarser lattice at the finest one's nodes, if there is no batch).
   double estimated_deviation = std::numeric_limits<double>::quiet_NaN();
 
   bool on_lattice() const { return !exponents.empty(); }
@@ -221,8 +222,10 @@ public:
 
   std::size_t memory_bytes() const
   {
+    std::size_t interpolation = m_sample_weights.size() * m_K; // the convex hull's node weights
+    for(const Reduced_piece& p : m_pieces) interpolation += std::size_t(p.lagrange_operator.size());
     return std::size_t(m_basis.size()) * sizeof(float) +
-           std::size_t(m_mean.size() + m_coefficients.size()) * sizeof(double) +
+           (std::size_t(m_mean.size() + m_coefficients.size()) + interpolation) * sizeof(double) +
            m_key_residuals.size() * std::size_t(m_mean.size()) * sizeof(double);
   }
 
@@ -411,7 +414,7 @@ private:
     }
     monomials(piece, w, m_monomials);
     m_kernel_values.resize(Eigen::Index(N + piece.exponents.size()));
-    for(std::size_t j = 0; j < N; ++j) m_kernel_values[Eigen::Index(j)] = kernel(piece.lattice_order, squared_distance(w, m_sample_weights[piece.nodes[j]]));
+    for(std::size_t j = 0; j < N; ++j) m_kernel_values[Eigen::Index(j)] = kernel(piece.degree, squared_distance(w, m_sample_weights[piece.nodes[j]]));
     m_kernel_values.tail(m_monomials.size()) = m_monomials;
     l.resize(N);
     Eigen::Map<Eigen::VectorXd>(l.data(), Eigen::Index(N)).noalias() = piece.lagrange_operator * m_kernel_values;
@@ -426,7 +429,7 @@ private:
     Eigen::VectorXd phi;
     for(Eigen::Index i = 0; i < N; ++i) {
       const std::vector<double>& wi = m_sample_weights[piece.nodes[std::size_t(i)]];
-      for(Eigen::Index j = 0; j < i; ++j) S(i, j) = S(j, i) = kernel(piece.lattice_order, squared_distance(wi, m_sample_weights[piece.nodes[std::size_t(j)]]));
+      for(Eigen::Index j = 0; j < i; ++j) S(i, j) = S(j, i) = kernel(piece.degree, squared_distance(wi, m_sample_weights[piece.nodes[std::size_t(j)]]));
       monomials(piece, wi, phi);
       S.block(i, N, 1, M) = phi.transpose();
       S.block(N, i, M, 1) = phi;
@@ -439,7 +442,6 @@ private:
   void set_lattice_level(Reduced_piece& piece, unsigned int L, FullInBetween& full)
   {
     piece.degree = L;
-    piece.lattice_order = L;
     std::vector<std::vector<unsigned int>> points;
     integer_tuples(m_K, L, true, points);
     integer_tuples(m_K - 1, L, false, piece.exponents);
@@ -467,10 +469,10 @@ private:
     const std::size_t batch = interior_batch();
     set_lattice_level(piece, 1, full);
     // Finer lattices while one leaves room for a batch inside.
-    while(!(piece.estimated_deviation <= m_tolerance) && lattice_size(2 * piece.lattice_order) + batch <= max_samples) {
+    while(!(piece.estimated_deviation <= m_tolerance) && lattice_size(2 * piece.degree) + batch <= max_samples) {
       const Reduced_piece coarse = piece;
       const std::size_t known = m_samples.size();
-      set_lattice_level(piece, 2 * coarse.lattice_order, full);
+      set_lattice_level(piece, 2 * coarse.degree, full);
       piece.estimated_deviation = largest_deviation(coarse, known);
     }
     // Batches inside: the farthest candidates from the nodes so far, measured, then joined.
@@ -478,7 +480,6 @@ private:
     std::vector<double> distance(candidates.size(), std::numeric_limits<double>::infinity());
     std::size_t measured = 0; // nodes whose distance to the candidates is accounted for
     while(!(piece.estimated_deviation <= m_tolerance) && m_samples.size() + batch <= max_samples) {
-      const Reduced_piece before = piece;
       const std::size_t known = m_samples.size();
       for(std::size_t b = 0; b < batch; ++b) {
         for(; measured < m_samples.size(); ++measured)
@@ -486,10 +487,12 @@ private:
             distance[c] = (std::min)(distance[c], squared_distance(candidates[c], m_sample_weights[measured]));
         const std::size_t farthest = std::size_t(std::max_element(distance.begin(), distance.end()) - distance.begin());
         if(!(distance[farthest] > 0.)) break; // every candidate is a node
-        piece.nodes.push_back(sample(candidates[farthest], full));
+        sample(candidates[farthest], full);
       }
       if(m_samples.size() == known) break;
-      piece.estimated_deviation = largest_deviation(before, known);
+      // The model as it stands at the new samples, which then join it.
+      piece.estimated_deviation = largest_deviation(piece, known);
+      for(std::size_t n = known; n < m_samples.size(); ++n) piece.nodes.push_back(n);
       set_interpolation(piece);
     }
   }
