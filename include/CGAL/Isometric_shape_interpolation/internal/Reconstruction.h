@@ -77,6 +77,9 @@ public:
     }
   }
 
+  /// The frames of the last reconstruction, one per face.
+  const std::vector<Matrix3>& frames() const { return m_frames; }
+
 private:
   void set_up_direct()
   {

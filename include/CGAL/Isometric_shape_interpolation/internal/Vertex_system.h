@@ -63,22 +63,30 @@ public:
              const std::vector<Vector3>& anchor_positions, Positions& P)
   {
     const Mesh_topology& topo = *m_topo;
+    m_targets.resize(3 * topo.number_of_faces());
+    parallel_for<ConcurrencyTag>(topo.number_of_faces(), [&](std::size_t f) {
+      for(int c = 0; c < 3; ++c) m_targets[3 * f + c] = frames[f] * triangles[f].d(c); // target of p_j - p_i
+    });
+    solve_targets(m_targets, anchor_positions, P);
+  }
+
+  /// Positions from the targets of the halfedge vectors (`targets[3 f + c]`: the target of
+  /// p_{c+1} - p_c in face f), the anchor vertices at `anchor_positions`.
+  void solve_targets(const std::vector<Vector3>& targets, const std::vector<Vector3>& anchor_positions, Positions& P)
+  {
+    const Mesh_topology& topo = *m_topo;
     P.conservativeResize(3, Eigen::Index(topo.number_of_vertices));
     for(std::size_t c = 0; c < topo.number_of_components; ++c)
       P.col(topo.component_anchor_vertex[c]) = anchor_positions[c];
     const Eigen::Index n = m_matrix.rows();
     if(n == 0) return;
-    // Targets of the halfedge vectors in parallel, then a sequential scatter (deterministic).
-    m_targets.resize(3 * topo.number_of_faces());
-    parallel_for<ConcurrencyTag>(topo.number_of_faces(), [&](std::size_t f) {
-      for(int c = 0; c < 3; ++c) m_targets[3 * f + c] = frames[f] * triangles[f].d(c); // target of p_j - p_i
-    });
+    // A sequential scatter of the targets (deterministic).
     m_rhs.setZero(n, 3);
     for(std::size_t f = 0; f < topo.number_of_faces(); ++f) {
       const auto& fv = topo.face_vertices[f];
       for(int c = 0; c < 3; ++c) {
         const std::size_t vi = fv[c], vj = fv[(c + 1) % 3];
-        const Vector3& g = m_targets[3 * f + c];
+        const Vector3& g = targets[3 * f + c];
         const std::size_t i = m_unknown[vi], j = m_unknown[vj];
         if(j != NONE) m_rhs.row(Eigen::Index(j)) += (i != NONE ? g : Vector3(g + P.col(vi))).transpose();
         if(i != NONE) m_rhs.row(Eigen::Index(i)) -= (j != NONE ? g : Vector3(g - P.col(vj))).transpose();
