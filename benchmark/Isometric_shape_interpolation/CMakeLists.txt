@@ -45,5 +45,6 @@ endif()
 # A study of a reduced solve for the convex hull of many key-frames (not part of the library):
 # its quick mode checks, on a small mesh, that it stays within the interactive mode's targets.
 isi_add_benchmark(reduced_solve_study)
+target_compile_definitions(reduced_solve_study PRIVATE ISI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME benchmark_reduced_solve_study_quick COMMAND reduced_solve_study --quick)
 set_tests_properties(benchmark_reduced_solve_study_quick PROPERTIES TIMEOUT 300 LABELS benchmark)

@@ -11,54 +11,131 @@
 // lie close to the span of a few dozen solved ones, and the two linear least-squares problems of
 // the reconstruction can be solved there. reduced_solve_study.cpp measures it.
 //
-// What it showed (benchmark README, "A reduced solve: a study"): with the relative rotations
-// exact, the Galerkin frame solve and the interpolated targets are within the interactive mode's
-// targets; with the rotations interpolated, the reduced frame matrix below, linear in them,
-// loses the sum-of-squares form of the frame energy and is not (on 19 200 faces): a hyper-
-// reduction that keeps sum_k |D_k a|^2, D_k = U_L - Q_k^T U_R (an edge cubature), is the next step.
-//
 // Offline, from solved snapshots (canonical: anchor frame the identity, anchor vertex the origin):
 //  - U, an orthonormal basis of the frame unknowns X (POD of the snapshots' frames, three columns
-//    each); the reduced frame matrix of relative rotations Q is U^T M(Q) U = D_U - B(Q) - B(Q)^T
-//    with B(Q) = sum over coupling edges of U_L^T Q_k^T U_R, linear in Q;
-//  - the field of relative rotations, which costs no solve, by discrete empirical interpolation
-//    (DEIM): Q ~ Q_mean + sum_j c_j V_j with c fitted on a few edges, so that the reduced matrix
-//    is A_0 - sum_j c_j T_j with A_0 and T_j = B(V_j) + B(V_j)^T precomputed (r x r each);
-//  - the halfedge targets F_f d_c of the vertex system by DEIM as well (modes W, fitted on a few
-//    faces), and the vertex solve of every mode, Z_j, so that positions are Z e.
-// Online, per in-between: the relative rotations of the sampled edges, an r x r solve, the frames
-// of the sampled faces (projected to rotations as the full solve does) and P = Z e: the cost
-// does not depend on the number of faces but through the last product.
+//    each). The reduced frame energy is sum_k |D_k a|^2 over the edges, D_k = U_L - Q_k^T U_R
+//    (3 x r), Q_k the relative rotation of edge k;
+//  - an edge cubature of that energy (as in energy-conserving sampling and weighting): a few
+//    edges S and weights w_k >= 0 such that sum over S of w_k D_k^T D_k a matches the sum over all
+//    edges at the snapshots' solutions a (non-negative least squares). It keeps the energy a
+//    weighted sum of squares of exact relative rotations: an interpolation of the rotations'
+//    field (DEIM) in a matrix linear in them, A_0 - sum_j c_j T_j, does not, and its error moves
+//    the smallest eigenvalues of a connection Laplacian (measured: 1.8e-2 of the diagonal on
+//    19 200 faces where the cubature is within 1e-3);
+//  - the halfedge targets F_f d_c of the vertex system by DEIM (modes W, fitted on a few faces),
+//    and the vertex solve of every mode, Z_j, so that positions are Z e.
+// Online, per in-between: the relative rotations of the edges in S and of the anchor faces' edges,
+// an r x r matrix (one product of a 3|S| x r matrix with itself) and solve, the frames of the
+// sampled faces (projected to rotations as the full solve does), P = Z e, and its placement onto
+// the key-frames from covariances linear in e (align_to_key_frames() without a pass over P).
 
 #include <CGAL/Isometric_shape_interpolation/internal/Frame_unknowns.h>
 #include <CGAL/Isometric_shape_interpolation/internal/Geometry.h>
 #include <CGAL/Isometric_shape_interpolation/internal/Mesh_topology.h>
+#include <CGAL/Isometric_shape_interpolation/internal/Placement.h>
 
 #include <Eigen/Dense>
 
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <random>
 #include <vector>
 
 namespace ISI_bench {
 
 using CGAL::Isometric_interpolation::internal::Dense_matrix;
 using CGAL::Isometric_interpolation::internal::Frame_unknowns;
+using CGAL::Isometric_interpolation::internal::Key_frame_pose;
 using CGAL::Isometric_interpolation::internal::Local_triangle;
 using CGAL::Isometric_interpolation::internal::Matrix3;
 using CGAL::Isometric_interpolation::internal::Mesh_topology;
 using CGAL::Isometric_interpolation::internal::NONE;
 using CGAL::Isometric_interpolation::internal::Positions;
 using CGAL::Isometric_interpolation::internal::Vector3;
+using CGAL::Isometric_interpolation::internal::key_frame_alignment;
 using CGAL::Isometric_interpolation::internal::nearest_rotation;
 
 struct Reduced_solve_settings
 {
-  double frame_energy = 1e-8;     // POD modes of the frames kept down to this eigenvalue ratio
-  std::size_t rotation_modes = 40; // DEIM modes of the relative rotations
-  std::size_t target_modes = 60;   // DEIM modes of the halfedge targets
+  double frame_energy = 1e-8;          // POD modes of the frames kept down to this eigenvalue ratio
+  std::size_t cubature_edges = 150;    // at most this many edges in the cubature
+  double cubature_tolerance = 1e-4;    // or fewer, once the forces match to this (relative)
+  std::size_t cubature_candidates = 3000; // the edges it chooses from (a fixed random subset)
+  std::size_t cubature_snapshots = 8;  // the snapshots it is fitted on (evenly spaced)
+  std::size_t target_modes = 45;       // DEIM modes of the halfedge targets
 };
+
+/// Non-negative least squares min |G x - t|, x >= 0 (Lawson and Hanson's active set, its normal
+/// equations updated column by column), stopped at `max_columns` positive entries or a relative
+/// residual below `tolerance`. Returns the columns of the positive entries and sets their values.
+inline std::vector<std::size_t> nonnegative_least_squares(const Dense_matrix& G, const Eigen::VectorXd& t,
+                                                         std::size_t max_columns, double tolerance,
+                                                         std::vector<double>& values, double& relative_residual)
+{
+  std::vector<std::size_t> passive;
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(G.cols());
+  Eigen::VectorXd residual = t;
+  const double t_norm = t.norm();
+  Dense_matrix normal(0, 0); // G_P^T G_P
+  Eigen::VectorXd projected(0); // G_P^T t
+  auto remove = [&](std::size_t i) {
+    const Eigen::Index n = Eigen::Index(passive.size()), ii = Eigen::Index(i);
+    Dense_matrix reduced(n - 1, n - 1);
+    reduced << normal.topLeftCorner(ii, ii), normal.block(0, ii + 1, ii, n - 1 - ii),
+      normal.block(ii + 1, 0, n - 1 - ii, ii), normal.bottomRightCorner(n - 1 - ii, n - 1 - ii);
+    normal = reduced;
+    Eigen::VectorXd p(n - 1);
+    p << projected.head(ii), projected.tail(n - 1 - ii);
+    projected = p;
+    passive.erase(passive.begin() + std::ptrdiff_t(i));
+  };
+  while(passive.size() < max_columns && residual.norm() > tolerance * t_norm) {
+    Eigen::VectorXd gradient = G.transpose() * residual;
+    for(std::size_t j : passive) gradient(Eigen::Index(j)) = -1.;
+    Eigen::Index best;
+    if(gradient.maxCoeff(&best) <= 0.) break;
+    const Eigen::Index n = Eigen::Index(passive.size());
+    Eigen::VectorXd cross(n);
+    for(Eigen::Index i = 0; i < n; ++i) cross(i) = G.col(Eigen::Index(passive[std::size_t(i)])).dot(G.col(best));
+    normal.conservativeResize(n + 1, n + 1);
+    normal.row(n).head(n) = cross.transpose();
+    normal.col(n).head(n) = cross;
+    normal(n, n) = G.col(best).squaredNorm();
+    projected.conservativeResize(n + 1);
+    projected(n) = G.col(best).dot(t);
+    passive.push_back(std::size_t(best));
+    for(;;) {
+      const Eigen::VectorXd z = normal.ldlt().solve(projected);
+      if(z.minCoeff() > 0.) {
+        for(std::size_t i = 0; i < passive.size(); ++i) x(Eigen::Index(passive[i])) = z(Eigen::Index(i));
+        break;
+      }
+      // Back along the segment to where the first entry reaches zero; those leave the set.
+      double alpha = 1.;
+      for(std::size_t i = 0; i < passive.size(); ++i) {
+        const double xi = x(Eigen::Index(passive[i])), zi = z(Eigen::Index(i));
+        if(zi <= 0.) alpha = (std::min)(alpha, xi / (xi - zi));
+      }
+      for(std::size_t i = 0; i < passive.size(); ++i) {
+        double& xi = x(Eigen::Index(passive[i]));
+        xi += alpha * (z(Eigen::Index(i)) - xi);
+      }
+      for(std::size_t i = passive.size(); i-- > 0;)
+        if(!(x(Eigen::Index(passive[i])) > 1e-14)) {
+          x(Eigen::Index(passive[i])) = 0.;
+          remove(i);
+        }
+      if(passive.empty()) break;
+    }
+    residual = t;
+    for(std::size_t j : passive) residual -= x(Eigen::Index(j)) * G.col(Eigen::Index(j));
+  }
+  values.clear();
+  for(std::size_t j : passive) values.push_back(x(Eigen::Index(j)));
+  relative_residual = t_norm > 0. ? residual.norm() / t_norm : 0.;
+  return passive;
+}
 
 /// DEIM of the columns of `modes` (orthonormal): the rows where the greedy selection
 /// interpolates each mode in turn, grouped by `group` (an edge's 9 entries, a face's 3
@@ -91,15 +168,17 @@ inline std::vector<std::size_t> deim_groups(const Dense_matrix& modes, std::size
 /// whose squared singular value is above `energy` times the largest, at most `max_modes`.
 inline Dense_matrix pod_modes(const Dense_matrix& S, double energy, std::size_t max_modes)
 {
-  const Eigen::SelfAdjointEigenSolver<Dense_matrix> eigen(S.transpose() * S);
-  const Eigen::VectorXd& lambda = eigen.eigenvalues(); // ascending
+  Dense_matrix gram = Dense_matrix::Zero(S.cols(), S.cols());
+  gram.selfadjointView<Eigen::Lower>().rankUpdate(S.transpose());
+  const Eigen::SelfAdjointEigenSolver<Dense_matrix> eigen(gram); // reads the lower triangle
+  const Eigen::VectorXd& lambda = eigen.eigenvalues();           // ascending
   const Eigen::Index n = lambda.size();
   Eigen::Index kept = 0;
   while(kept < n && std::size_t(kept) < max_modes && lambda(n - 1 - kept) > energy * lambda(n - 1)) ++kept;
-  Dense_matrix modes(S.rows(), kept);
+  Dense_matrix coefficients(n, kept);
   for(Eigen::Index j = 0; j < kept; ++j)
-    modes.col(j) = S * eigen.eigenvectors().col(n - 1 - j) / std::sqrt(lambda(n - 1 - j));
-  return modes;
+    coefficients.col(j) = eigen.eigenvectors().col(n - 1 - j) / std::sqrt(lambda(n - 1 - j));
+  return S * coefficients; // one product: the snapshots are read once
 }
 
 class Reduced_solve
@@ -113,65 +192,73 @@ public:
   /// Solves the vertex system for the halfedge targets given, anchor vertices at the origin.
   typedef std::function<void(const Targets&, Positions&)> Vertex_solve;
 
-  /// `frames[s]`: the canonical frames of every face of snapshot s; `targets[s]` its halfedge
-  /// targets; `rotations[s]`: the relative rotations of every edge at more weights (they cost
-  /// no solve), the snapshots' included.
-  void build(const Mesh_topology& topo, const Frame_unknowns& unknowns,
-             const std::vector<std::vector<Matrix3>>& frames, const std::vector<Targets>& targets,
-             const std::vector<std::vector<Matrix3>>& rotations, const Vertex_solve& vertex_solve,
+  /// `frames[s]`: the canonical frames of every face of snapshot s; `rotations[s]` the relative
+  /// rotations of its edges; `targets[s]` its halfedge targets.
+  /// `keys`: the key-frames, onto which in-betweens are placed as the full solve places them.
+  void build(const Mesh_topology& topo, const Frame_unknowns& unknowns, const std::vector<Key_frame_pose>& keys,
+             const std::vector<std::vector<Matrix3>>& frames, const std::vector<std::vector<Matrix3>>& rotations,
+             const std::vector<Targets>& targets, const Vertex_solve& vertex_solve,
              const Reduced_solve_settings& settings)
   {
     m_topo = &topo;
     m_unknowns = &unknowns;
+    m_keys = &keys;
     build_frame_basis(frames, settings);
-    build_rotation_interpolation(rotations, settings);
+    build_cubature(frames, rotations, settings);
     build_target_interpolation(targets, vertex_solve, settings);
+    build_placement();
   }
 
   std::size_t number_of_frame_modes() const { return std::size_t(m_U.cols()); }
-  std::size_t number_of_rotation_modes() const { return m_T.size(); }
-  std::size_t number_of_target_modes() const { return std::size_t(m_Z.cols()); }
-  /// The edges whose relative rotations an in-between needs (the sampled ones and those of
-  /// the anchor faces) and the faces whose local triangles it needs.
+  std::size_t number_of_cubature_edges() const { return m_cubature_edges.size(); }
+  double cubature_residual() const { return m_cubature_residual; }
+  std::size_t number_of_target_modes() const { return std::size_t(m_Zt.rows()); }
+  /// The edges whose relative rotations an in-between needs (the cubature's and those of the
+  /// anchor faces) and the faces whose local triangles it needs.
   const std::vector<std::size_t>& edges_needed() const { return m_edges_needed; }
   const std::vector<std::size_t>& faces_needed() const { return m_sampled_faces; }
 
   std::size_t memory_bytes() const
   {
-    std::size_t doubles = std::size_t(m_U.size() + m_A0.size() + m_Z.size() + m_rotation_fit.size() +
-                                      m_target_fit.size() + m_rotation_mean.size());
-    for(const Dense_matrix& T : m_T) doubles += std::size_t(T.size());
-    return 8 * doubles;
+    std::size_t covariances = 0;
+    for(const auto& per_key : m_key_covariances)
+      for(const Dense_matrix& D : per_key) covariances += std::size_t(D.size());
+    return 8 * (std::size_t(m_U.size() + m_Zt.size() + m_target_fit.size()) + covariances) +
+           m_cubature_edges.size() * (sizeof(std::size_t) + sizeof(double));
   }
 
-  /// The canonical positions of the in-between whose relative rotations are `rotation_of(k)`
-  /// (asked for the edges_needed() only) and whose local triangles are `triangle_of(f)` (the
-  /// faces_needed() only).
-  void evaluate(const std::function<Matrix3(std::size_t)>& rotation_of,
+  /// The positions of the in-between of `weights`, placed, whose relative rotations are
+  /// `rotation_of(k)` (asked for the edges_needed() only) and whose local triangles are
+  /// `triangle_of(f)` (the faces_needed() only).
+  void evaluate(const std::vector<double>& weights, const std::function<Matrix3(std::size_t)>& rotation_of,
                 const std::function<Local_triangle(std::size_t)>& triangle_of, Positions& P) const
   {
     const Mesh_topology& topo = *m_topo;
     const Frame_unknowns& unknowns = *m_unknowns;
     const Eigen::Index r = m_U.cols();
-    // The rotation field's coefficients, from the sampled edges.
-    Eigen::VectorXd sampled(Eigen::Index(9 * m_sampled_edges.size()));
-    for(std::size_t i = 0; i < m_sampled_edges.size(); ++i) {
-      const Matrix3 q = rotation_of(m_sampled_edges[i]);
-      for(int a = 0; a < 9; ++a) sampled(Eigen::Index(9 * i + a)) = q(a / 3, a % 3);
+    // The cubature's edges: A = M^T M with M's rows sqrt(w_k) D_k.
+    Rows M(Eigen::Index(3 * m_cubature_edges.size()), r);
+    for(std::size_t i = 0; i < m_cubature_edges.size(); ++i) {
+      const std::size_t k = m_cubature_edges[i];
+      const std::size_t L = unknowns.unknown[topo.edge_left[k]], R = unknowns.unknown[topo.edge_right[k]];
+      const Matrix3 qt = m_root_weights[i] * rotation_of(k).transpose();
+      auto rows = M.middleRows(Eigen::Index(3 * i), 3);
+      rows = m_root_weights[i] * m_U.middleRows(Eigen::Index(3 * L), 3);
+      rows.noalias() -= qt * m_U.middleRows(Eigen::Index(3 * R), 3);
     }
-    sampled -= m_rotation_mean;
-    const Eigen::VectorXd c = m_rotation_fit * sampled;
-    Dense_matrix A = m_A0;
-    for(std::size_t j = 0; j < m_T.size(); ++j) A -= c(Eigen::Index(j)) * m_T[j];
-    // The edges to an anchor frame (the identity) move to the right-hand side, exactly.
+    Dense_matrix A = Dense_matrix::Zero(r, r);
+    A.selfadjointView<Eigen::Lower>().rankUpdate(M.transpose());
+    // The edges to an anchor frame (the identity), exactly: |U_f a - target|^2.
     Dense_matrix b = Dense_matrix::Zero(r, 3);
     for(std::size_t k : m_anchor_edges) {
       const std::size_t L = unknowns.unknown[topo.edge_left[k]], R = unknowns.unknown[topo.edge_right[k]];
       const Matrix3 q = rotation_of(k);
-      if(L != NONE) b += m_U.middleRows(Eigen::Index(3 * L), 3).transpose() * q.transpose();
-      else if(R != NONE) b += m_U.middleRows(Eigen::Index(3 * R), 3).transpose() * q;
+      const std::size_t u = L != NONE ? L : R;
+      const auto Uf = m_U.middleRows(Eigen::Index(3 * u), 3);
+      A.triangularView<Eigen::Lower>() += Uf.transpose() * Uf;
+      b += Uf.transpose() * (L != NONE ? Matrix3(q.transpose()) : q);
     }
-    const Dense_matrix a = A.llt().solve(b);
+    const Dense_matrix a = A.selfadjointView<Eigen::Lower>().llt().solve(b);
     // The targets of the sampled faces, from their frames projected to rotations.
     Dense_matrix t(Eigen::Index(3 * m_sampled_faces.size()), 3);
     for(std::size_t i = 0; i < m_sampled_faces.size(); ++i) {
@@ -182,7 +269,30 @@ public:
       for(int corner = 0; corner < 3; ++corner) t.row(Eigen::Index(3 * i + corner)) = (F * triangle.d(corner)).transpose();
     }
     const Dense_matrix e = m_target_fit * t; // modes x 3
-    P = (m_Z * e).transpose();
+    // The placement, from the covariances of the modes with the key-frames: linear in e, so that
+    // the shape is written once, placed (in one product where there is one component).
+    std::vector<Matrix3> covariances(m_keys->size(), Matrix3::Zero());
+    const std::size_t nc = topo.number_of_components;
+    std::vector<Matrix3> rotation(nc);
+    std::vector<Vector3> offset(nc);
+    for(std::size_t c = 0; c < nc; ++c) {
+      const Vector3 cP = e.transpose() * m_mode_centroids[c];
+      for(std::size_t i = 0; i < m_keys->size(); ++i)
+        if(weights[i] != 0.) covariances[i] = m_key_covariances[c][i] * e;
+      Vector3 target_centroid;
+      key_frame_alignment(*m_keys, c, weights, covariances, rotation[c], target_centroid);
+      offset[c] = target_centroid - rotation[c] * cP;
+    }
+    if(nc == 1) {
+      const Dense_matrix placed = rotation[0] * e.transpose(); // 3 x modes
+      P.noalias() = placed * m_Zt;
+      P.colwise() += offset[0];
+      return;
+    }
+    P.noalias() = e.transpose() * m_Zt;
+    for(std::size_t c = 0; c < nc; ++c)
+      for(std::size_t v : topo.component_vertices[c])
+        P.col(Eigen::Index(v)) = rotation[c] * P.col(Eigen::Index(v)) + offset[c];
   }
 
 private:
@@ -197,70 +307,66 @@ private:
         Y.block<3, 3>(Eigen::Index(3 * u), Eigen::Index(3 * s)) = frames[s][unknowns.face_of_unknown[u]].transpose();
     m_U = pod_modes(Y, settings.frame_energy, std::size_t(Y.cols()));
     m_anchor_edges.clear();
+    m_coupling_edges.clear();
     for(std::size_t k = 0; k < topo.number_of_edges(); ++k) {
       if(topo.is_border_edge(k)) continue;
-      if((unknowns.unknown[topo.edge_left[k]] == NONE) != (unknowns.unknown[topo.edge_right[k]] == NONE))
-        m_anchor_edges.push_back(k);
+      const bool left_free = unknowns.unknown[topo.edge_left[k]] != NONE, right_free = unknowns.unknown[topo.edge_right[k]] != NONE;
+      if(left_free && right_free) m_coupling_edges.push_back(k);
+      else if(left_free || right_free) m_anchor_edges.push_back(k);
     }
   }
 
-  /// B(v) + B(v)^T for a field v of 3 x 3 blocks on the interior edges (9 per edge, row major),
-  /// by one product with U: G_f = sum over the coupling edges k with f on the left of v_k^T U_R.
-  Dense_matrix symmetric_coupling(const Eigen::VectorXd& v) const
+  /// The cubature, fitted on the forces sum_k D_k^T D_k a_s at the snapshots' solutions a_s
+  /// (their frames projected onto the basis), r x 3 per snapshot.
+  void build_cubature(const std::vector<std::vector<Matrix3>>& frames, const std::vector<std::vector<Matrix3>>& rotations,
+                      const Reduced_solve_settings& settings)
   {
     const Mesh_topology& topo = *m_topo;
     const Frame_unknowns& unknowns = *m_unknowns;
-    Rows G = Rows::Zero(m_U.rows(), m_U.cols());
-    for(std::size_t i = 0; i < m_interior_edges.size(); ++i) {
-      const std::size_t k = m_interior_edges[i];
-      const std::size_t L = unknowns.unknown[topo.edge_left[k]], R = unknowns.unknown[topo.edge_right[k]];
-      if(L == NONE || R == NONE) continue;
-      const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> q(v.data() + 9 * i);
-      G.middleRows(Eigen::Index(3 * L), 3).noalias() += q.transpose() * m_U.middleRows(Eigen::Index(3 * R), 3);
+    const Eigen::Index r = m_U.cols();
+    std::vector<std::size_t> candidates = m_coupling_edges;
+    std::mt19937 random(20261223);
+    std::shuffle(candidates.begin(), candidates.end(), random);
+    if(candidates.size() > settings.cubature_candidates) candidates.resize(settings.cubature_candidates);
+    std::vector<std::ptrdiff_t> column(topo.number_of_edges(), -1);
+    for(std::size_t i = 0; i < candidates.size(); ++i) column[candidates[i]] = std::ptrdiff_t(i);
+    std::vector<std::size_t> training;
+    const std::size_t step = (std::max)(std::size_t(1), frames.size() / (std::max)(std::size_t(1), settings.cubature_snapshots));
+    for(std::size_t s = 0; s < frames.size(); s += step) training.push_back(s);
+    const Eigen::Index block = 3 * r;
+    Dense_matrix G = Dense_matrix::Zero(block * Eigen::Index(training.size()), Eigen::Index(candidates.size()));
+    Eigen::VectorXd total = Eigen::VectorXd::Zero(G.rows());
+    Rows X(m_U.rows(), 3);
+    for(std::size_t i = 0; i < training.size(); ++i) {
+      const std::size_t s = training[i];
+      for(std::size_t u = 0; u < unknowns.size; ++u)
+        X.middleRows(Eigen::Index(3 * u), 3) = frames[s][unknowns.face_of_unknown[u]].transpose();
+      const Dense_matrix a = m_U.transpose() * X;
+      X = m_U * a;
+      Dense_matrix force(r, 3);
+      Eigen::Map<Dense_matrix> sum(total.data() + block * Eigen::Index(i), r, 3);
+      for(std::size_t k : m_coupling_edges) {
+        const std::size_t L = unknowns.unknown[topo.edge_left[k]], R = unknowns.unknown[topo.edge_right[k]];
+        const Matrix3& q = rotations[s][k];
+        const Matrix3 residual = X.middleRows(Eigen::Index(3 * L), 3) - q.transpose() * X.middleRows(Eigen::Index(3 * R), 3);
+        const Matrix3 turned = q * residual;
+        force.noalias() = m_U.middleRows(Eigen::Index(3 * L), 3).transpose() * residual;
+        force.noalias() -= m_U.middleRows(Eigen::Index(3 * R), 3).transpose() * turned;
+        sum += force;
+        if(column[k] >= 0) Eigen::Map<Dense_matrix>(G.col(column[k]).data() + block * Eigen::Index(i), r, 3) = force;
+      }
     }
-    Dense_matrix B = m_U.transpose() * G;
-    return B + B.transpose();
-  }
-
-  void build_rotation_interpolation(const std::vector<std::vector<Matrix3>>& rotations,
-                                    const Reduced_solve_settings& settings)
-  {
-    const Mesh_topology& topo = *m_topo;
-    const Frame_unknowns& unknowns = *m_unknowns;
-    m_interior_edges.clear();
-    for(std::size_t k = 0; k < topo.number_of_edges(); ++k)
-      if(!topo.is_border_edge(k)) m_interior_edges.push_back(k);
-    const std::size_t ni = m_interior_edges.size();
-    Dense_matrix S(Eigen::Index(9 * ni), Eigen::Index(rotations.size()));
-    for(std::size_t s = 0; s < rotations.size(); ++s)
-      for(std::size_t i = 0; i < ni; ++i)
-        for(int a = 0; a < 9; ++a) S(Eigen::Index(9 * i + a), Eigen::Index(s)) = rotations[s][m_interior_edges[i]](a / 3, a % 3);
-    const Eigen::VectorXd mean = S.rowwise().mean();
-    S.colwise() -= mean;
-    const Dense_matrix V = pod_modes(S, 1e-20, settings.rotation_modes);
-    S.resize(0, 0);
-    // The reduced matrix at the mean field: the degrees, less the coupling of the mean.
-    Rows by_degree = m_U;
-    for(std::size_t u = 0; u < unknowns.size; ++u)
-      by_degree.middleRows(Eigen::Index(3 * u), 3) *= double(topo.face_degree[unknowns.face_of_unknown[u]]);
-    m_A0 = m_U.transpose() * by_degree;
-    m_A0 -= symmetric_coupling(mean);
-    m_T.clear();
-    for(Eigen::Index j = 0; j < V.cols(); ++j) m_T.push_back(symmetric_coupling(V.col(j)));
-    // Fitted on every entry of the sampled edges (least squares: a few more rows than modes).
-    const std::vector<std::size_t> picked = deim_groups(V, 9);
-    m_sampled_edges.clear();
-    Dense_matrix rows(Eigen::Index(9 * picked.size()), V.cols());
-    m_rotation_mean.resize(Eigen::Index(9 * picked.size()));
-    for(std::size_t i = 0; i < picked.size(); ++i) {
-      m_sampled_edges.push_back(m_interior_edges[picked[i]]);
-      rows.middleRows(Eigen::Index(9 * i), 9) = V.middleRows(Eigen::Index(9 * picked[i]), 9);
-      m_rotation_mean.segment(Eigen::Index(9 * i), 9) = mean.segment(Eigen::Index(9 * picked[i]), 9);
+    std::vector<double> weights;
+    const std::vector<std::size_t> chosen = nonnegative_least_squares(G, total, settings.cubature_edges,
+                                                                      settings.cubature_tolerance, weights, m_cubature_residual);
+    m_cubature_edges.clear();
+    m_root_weights.clear();
+    for(std::size_t i = 0; i < chosen.size(); ++i) {
+      m_cubature_edges.push_back(candidates[chosen[i]]);
+      m_root_weights.push_back(std::sqrt(weights[i]));
     }
-    m_rotation_fit = rows.completeOrthogonalDecomposition().pseudoInverse();
-    m_edges_needed = m_sampled_edges;
-    for(std::size_t k : m_anchor_edges)
-      if(std::find(m_edges_needed.begin(), m_edges_needed.end(), k) == m_edges_needed.end()) m_edges_needed.push_back(k);
+    m_edges_needed = m_cubature_edges;
+    m_edges_needed.insert(m_edges_needed.end(), m_anchor_edges.begin(), m_anchor_edges.end());
   }
 
   void build_target_interpolation(const std::vector<Targets>& targets, const Vertex_solve& vertex_solve,
@@ -280,7 +386,7 @@ private:
     m_target_fit = rows.completeOrthogonalDecomposition().pseudoInverse();
     // The positions of every mode: three modes per vertex solve, one per coordinate.
     const std::size_t nv = m_topo->number_of_vertices;
-    m_Z.resize(Eigen::Index(nv), W.cols());
+    m_Zt.resize(W.cols(), Eigen::Index(nv));
     Targets t(nh);
     Positions P;
     for(Eigen::Index j = 0; j < W.cols(); j += 3) {
@@ -290,20 +396,41 @@ private:
         for(Eigen::Index g = 0; g < width; ++g) t[h](g) = W(Eigen::Index(h), j + g);
       }
       vertex_solve(t, P);
-      for(Eigen::Index g = 0; g < width; ++g) m_Z.col(j + g) = P.row(g).transpose();
+      for(Eigen::Index g = 0; g < width; ++g) m_Zt.row(j + g) = P.row(g);
+    }
+  }
+
+  /// Per component: the centroid of every target mode's positions, and with each key-frame the
+  /// covariance sum_v (y_v - c_y) z_v^T (3 x modes), so that a shape e^T Z has covariance D e.
+  void build_placement()
+  {
+    const Mesh_topology& topo = *m_topo;
+    m_mode_centroids.assign(topo.number_of_components, Eigen::VectorXd::Zero(m_Zt.rows()));
+    m_key_covariances.assign(topo.number_of_components, std::vector<Dense_matrix>());
+    for(std::size_t c = 0; c < topo.number_of_components; ++c) {
+      const std::vector<std::size_t>& idx = topo.component_vertices[c];
+      for(std::size_t v : idx) m_mode_centroids[c] += m_Zt.col(Eigen::Index(v));
+      m_mode_centroids[c] /= double(idx.size());
+      for(const Key_frame_pose& key : *m_keys) {
+        Dense_matrix D = Dense_matrix::Zero(3, m_Zt.rows());
+        for(std::size_t v : idx)
+          D.noalias() += (key.positions.col(Eigen::Index(v)) - key.component_centroids[c]) * m_Zt.col(Eigen::Index(v)).transpose();
+        m_key_covariances[c].push_back(std::move(D));
+      }
     }
   }
 
   const Mesh_topology* m_topo = nullptr;
   const Frame_unknowns* m_unknowns = nullptr;
-  Rows m_U;                           // frame basis, 3 rows per unknown face
-  std::vector<std::size_t> m_interior_edges, m_anchor_edges, m_sampled_edges, m_edges_needed, m_sampled_faces;
-  Dense_matrix m_A0;                  // reduced frame matrix at the mean rotations
-  std::vector<Dense_matrix> m_T;      // its change per rotation mode
-  Eigen::VectorXd m_rotation_mean;    // at the sampled edges
-  Dense_matrix m_rotation_fit;        // sampled entries -> rotation coefficients
-  Dense_matrix m_target_fit;          // sampled halfedges -> target coefficients
-  Dense_matrix m_Z;                   // positions (vertices x target modes)
+  Rows m_U; // frame basis, 3 rows per unknown face
+  std::vector<std::size_t> m_coupling_edges, m_anchor_edges, m_cubature_edges, m_edges_needed, m_sampled_faces;
+  std::vector<double> m_root_weights; // square roots of the cubature's weights
+  double m_cubature_residual = 0.;
+  Dense_matrix m_target_fit; // sampled halfedges -> target coefficients
+  Dense_matrix m_Zt;         // positions (target modes x vertices)
+  const std::vector<Key_frame_pose>* m_keys = nullptr;
+  std::vector<Eigen::VectorXd> m_mode_centroids;          // per component
+  std::vector<std::vector<Dense_matrix>> m_key_covariances; // per component and key-frame
 };
 
 } // namespace ISI_bench

@@ -2,23 +2,33 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Author(s): The Isometric_shape_interpolation authors
 
-// A study of a reduced solve (reduced_solve.h), which the library does not have: the frame and vertex systems solved in the span of solved in-betweens, for the convex hull
-// of many key-frames of articulated motion, where interpolating in-betweens over the weights
-// cannot reach the tolerance within a budget linear in the number of key-frames (see the
-// benchmark README, "The interactive mode with many key-frames").
+// A study of a reduced solve (reduced_solve.h), which the library does not have yet: the frame
+// and vertex systems solved in the span of solved in-betweens, for the convex hull of many
+// key-frames, where interpolating in-betweens over the weights cannot reach the tolerance within
+// a budget linear in the number of key-frames (benchmark README, "The interactive mode with many
+// key-frames").
 //
-// For each case: the snapshots (the key-frames' and pairs' midpoints' in-betweens, plus some at
-// random weights) solved in full, canonically (anchor frame the identity, anchor vertex the
-// origin); the reduced solve built from them; then at weights drawn uniformly on the simplex
-// (other than the snapshots'), the reduced in-between (blended coordinates, reduced solve,
-// placement onto the key-frames as the full solve places) against the full in-between of the
-// public class: rms and max vertex distance over the bounding-box diagonal, and times.
+// For each case: the snapshots, solved in full canonically (anchor frame the identity, anchor
+// vertex the origin): the key-frames (no solve: their own frames) and 4K + 16 random weights,
+// every other one uniform on the simplex and the others Dirichlet(0.2), near its faces and
+// corners (with --midpoints, the midpoints of every pair too); the reduced solve built from
+// them; then at weights drawn uniformly on the simplex (other than the snapshots'), the reduced
+// in-between (the coordinates it needs blended, the reduced solve, the placement onto the
+// key-frames as the full solve places) against the public class's full in-between: rms and max
+// vertex distance over the bounding-box diagonal, and times (the precomputation in full
+// in-betweens: its time over the mean full in-between of the test weights).
 //
-// Usage: reduced_solve_study [--quick] [--keys K] [--random N] [--tests N]
-//                            [--rotation-modes N] [--target-modes N] [--frame-energy E]
+// Usage: reduced_solve_study [--quick | --large] [--keys K] [--random N] [--midpoints] [--sparse A]
+//                            [--tests N]
+//                            [--cubature-edges N] [--cubature-candidates N] [--cubature-snapshots N]
+//                            [--target-modes N] [--frame-energy E]
+//                            [--data DIR] [--real-only cactus|leaf]
 //   --quick: 1 728 faces, 8 key-frames, 10 test weights; it fails (exit 1) if a test weight is
 //   beyond rms 1e-3 or max 5e-3 of the diagonal. Otherwise 19 200 faces (the cases of
-//   reduced_many_keys), 8 and 16 key-frames, 50 test weights.
+//   reduced_many_keys), 8 and 16 key-frames, 50 test weights, and the real key-frames of the
+//   directory of --data (default <source>/../shared/data) where it has them: the GOAST cactus
+//   (K = 6) and the leaf (K = 4); --real-only runs one of them alone. --large: 100 000 faces
+//   (n_around 100, n_along 500), 8 key-frames, 5 test weights.
 
 #include "program_support.h"
 #include "reduced_solve.h"
@@ -28,12 +38,17 @@
 
 #include <CGAL/Isometric_shape_interpolation.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <random>
 #include <string>
 #include <vector>
+
+#ifndef ISI_SOURCE_DIR
+#define ISI_SOURCE_DIR "."
+#endif
 
 namespace {
 
@@ -48,9 +63,14 @@ using I::Vector3;
 struct Settings
 {
   bool quick = false;
+  bool large = false; // 100 000 faces (n_around 100, n_along 500), 8 key-frames, 5 test weights
   std::vector<std::size_t> keys{8, 16};
-  std::size_t random = 0; // random snapshots; 0: 2K + 4
+  std::size_t random = 0;             // random snapshots; 0: 4K + 16
+  bool midpoints = false;             // snapshots at the midpoints of every pair of key-frames
+  double sparse_concentration = 0.2;  // every other random snapshot: Dirichlet(this)
   std::size_t tests = 50;
+  std::string data_dir = std::string(ISI_SOURCE_DIR) + "/../shared/data";
+  std::string only; // of the real cases, only this one ("cactus", "leaf")
   ISI_bench::Reduced_solve_settings reduced;
 };
 
@@ -59,12 +79,14 @@ double seconds_since(std::chrono::steady_clock::time_point start)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-std::vector<double> random_hull_weights(std::size_t K, std::mt19937& rng)
+/// Weights drawn uniformly on the simplex of K key-frames (Dirichlet(1)), or, with a
+/// `concentration` below 1, nearer its faces and corners (Dirichlet(concentration)).
+std::vector<double> random_hull_weights(std::size_t K, std::mt19937& rng, double concentration = 1.)
 {
-  std::exponential_distribution<double> exponential(1.);
+  std::gamma_distribution<double> gamma(concentration, 1.);
   std::vector<double> w(K);
   double sum = 0.;
-  for(double& x : w) sum += (x = exponential(rng));
+  for(double& x : w) sum += (x = gamma(rng));
   for(double& x : w) x /= sum;
   return w;
 }
@@ -111,11 +133,16 @@ public:
     reconstructor.reconstruct(x, triangles, anchor_frames, anchor_positions, P, report);
   }
 
-  void place(const std::vector<double>& w, Positions& positions) const
+  /// The canonical frames of key-frame i: its faces' frames seen from its anchor face's.
+  std::vector<Matrix3> key_frames(std::size_t i) const
   {
-    I::Placement_weights placement;
-    I::uniform_placement_weights(topo, w, placement);
-    I::align_to_key_frames(topo, poses, placement, positions);
+    const Positions& P = poses[i].positions;
+    std::vector<Matrix3> F(topo.number_of_faces());
+    for(std::size_t f = 0; f < F.size(); ++f) {
+      const auto& fv = topo.face_vertices[f];
+      F[f] = poses[i].anchor_frames[topo.face_component[f]].transpose() * I::triangle_frame(P.col(fv[0]), P.col(fv[1]), P.col(fv[2]));
+    }
+    return F;
   }
 
   I::Mesh_topology topo;
@@ -135,18 +162,98 @@ public:
   Positions P;
 };
 
+/// The blended coordinates the reduced solve reads, and only those: the relative rotations of
+/// its edges and the local triangles of its faces (and of its edges' faces), from the key-frames'
+/// coordinates of the edges it needs, copied together (a blend reads them all).
+class Local_blend
+{
+public:
+  Local_blend(const Canonical_solve& c, const ISI_bench::Reduced_solve& reduced)
+    : m_c(c), m_edges(reduced.edges_needed())
+  {
+    const I::Mesh_topology& topo = c.topo;
+    std::vector<bool> face_in(topo.number_of_faces(), false);
+    for(std::size_t k : m_edges) face_in[topo.edge_left[k]] = face_in[topo.edge_right[k]] = true;
+    for(std::size_t f : reduced.faces_needed()) face_in[f] = true;
+    m_compact.assign(topo.number_of_edges(), I::NONE);
+    for(std::size_t f = 0; f < topo.number_of_faces(); ++f)
+      if(face_in[f]) {
+        m_faces.push_back(f);
+        for(std::size_t k : topo.face_edges[f])
+          if(m_compact[k] == I::NONE) {
+            m_compact[k] = m_length_edges.size();
+            m_length_edges.push_back(k);
+          }
+      }
+    for(const I::Coordinate_arrays& key : c.coordinates) {
+      I::Coordinate_arrays few;
+      few.resize(m_length_edges.size());
+      for(std::size_t j = 0; j < m_length_edges.size(); ++j) {
+        const std::size_t k = m_length_edges[j];
+        few.lengths[j] = key.lengths[k];
+        few.dihedral_angles[j] = key.dihedral_angles[k];
+        few.in_plane_angles[j] = key.in_plane_angles[k];
+      }
+      m_keys.push_back(std::move(few));
+    }
+    m_needs_angles.assign(m_length_edges.size(), false);
+    for(std::size_t k : m_edges) m_needs_angles[m_compact[k]] = true;
+    m_lengths.assign(m_length_edges.size(), 0.);
+    m_thetas.assign(m_length_edges.size(), 0.);
+    m_phis.assign(m_length_edges.size(), 0.);
+    triangles.resize(topo.number_of_faces());
+    Q.resize(topo.number_of_edges());
+  }
+
+  void blend(const std::vector<double>& w)
+  {
+    const I::Mesh_topology& topo = m_c.topo;
+    const bool blends_phi = m_c.options.in_plane_angle == CGAL::Isometric_interpolation::In_plane_angle::BLENDED;
+    // Angles only where a rotation is asked for: blended as on a border edge elsewhere.
+    for(std::size_t j = 0; j < m_length_edges.size(); ++j)
+      I::blend_edge(m_keys, j, !m_needs_angles[j], w.data(), blends_phi, m_lengths[j], m_thetas[j], m_phis[j]);
+    for(std::size_t f : m_faces) {
+      const auto& fe = topo.face_edges[f];
+      I::lay_out_triangle(m_lengths[m_compact[fe[0]]], m_lengths[m_compact[fe[1]]], m_lengths[m_compact[fe[2]]], m_c.clamping,
+                          triangles[f]);
+    }
+    for(std::size_t k : m_edges) {
+      const std::size_t j = m_compact[k];
+      const double phi = blends_phi ? m_phis[j] : I::consistent_in_plane_angle(topo, triangles, k);
+      Q[k] = I::relative_rotation(topo, triangles, k, m_thetas[j], phi);
+    }
+  }
+
+  std::vector<I::Local_triangle> triangles; // of the faces needed
+  std::vector<Matrix3> Q;                   // of the edges needed
+
+private:
+  const Canonical_solve& m_c;
+  std::vector<std::size_t> m_edges, m_faces, m_length_edges;
+  std::vector<std::size_t> m_compact; // per edge: its place among m_length_edges, or NONE
+  std::vector<I::Coordinate_arrays> m_keys; // the key-frames' coordinates of m_length_edges
+  std::vector<bool> m_needs_angles;         // per edge of m_length_edges: one of m_edges
+  std::vector<double> m_lengths, m_thetas, m_phis; // blended, of m_length_edges
+};
+
 struct Case_result
 {
   double worst_rms = 0., worst_max = 0., mean_rms = 0.;
   std::size_t beyond_target = 0;
 };
 
-Case_result run_case(std::size_t K, std::size_t n_around, std::size_t n_along, const Settings& settings)
+std::vector<Mesh> articulated_key_frames(std::size_t K, std::size_t n_around, std::size_t n_along)
 {
   std::vector<Mesh> keys;
   for(std::size_t k = 0; k < K; ++k)
     keys.push_back(isi_support::to_mesh<Mesh>(
       isi_support::articulated_tube(n_around, n_along, 0.5, 8., isi_support::articulated_motion(k, 3))));
+  return keys;
+}
+
+Case_result run_case(const std::string& name, const std::vector<Mesh>& keys, const Settings& settings)
+{
+  const std::size_t K = keys.size();
   Interpolation full(keys[0]);
   for(const Mesh& key : keys) full.add_key_frame(key);
   Canonical_solve canonical(keys);
@@ -158,35 +265,42 @@ Case_result run_case(std::size_t K, std::size_t n_around, std::size_t n_along, c
   std::vector<std::vector<double>> weights;
   for(std::size_t i = 0; i < K; ++i)
     for(std::size_t j = i; j < K; ++j) {
+      if(j > i && !settings.midpoints) continue;
       std::vector<double> w(K, 0.);
       w[i] += 0.5;
       w[j] += 0.5;
       weights.push_back(w);
     }
-  const std::size_t random = settings.random > 0 ? settings.random : 2 * K + 4;
-  for(std::size_t i = 0; i < random; ++i) weights.push_back(random_hull_weights(K, rng));
+  const std::size_t first_random = weights.size();
+  const std::size_t random = settings.random > 0 ? settings.random : 4 * K + 16;
+  for(std::size_t i = 0; i < random; ++i)
+    weights.push_back(random_hull_weights(K, rng, i % 2 == 0 ? 1. : settings.sparse_concentration));
   auto start = std::chrono::steady_clock::now();
   std::vector<std::vector<Matrix3>> frames, rotations;
   std::vector<ISI_bench::Reduced_solve::Targets> targets;
-  for(const std::vector<double>& w : weights) {
-    canonical.solve(w);
-    frames.push_back(canonical.reconstructor.frames());
+  std::size_t solves = 0;
+  for(std::size_t s = 0; s < weights.size(); ++s) {
+    const std::vector<double>& w = weights[s];
+    // A key-frame needs no solve: the full one reproduces it, its frames those of its faces.
+    const std::size_t key = s < first_random ? std::size_t(std::find(w.begin(), w.end(), 1.) - w.begin()) : K;
+    if(key < K) {
+      canonical.blend(w);
+      frames.push_back(canonical.key_frames(key));
+    } else {
+      canonical.solve(w);
+      frames.push_back(canonical.reconstructor.frames());
+      ++solves;
+    }
     rotations.push_back(canonical.Q);
     ISI_bench::Reduced_solve::Targets t(3 * nf);
     for(std::size_t f = 0; f < nf; ++f)
-      for(int c = 0; c < 3; ++c) t[3 * f + c] = canonical.reconstructor.frames()[f] * canonical.triangles[f].d(c);
+      for(int c = 0; c < 3; ++c) t[3 * f + c] = frames.back()[f] * canonical.triangles[f].d(c);
     targets.push_back(std::move(t));
   }
   const double snapshot_seconds = seconds_since(start);
-  // More relative rotations: they cost no solve.
   start = std::chrono::steady_clock::now();
-  const std::size_t rotation_snapshots = 4 * settings.reduced.rotation_modes;
-  while(rotations.size() < rotation_snapshots) {
-    canonical.blend(random_hull_weights(K, rng));
-    rotations.push_back(canonical.Q);
-  }
   ISI_bench::Reduced_solve reduced;
-  reduced.build(canonical.topo, canonical.unknowns, frames, targets, rotations,
+  reduced.build(canonical.topo, canonical.unknowns, canonical.poses, frames, rotations, targets,
                 [&](const ISI_bench::Reduced_solve::Targets& t, Positions& P) {
                   P.setZero(3, Eigen::Index(canonical.topo.number_of_vertices));
                   canonical.vertex_system.solve_targets(t, canonical.anchor_positions, P);
@@ -200,9 +314,10 @@ Case_result run_case(std::size_t K, std::size_t n_around, std::size_t n_along, c
   // Test weights: full in-betweens of the public class against the reduced ones.
   std::mt19937 test_rng(7);
   Case_result result;
-  double full_seconds = 0., blend_seconds = 0., reduced_seconds = 0., place_seconds = 0.;
+  double full_seconds = 0., blend_seconds = 0., reduced_seconds = 0.;
   Positions P;
   Mesh output = keys[0];
+  Local_blend local(canonical, reduced);
   for(std::size_t t = 0; t < settings.tests; ++t) {
     const std::vector<double> w = random_hull_weights(K, test_rng);
     start = std::chrono::steady_clock::now();
@@ -210,15 +325,11 @@ Case_result run_case(std::size_t K, std::size_t n_around, std::size_t n_along, c
     full_seconds += seconds_since(start);
     const Positions reference = isi_support::read_positions(output);
     start = std::chrono::steady_clock::now();
-    canonical.blend(w);
+    local.blend(w);
     blend_seconds += seconds_since(start);
     start = std::chrono::steady_clock::now();
-    reduced.evaluate([&](std::size_t k) { return canonical.Q[k]; },
-                     [&](std::size_t f) { return canonical.triangles[f]; }, P);
+    reduced.evaluate(w, [&](std::size_t k) { return local.Q[k]; }, [&](std::size_t f) { return local.triangles[f]; }, P);
     reduced_seconds += seconds_since(start);
-    start = std::chrono::steady_clock::now();
-    canonical.place(w, P);
-    place_seconds += seconds_since(start);
     const Eigen::VectorXd d = (P - reference).colwise().norm();
     const double rms = std::sqrt(d.squaredNorm() / double(d.size())) / diagonal, max = d.maxCoeff() / diagonal;
     result.worst_rms = std::max(result.worst_rms, rms);
@@ -228,14 +339,14 @@ Case_result run_case(std::size_t K, std::size_t n_around, std::size_t n_along, c
   }
   const double n = double(settings.tests);
   const double full_ms = 1e3 * full_seconds / n;
-  const double online_ms = 1e3 * (blend_seconds + reduced_seconds + place_seconds) / n;
-  std::printf("| %zu | %zu | %zu + %zu | %zu / %zu / %zu | %.1f + %.1f | %.2e | %.2e | %.2e | %zu of %zu | %.1f | "
-              "%.3f + %.3f + %.3f | %.0f | %.1f |\n",
-              K, nf, weights.size(), rotation_snapshots - weights.size(),
-              reduced.number_of_frame_modes(), reduced.number_of_rotation_modes(), reduced.number_of_target_modes(),
+  const double online_ms = 1e3 * (blend_seconds + reduced_seconds) / n;
+  std::printf("| %s | %zu | %zu | %zu + %zu | %zu / %zu (%.2g) / %zu | %.1f + %.1f | %.2e | %.2e | %.2e | %zu of %zu | %.1f | "
+              "%.3f + %.3f | %.0f | %.1f |\n",
+              name.c_str(), K, nf, solves, weights.size() - solves, reduced.number_of_frame_modes(), reduced.number_of_cubature_edges(),
+              reduced.cubature_residual(), reduced.number_of_target_modes(),
               1e3 * snapshot_seconds / full_ms,
               1e3 * build_seconds / full_ms, result.mean_rms, result.worst_rms, result.worst_max, result.beyond_target,
-              settings.tests, full_ms, 1e3 * blend_seconds / n, 1e3 * reduced_seconds / n, 1e3 * place_seconds / n,
+              settings.tests, full_ms, 1e3 * blend_seconds / n, 1e3 * reduced_seconds / n,
               full_ms / online_ms, double(reduced.memory_bytes()) / 1048576.);
   std::fflush(stdout);
   return result;
@@ -254,10 +365,17 @@ int main(int argc, char** argv)
         return argv[++i];
       };
       if(a == "--quick") settings.quick = true;
+      else if(a == "--large") settings.large = true;
       else if(a == "--keys") settings.keys = {std::stoul(value())};
+      else if(a == "--real-only") { settings.keys.clear(); settings.only = value(); }
+      else if(a == "--data") settings.data_dir = value();
       else if(a == "--random") settings.random = std::stoul(value());
+      else if(a == "--midpoints") settings.midpoints = true;
+      else if(a == "--sparse") settings.sparse_concentration = std::stod(value());
       else if(a == "--tests") settings.tests = std::stoul(value());
-      else if(a == "--rotation-modes") settings.reduced.rotation_modes = std::stoul(value());
+      else if(a == "--cubature-edges") settings.reduced.cubature_edges = std::stoul(value());
+      else if(a == "--cubature-candidates") settings.reduced.cubature_candidates = std::stoul(value());
+      else if(a == "--cubature-snapshots") settings.reduced.cubature_snapshots = std::stoul(value());
       else if(a == "--target-modes") settings.reduced.target_modes = std::stoul(value());
       else if(a == "--frame-energy") settings.reduced.frame_energy = std::stod(value());
       else throw std::invalid_argument("unknown option " + a);
@@ -272,15 +390,36 @@ int main(int argc, char** argv)
     n_along = 72;
     if(settings.keys.size() > 1) settings.keys = {8};
     settings.tests = std::min<std::size_t>(settings.tests, 10);
+  } else if(settings.large) {
+    n_around = 100;
+    n_along = 500;
+    settings.keys = {8};
+    settings.only = "none";
+    settings.tests = std::min<std::size_t>(settings.tests, 5);
   }
-  std::printf("| K | faces | solved snapshots + rotation snapshots | modes: frames / rotations / targets | "
+  std::printf("| case | K | faces | snapshots: solved + key-frames | frame modes / cubature edges (its residual) / target modes | "
               "precompute (full in-betweens): snapshots + the rest | mean rms | worst rms | worst max | beyond "
-              "target | full in-between (ms) | reduced (ms): blend + solve + placement | speed-up | model (MB) |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+              "target | full in-between (ms) | reduced (ms): blend + solve and placement | speed-up | model (MB) |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   bool within = true;
   for(std::size_t K : settings.keys) {
-    const Case_result r = run_case(K, n_around, n_along, settings);
+    const Case_result r =
+      run_case("articulated" + std::to_string(K), articulated_key_frames(K, n_around, n_along), settings);
     within = within && r.beyond_target == 0;
+  }
+  if(!settings.quick) {
+    const std::vector<std::pair<std::string, std::vector<std::string>>> real = {
+      {"cactus", {"goast/cactus/cactus0.ply", "goast/cactus/cactus1.ply", "goast/cactus/cactus2.ply",
+                  "goast/cactus/cactus3.ply", "goast/cactus/cactus4.ply", "goast/cactus/cactus5.ply"}},
+      {"leaf", {"leaf/original.obj", "leaf/bend-0.obj", "leaf/bend-1.obj", "leaf/bend-2.obj"}}};
+    for(const auto& c : real) {
+      if(!settings.only.empty() && settings.only != c.first) continue;
+      try {
+        run_case(c.first, ISI_bench::read_key_frames(settings.data_dir, c.second), settings);
+      } catch(const std::runtime_error& e) {
+        std::printf("%s: skipped: %s\n", c.first.c_str(), e.what());
+      }
+    }
   }
   std::printf("peak memory (VmHWM) %ld MB\n", ISI_bench::status_kb("VmHWM:") / 1024);
   if(settings.quick && !within) {

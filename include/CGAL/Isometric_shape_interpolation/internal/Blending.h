@@ -55,34 +55,42 @@ inline std::vector<double> time_weights(double t, std::size_t K, Time_curve curv
 /// the reference key-frame 0. In CONSISTENT mode phi is recomputed from the blended lengths,
 /// laid out into `triangles` (the number of clamped faces is returned); in BLENDED mode it is
 /// blended like theta and `triangles` is filled all the same.
+/// The blended length, dihedral angle and (if `blends_phi`) in-plane angle of edge k (a border
+/// edge if `is_border`: its angles are key-frame 0's) with `weights`, the angles blended as their
+/// differences from key-frame 0's, wrapped; one edge of blend_coordinates(), for a caller that
+/// needs only a few (its `keys` may hold those edges alone).
+inline void blend_edge(const std::vector<Coordinate_arrays>& keys, std::size_t k, bool is_border, const double* weights,
+                       bool blends_phi, double& length, double& theta, double& phi)
+{
+  const Coordinate_arrays& ref = keys[0];
+  // Sums in locals (the weights could alias the output for the compiler), key by key in one
+  // order for every edge: the same to the last bit whether the row is shared or the edge's own.
+  double l = 0., t = ref.dihedral_angles[k], p = ref.in_plane_angles[k];
+  for(std::size_t i = 0; i < keys.size(); ++i) {
+    const double w = weights[i];
+    if(w == 0.) continue;
+    const Coordinate_arrays& key = keys[i];
+    l += w * key.lengths[k];
+    if(is_border) continue;
+    t += w * wrap_angle(key.dihedral_angles[k] - ref.dihedral_angles[k]);
+    if(blends_phi) p += w * wrap_angle(key.in_plane_angles[k] - ref.in_plane_angles[k]);
+  }
+  length = l;
+  theta = wrap_angle(t);
+  phi = wrap_angle_positive(p);
+}
+
 template <typename EdgeWeights>
 std::size_t blend_coordinates(const Mesh_topology& topo, const std::vector<Coordinate_arrays>& keys,
                               EdgeWeights weights_of, In_plane_angle phi_mode, double min_length,
                               Coordinate_arrays& x, std::vector<Local_triangle>& triangles)
 {
   const std::size_t ne = topo.number_of_edges();
-  const Coordinate_arrays& ref = keys[0];
   x.resize(ne);
   const bool blends_phi = phi_mode == In_plane_angle::BLENDED;
-  for(std::size_t k = 0; k < ne; ++k) {
-    const double* weights = weights_of(k);
-    const bool is_border = topo.is_border_edge(k);
-    // Sums in locals (the weights could alias x for the compiler), key by key in one order for
-    // every edge: the same to the last bit whether the row is shared or the edge's own.
-    double length = 0., theta = ref.dihedral_angles[k], phi = ref.in_plane_angles[k];
-    for(std::size_t i = 0; i < keys.size(); ++i) {
-      const double w = weights[i];
-      if(w == 0.) continue;
-      const Coordinate_arrays& key = keys[i];
-      length += w * key.lengths[k];
-      if(is_border) continue;
-      theta += w * wrap_angle(key.dihedral_angles[k] - ref.dihedral_angles[k]);
-      if(blends_phi) phi += w * wrap_angle(key.in_plane_angles[k] - ref.in_plane_angles[k]);
-    }
-    x.lengths[k] = length;
-    x.dihedral_angles[k] = wrap_angle(theta);
-    x.in_plane_angles[k] = wrap_angle_positive(phi);
-  }
+  for(std::size_t k = 0; k < ne; ++k)
+    blend_edge(keys, k, topo.is_border_edge(k), weights_of(k), blends_phi, x.lengths[k], x.dihedral_angles[k],
+               x.in_plane_angles[k]);
   const std::size_t clamped = lay_out_triangles(topo, x.lengths, min_length, triangles);
   if(phi_mode == In_plane_angle::CONSISTENT)
     consistent_in_plane_angles(topo, triangles, x.in_plane_angles);

@@ -109,6 +109,15 @@ inline void edge_polar_angles(const Mesh_topology& topo, const std::vector<Local
   beta_R = polar_angle(-triangles[topo.edge_right[k]].d(topo.edge_right_corner[k]));
 }
 
+/// The in-plane angle of the interior edge k implied by the shapes of its two triangles.
+inline double consistent_in_plane_angle(const Mesh_topology& topo, const std::vector<Local_triangle>& triangles,
+                                        std::size_t k)
+{
+  double beta_L, beta_R;
+  edge_polar_angles(topo, triangles, k, beta_L, beta_R);
+  return wrap_angle_positive(beta_R - beta_L);
+}
+
 /// The in-plane angles phi implied by the triangles' shapes (manual section isi_coordinates: phi is a
 /// function of edge lengths alone). Border edges get 0.
 template <typename ConcurrencyTag = CGAL::Sequential_tag>
@@ -117,26 +126,30 @@ void consistent_in_plane_angles(const Mesh_topology& topo, const std::vector<Loc
 {
   phi.assign(topo.number_of_edges(), 0.);
   parallel_for<ConcurrencyTag>(topo.number_of_edges(), [&](std::size_t k) {
-    if(topo.is_border_edge(k)) return;
-    double beta_L, beta_R;
-    edge_polar_angles(topo, triangles, k, beta_L, beta_R);
-    phi[k] = wrap_angle_positive(beta_R - beta_L);
+    if(!topo.is_border_edge(k)) phi[k] = consistent_in_plane_angle(topo, triangles, k);
   });
 }
 
-/// Relative rotation Q_k = F_R^T F_L = Rot(e~, theta) Rot(z, phi) of every interior edge, with
-/// e~ = (cos beta_R, sin beta_R, 0) the edge direction in R's frame. Border edges get the identity.
+/// Relative rotation Q_k = F_R^T F_L = Rot(e~, theta) Rot(z, phi) of the interior edge k, with
+/// e~ = (cos beta_R, sin beta_R, 0) the edge direction in R's frame.
+inline Matrix3 relative_rotation(const Mesh_topology& topo, const std::vector<Local_triangle>& triangles,
+                                 std::size_t k, double theta, double phi)
+{
+  double beta_L, beta_R;
+  edge_polar_angles(topo, triangles, k, beta_L, beta_R);
+  const Vector3 e_R(std::cos(beta_R), std::sin(beta_R), 0.);
+  return axis_rotation(e_R, theta) * axis_rotation(Vector3::UnitZ(), phi);
+}
+
+/// The relative rotation of every interior edge; border edges get the identity.
 template <typename ConcurrencyTag = CGAL::Sequential_tag>
 void relative_rotations(const Mesh_topology& topo, const std::vector<Local_triangle>& triangles,
                         const Coordinate_arrays& x, std::vector<Matrix3>& Q)
 {
   Q.resize(topo.number_of_edges());
   parallel_for<ConcurrencyTag>(topo.number_of_edges(), [&](std::size_t k) {
-    if(topo.is_border_edge(k)) { Q[k].setIdentity(); return; }
-    double beta_L, beta_R;
-    edge_polar_angles(topo, triangles, k, beta_L, beta_R);
-    const Vector3 e_R(std::cos(beta_R), std::sin(beta_R), 0.);
-    Q[k] = axis_rotation(e_R, x.dihedral_angles[k]) * axis_rotation(Vector3::UnitZ(), x.in_plane_angles[k]);
+    if(topo.is_border_edge(k)) Q[k].setIdentity();
+    else Q[k] = relative_rotation(topo, triangles, k, x.dihedral_angles[k], x.in_plane_angles[k]);
   });
 }
 

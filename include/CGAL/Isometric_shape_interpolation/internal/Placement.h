@@ -75,6 +75,30 @@ inline void fade_opposite_rotations(const std::vector<Matrix3>& rotations, std::
   }
 }
 
+/// The rigid motion P -> R (P - c_P) + target that align_to_key_frames() gives component c, from
+/// the covariances H_i of its positions with the key-frames (kabsch_covariance(), about their
+/// centroids; read for the keys of non-zero weight only): for a caller that has them otherwise.
+inline void key_frame_alignment(const std::vector<Key_frame_pose>& keys, std::size_t c, const std::vector<double>& weights,
+                                const std::vector<Matrix3>& covariances, Matrix3& R, Vector3& target_centroid)
+{
+  std::vector<Matrix3> rotations(keys.size(), Matrix3::Identity());
+  std::vector<double> rotation_weights(weights.size(), 0.);
+  target_centroid.setZero();
+  for(std::size_t i = 0; i < keys.size(); ++i) {
+    if(weights[i] == 0.) continue; // plays no part in the blend
+    const Matrix3& H = covariances[i];
+    rotations[i] = nearest_rotation(H);
+    rotation_weights[i] = weights[i] * rotation_definiteness(H);
+    target_centroid += weights[i] * keys[i].component_centroids[c];
+  }
+  fade_opposite_rotations(rotations, rotation_weights);
+  const double sum = std::accumulate(rotation_weights.begin(), rotation_weights.end(), 0.);
+  // Every alignment ambiguous (not seen): the blend weights as they are.
+  if(std::abs(sum) > 1e-9) for(double& w : rotation_weights) w /= sum;
+  else rotation_weights = weights;
+  R = blend_rotations(rotations, rotation_weights);
+}
+
 /// Moves every component of P rigidly by the blend of its alignments onto the key-frames,
 /// with the component's placement weights. An alignment onto a key-frame far from the shape can
 /// be nearly ambiguous (two rotations fit about as well, and the best one jumps from one to the
@@ -86,27 +110,16 @@ inline void fade_opposite_rotations(const std::vector<Matrix3>& rotations, std::
 inline void align_to_key_frames(const Mesh_topology& topo, const std::vector<Key_frame_pose>& keys,
                                 const Placement_weights& placement, Positions& P)
 {
-  std::vector<Matrix3> rotations(keys.size(), Matrix3::Identity());
+  std::vector<Matrix3> covariances(keys.size(), Matrix3::Zero());
   for(std::size_t c = 0; c < topo.number_of_components; ++c) {
     const std::vector<double> weights = placement.components.row_vector(c);
-    std::vector<double> rotation_weights(weights.size(), 0.);
     const std::vector<std::size_t>& idx = topo.component_vertices[c];
     const Vector3 cP = centroid(P, idx);
-    Vector3 target_centroid = Vector3::Zero();
-    for(std::size_t i = 0; i < keys.size(); ++i) {
-      if(weights[i] == 0.) continue; // plays no part in the blend
-      const Vector3& cK = keys[i].component_centroids[c];
-      const Matrix3 H = kabsch_covariance(P, cP, keys[i].positions, cK, idx);
-      rotations[i] = nearest_rotation(H);
-      rotation_weights[i] = weights[i] * rotation_definiteness(H);
-      target_centroid += weights[i] * cK;
-    }
-    fade_opposite_rotations(rotations, rotation_weights);
-    const double sum = std::accumulate(rotation_weights.begin(), rotation_weights.end(), 0.);
-    // Every alignment ambiguous (not seen): the blend weights as they are.
-    if(std::abs(sum) > 1e-9) for(double& w : rotation_weights) w /= sum;
-    else rotation_weights = weights;
-    const Matrix3 R = blend_rotations(rotations, rotation_weights);
+    for(std::size_t i = 0; i < keys.size(); ++i)
+      if(weights[i] != 0.) covariances[i] = kabsch_covariance(P, cP, keys[i].positions, keys[i].component_centroids[c], idx);
+    Matrix3 R;
+    Vector3 target_centroid;
+    key_frame_alignment(keys, c, weights, covariances, R, target_centroid);
     for(std::size_t v : idx) P.col(v) = R * (P.col(v) - cP) + target_centroid;
   }
 }
