@@ -164,21 +164,28 @@ inline std::vector<std::size_t> deim_groups(const Dense_matrix& modes, std::size
   return groups;
 }
 
-/// The leading left singular vectors of the columns of S (POD by their Gram matrix), those
-/// whose squared singular value is above `energy` times the largest, at most `max_modes`.
-inline Dense_matrix pod_modes(const Dense_matrix& S, double energy, std::size_t max_modes)
+/// The POD of columns whose Gram matrix is `gram` (lower triangle read): the coefficients that
+/// make their leading left singular vectors (columns times coefficients), those whose squared
+/// singular value is above `energy` times the largest, at most `max_modes`.
+inline Dense_matrix pod_coefficients(const Dense_matrix& gram, double energy, std::size_t max_modes)
 {
-  Dense_matrix gram = Dense_matrix::Zero(S.cols(), S.cols());
-  gram.selfadjointView<Eigen::Lower>().rankUpdate(S.transpose());
-  const Eigen::SelfAdjointEigenSolver<Dense_matrix> eigen(gram); // reads the lower triangle
-  const Eigen::VectorXd& lambda = eigen.eigenvalues();           // ascending
+  const Eigen::SelfAdjointEigenSolver<Dense_matrix> eigen(gram);
+  const Eigen::VectorXd& lambda = eigen.eigenvalues(); // ascending
   const Eigen::Index n = lambda.size();
   Eigen::Index kept = 0;
   while(kept < n && std::size_t(kept) < max_modes && lambda(n - 1 - kept) > energy * lambda(n - 1)) ++kept;
   Dense_matrix coefficients(n, kept);
   for(Eigen::Index j = 0; j < kept; ++j)
     coefficients.col(j) = eigen.eigenvectors().col(n - 1 - j) / std::sqrt(lambda(n - 1 - j));
-  return S * coefficients; // one product: the snapshots are read once
+  return coefficients;
+}
+
+/// The POD modes of the columns of S (see pod_coefficients()).
+inline Dense_matrix pod_modes(const Dense_matrix& S, double energy, std::size_t max_modes)
+{
+  Dense_matrix gram = Dense_matrix::Zero(S.cols(), S.cols());
+  gram.selfadjointView<Eigen::Lower>().rankUpdate(S.transpose());
+  return S * pod_coefficients(gram, energy, max_modes); // one product: the snapshots are read once
 }
 
 class Reduced_solve
@@ -187,26 +194,57 @@ class Reduced_solve
   typedef Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> Rows;
 
 public:
-  /// The halfedge targets of one snapshot: per face f and corner c, the target of p_{c+1} - p_c.
+  /// A solved snapshot: the canonical frames of every face, the relative rotations of every
+  /// edge, the local triangles of every face.
+  struct Snapshot
+  {
+    std::vector<Matrix3> frames, rotations;
+    std::vector<Local_triangle> triangles;
+  };
+  /// Fills snapshot s (of 0 ... n - 1), asked for once each, in order.
+  typedef std::function<void(std::size_t, Snapshot&)> Snapshot_source;
+  /// The halfedge targets of a shape: per face f and corner c, the target of p_{c+1} - p_c.
   typedef std::vector<Vector3> Targets;
   /// Solves the vertex system for the halfedge targets given, anchor vertices at the origin.
   typedef std::function<void(const Targets&, Positions&)> Vertex_solve;
 
-  /// `frames[s]`: the canonical frames of every face of snapshot s; `rotations[s]` the relative
-  /// rotations of its edges; `targets[s]` its halfedge targets.
-  /// `keys`: the key-frames, onto which in-betweens are placed as the full solve places them.
+  /// Builds from the `n` snapshots of `source`; `keys`: the key-frames, onto which in-betweens
+  /// are placed as the full solve places them. What it keeps of the snapshots while it builds:
+  /// their frames (in the matrix of the POD), their local triangles, and the rotations of the
+  /// cubature's snapshots.
   void build(const Mesh_topology& topo, const Frame_unknowns& unknowns, const std::vector<Key_frame_pose>& keys,
-             const std::vector<std::vector<Matrix3>>& frames, const std::vector<std::vector<Matrix3>>& rotations,
-             const std::vector<Targets>& targets, const Vertex_solve& vertex_solve,
+             std::size_t n, const Snapshot_source& source, const Vertex_solve& vertex_solve,
              const Reduced_solve_settings& settings)
   {
     m_topo = &topo;
     m_unknowns = &unknowns;
     m_keys = &keys;
-    build_frame_basis(frames, settings);
-    build_cubature(frames, rotations, settings);
-    build_target_interpolation(targets, vertex_solve, settings);
+    const std::size_t step = (std::max)(std::size_t(1), n / (std::max)(std::size_t(1), settings.cubature_snapshots));
+    Dense_matrix Y(Eigen::Index(3 * unknowns.size), Eigen::Index(3 * n)); // the frame unknowns, 3 columns each
+    std::vector<std::vector<Local_triangle>> triangles(n);
+    std::vector<std::size_t> training;
+    std::vector<std::vector<Matrix3>> training_rotations;
+    Snapshot snapshot;
+    for(std::size_t s = 0; s < n; ++s) {
+      source(s, snapshot);
+      for(std::size_t u = 0; u < unknowns.size; ++u)
+        Y.block<3, 3>(Eigen::Index(3 * u), Eigen::Index(3 * s)) = snapshot.frames[unknowns.face_of_unknown[u]].transpose();
+      triangles[s] = std::move(snapshot.triangles);
+      if(s % step == 0 && training.size() < settings.cubature_snapshots) {
+        training.push_back(s);
+        training_rotations.push_back(std::move(snapshot.rotations));
+      }
+    }
+    snapshot = Snapshot();
+    m_U = pod_modes(Y, settings.frame_energy, std::size_t(Y.cols()));
+    find_anchor_edges();
+    build_cubature(Y, training, training_rotations, settings);
+    training_rotations.clear();
+    build_target_interpolation(Y, triangles, vertex_solve, settings);
+    Y.resize(0, 0);
+    triangles.clear();
     build_placement();
+    keep_rows_needed();
   }
 
   std::size_t number_of_frame_modes() const { return std::size_t(m_U.cols()); }
@@ -223,7 +261,7 @@ public:
     std::size_t covariances = 0;
     for(const auto& per_key : m_key_covariances)
       for(const Dense_matrix& D : per_key) covariances += std::size_t(D.size());
-    return 8 * (std::size_t(m_U.size() + m_Zt.size() + m_target_fit.size()) + covariances) +
+    return 8 * (std::size_t(m_U.size() + m_Zt.size() + m_target_fit.size()) + covariances + m_row_of.size()) +
            m_cubature_edges.size() * (sizeof(std::size_t) + sizeof(double));
   }
 
@@ -243,8 +281,8 @@ public:
       const std::size_t L = unknowns.unknown[topo.edge_left[k]], R = unknowns.unknown[topo.edge_right[k]];
       const Matrix3 qt = m_root_weights[i] * rotation_of(k).transpose();
       auto rows = M.middleRows(Eigen::Index(3 * i), 3);
-      rows = m_root_weights[i] * m_U.middleRows(Eigen::Index(3 * L), 3);
-      rows.noalias() -= qt * m_U.middleRows(Eigen::Index(3 * R), 3);
+      rows = m_root_weights[i] * basis(L);
+      rows.noalias() -= qt * basis(R);
     }
     Dense_matrix A = Dense_matrix::Zero(r, r);
     A.selfadjointView<Eigen::Lower>().rankUpdate(M.transpose());
@@ -254,7 +292,7 @@ public:
       const std::size_t L = unknowns.unknown[topo.edge_left[k]], R = unknowns.unknown[topo.edge_right[k]];
       const Matrix3 q = rotation_of(k);
       const std::size_t u = L != NONE ? L : R;
-      const auto Uf = m_U.middleRows(Eigen::Index(3 * u), 3);
+      const auto Uf = basis(u);
       A.triangularView<Eigen::Lower>() += Uf.transpose() * Uf;
       b += Uf.transpose() * (L != NONE ? Matrix3(q.transpose()) : q);
     }
@@ -264,7 +302,7 @@ public:
     for(std::size_t i = 0; i < m_sampled_faces.size(); ++i) {
       const std::size_t f = m_sampled_faces[i], u = unknowns.unknown[f];
       const Matrix3 F = u == NONE ? Matrix3::Identity()
-                                  : nearest_rotation(Matrix3((m_U.middleRows(Eigen::Index(3 * u), 3) * a).transpose()));
+                                  : nearest_rotation(Matrix3((basis(u) * a).transpose()));
       const Local_triangle triangle = triangle_of(f);
       for(int corner = 0; corner < 3; ++corner) t.row(Eigen::Index(3 * i + corner)) = (F * triangle.d(corner)).transpose();
     }
@@ -296,16 +334,12 @@ public:
   }
 
 private:
-  void build_frame_basis(const std::vector<std::vector<Matrix3>>& frames, const Reduced_solve_settings& settings)
+  void find_anchor_edges()
   {
     const Mesh_topology& topo = *m_topo;
     const Frame_unknowns& unknowns = *m_unknowns;
-    const std::size_t n = unknowns.size;
-    Dense_matrix Y(Eigen::Index(3 * n), Eigen::Index(3 * frames.size()));
-    for(std::size_t s = 0; s < frames.size(); ++s)
-      for(std::size_t u = 0; u < n; ++u)
-        Y.block<3, 3>(Eigen::Index(3 * u), Eigen::Index(3 * s)) = frames[s][unknowns.face_of_unknown[u]].transpose();
-    m_U = pod_modes(Y, settings.frame_energy, std::size_t(Y.cols()));
+    m_row_of.resize(unknowns.size);
+    for(std::size_t u = 0; u < unknowns.size; ++u) m_row_of[u] = u;
     m_anchor_edges.clear();
     m_coupling_edges.clear();
     for(std::size_t k = 0; k < topo.number_of_edges(); ++k) {
@@ -316,10 +350,41 @@ private:
     }
   }
 
-  /// The cubature, fitted on the forces sum_k D_k^T D_k a_s at the snapshots' solutions a_s
-  /// (their frames projected onto the basis), r x 3 per snapshot.
-  void build_cubature(const std::vector<std::vector<Matrix3>>& frames, const std::vector<std::vector<Matrix3>>& rotations,
-                      const Reduced_solve_settings& settings)
+  /// The rows of the frame basis of unknown face u.
+  Eigen::Block<const Rows, Eigen::Dynamic, Eigen::Dynamic, true> basis(std::size_t u) const
+  {
+    return m_U.middleRows(Eigen::Index(3 * m_row_of[u]), 3);
+  }
+
+  /// Keeps the rows of the frame basis that an in-between reads: the faces of the cubature's
+  /// edges and of the anchor edges, and the sampled faces.
+  void keep_rows_needed()
+  {
+    const Mesh_topology& topo = *m_topo;
+    const Frame_unknowns& unknowns = *m_unknowns;
+    std::vector<std::size_t> faces;
+    for(std::size_t k : m_edges_needed) {
+      faces.push_back(topo.edge_left[k]);
+      faces.push_back(topo.edge_right[k]);
+    }
+    faces.insert(faces.end(), m_sampled_faces.begin(), m_sampled_faces.end());
+    std::vector<std::size_t> row_of(unknowns.size, NONE), kept;
+    for(std::size_t f : faces) {
+      const std::size_t u = unknowns.unknown[f];
+      if(u == NONE || row_of[u] != NONE) continue;
+      row_of[u] = kept.size();
+      kept.push_back(u);
+    }
+    Rows rows(Eigen::Index(3 * kept.size()), m_U.cols());
+    for(std::size_t i = 0; i < kept.size(); ++i) rows.middleRows(Eigen::Index(3 * i), 3) = basis(kept[i]);
+    m_U = std::move(rows);
+    m_row_of = std::move(row_of);
+  }
+
+  /// The cubature, fitted on the forces sum_k D_k^T D_k a_s at the solutions a_s of the
+  /// snapshots `training` (their frames, columns of Y, projected onto the basis), r x 3 each.
+  void build_cubature(const Dense_matrix& Y, const std::vector<std::size_t>& training,
+                      const std::vector<std::vector<Matrix3>>& rotations, const Reduced_solve_settings& settings)
   {
     const Mesh_topology& topo = *m_topo;
     const Frame_unknowns& unknowns = *m_unknowns;
@@ -330,28 +395,23 @@ private:
     if(candidates.size() > settings.cubature_candidates) candidates.resize(settings.cubature_candidates);
     std::vector<std::ptrdiff_t> column(topo.number_of_edges(), -1);
     for(std::size_t i = 0; i < candidates.size(); ++i) column[candidates[i]] = std::ptrdiff_t(i);
-    std::vector<std::size_t> training;
-    const std::size_t step = (std::max)(std::size_t(1), frames.size() / (std::max)(std::size_t(1), settings.cubature_snapshots));
-    for(std::size_t s = 0; s < frames.size(); s += step) training.push_back(s);
     const Eigen::Index block = 3 * r;
     Dense_matrix G = Dense_matrix::Zero(block * Eigen::Index(training.size()), Eigen::Index(candidates.size()));
     Eigen::VectorXd total = Eigen::VectorXd::Zero(G.rows());
     Rows X(m_U.rows(), 3);
     for(std::size_t i = 0; i < training.size(); ++i) {
-      const std::size_t s = training[i];
-      for(std::size_t u = 0; u < unknowns.size; ++u)
-        X.middleRows(Eigen::Index(3 * u), 3) = frames[s][unknowns.face_of_unknown[u]].transpose();
+      X = Y.middleCols(Eigen::Index(3 * training[i]), 3);
       const Dense_matrix a = m_U.transpose() * X;
       X = m_U * a;
       Dense_matrix force(r, 3);
       Eigen::Map<Dense_matrix> sum(total.data() + block * Eigen::Index(i), r, 3);
       for(std::size_t k : m_coupling_edges) {
         const std::size_t L = unknowns.unknown[topo.edge_left[k]], R = unknowns.unknown[topo.edge_right[k]];
-        const Matrix3& q = rotations[s][k];
+        const Matrix3& q = rotations[i][k];
         const Matrix3 residual = X.middleRows(Eigen::Index(3 * L), 3) - q.transpose() * X.middleRows(Eigen::Index(3 * R), 3);
         const Matrix3 turned = q * residual;
-        force.noalias() = m_U.middleRows(Eigen::Index(3 * L), 3).transpose() * residual;
-        force.noalias() -= m_U.middleRows(Eigen::Index(3 * R), 3).transpose() * turned;
+        force.noalias() = basis(L).transpose() * residual;
+        force.noalias() -= basis(R).transpose() * turned;
         sum += force;
         if(column[k] >= 0) Eigen::Map<Dense_matrix>(G.col(column[k]).data() + block * Eigen::Index(i), r, 3) = force;
       }
@@ -369,16 +429,43 @@ private:
     m_edges_needed.insert(m_edges_needed.end(), m_anchor_edges.begin(), m_anchor_edges.end());
   }
 
-  void build_target_interpolation(const std::vector<Targets>& targets, const Vertex_solve& vertex_solve,
-                                  const Reduced_solve_settings& settings)
+  /// The targets of faces [first, first + count) of every snapshot, one row per halfedge and
+  /// three columns per snapshot (one per coordinate): F_f d_c, F_f from Y (the identity for an
+  /// anchor face).
+  Dense_matrix target_rows(const Dense_matrix& Y, const std::vector<std::vector<Local_triangle>>& triangles,
+                           std::size_t first, std::size_t count) const
   {
-    const std::size_t nh = 3 * m_topo->number_of_faces();
-    // Three columns per snapshot, one per coordinate: the modes serve the three alike.
-    Dense_matrix S(Eigen::Index(nh), Eigen::Index(3 * targets.size()));
-    for(std::size_t s = 0; s < targets.size(); ++s)
-      for(std::size_t h = 0; h < nh; ++h) S.block<1, 3>(Eigen::Index(h), Eigen::Index(3 * s)) = targets[s][h].transpose();
-    const Dense_matrix W = pod_modes(S, 1e-20, settings.target_modes);
-    S.resize(0, 0);
+    const Frame_unknowns& unknowns = *m_unknowns;
+    Dense_matrix S(Eigen::Index(3 * count), Eigen::Index(3 * triangles.size()));
+    for(std::size_t s = 0; s < triangles.size(); ++s)
+      for(std::size_t i = 0; i < count; ++i) {
+        const std::size_t f = first + i, u = unknowns.unknown[f];
+        const Matrix3 F = u == NONE ? Matrix3::Identity()
+                                    : Matrix3(Y.block<3, 3>(Eigen::Index(3 * u), Eigen::Index(3 * s)).transpose());
+        for(int c = 0; c < 3; ++c)
+          S.block<1, 3>(Eigen::Index(3 * i + c), Eigen::Index(3 * s)) = (F * triangles[s][f].d(c)).transpose();
+      }
+    return S;
+  }
+
+  /// The POD of the targets, in blocks of faces (the targets of all faces are never held), and
+  /// their DEIM.
+  void build_target_interpolation(const Dense_matrix& Y, const std::vector<std::vector<Local_triangle>>& triangles,
+                                  const Vertex_solve& vertex_solve, const Reduced_solve_settings& settings)
+  {
+    const std::size_t nf = m_topo->number_of_faces(), nh = 3 * nf, block = 4096;
+    const Eigen::Index columns = Eigen::Index(3 * triangles.size());
+    Dense_matrix gram = Dense_matrix::Zero(columns, columns);
+    for(std::size_t first = 0; first < nf; first += block) {
+      const Dense_matrix S = target_rows(Y, triangles, first, (std::min)(block, nf - first));
+      gram.selfadjointView<Eigen::Lower>().rankUpdate(S.transpose());
+    }
+    const Dense_matrix coefficients = pod_coefficients(gram, 1e-20, settings.target_modes);
+    Dense_matrix W(Eigen::Index(nh), coefficients.cols());
+    for(std::size_t first = 0; first < nf; first += block) {
+      const std::size_t count = (std::min)(block, nf - first);
+      W.middleRows(Eigen::Index(3 * first), Eigen::Index(3 * count)) = target_rows(Y, triangles, first, count) * coefficients;
+    }
     const std::vector<std::size_t> picked = deim_groups(W, 3);
     m_sampled_faces = picked;
     Dense_matrix rows(Eigen::Index(3 * picked.size()), W.cols());
@@ -422,7 +509,8 @@ private:
 
   const Mesh_topology* m_topo = nullptr;
   const Frame_unknowns* m_unknowns = nullptr;
-  Rows m_U; // frame basis, 3 rows per unknown face
+  Rows m_U;                        // frame basis: 3 rows per unknown face, those an in-between reads once built
+  std::vector<std::size_t> m_row_of; // per unknown face: its rows in m_U (of 3), NONE if not kept
   std::vector<std::size_t> m_coupling_edges, m_anchor_edges, m_cubature_edges, m_edges_needed, m_sampled_faces;
   std::vector<double> m_root_weights; // square roots of the cubature's weights
   double m_cubature_residual = 0.;

@@ -19,7 +19,7 @@
 // in-betweens: its time over the mean full in-between of the test weights).
 //
 // Usage: reduced_solve_study [--quick | --large] [--keys K] [--random N] [--midpoints] [--sparse A]
-//                            [--tests N]
+//                            [--tests N] [--sweeps]
 //                            [--cubature-edges N] [--cubature-candidates N] [--cubature-snapshots N]
 //                            [--target-modes N] [--frame-energy E]
 //                            [--data DIR] [--real-only cactus|leaf]
@@ -28,7 +28,9 @@
 //   reduced_many_keys), 8 and 16 key-frames, 50 test weights, and the real key-frames of the
 //   directory of --data (default <source>/../shared/data) where it has them: the GOAST cactus
 //   (K = 6) and the leaf (K = 4); --real-only runs one of them alone. --large: 100 000 faces
-//   (n_around 100, n_along 500), 8 key-frames, 5 test weights.
+//   (n_around 100, n_along 500), 8 key-frames, 5 test weights. For each case it also prints the
+//   deviation at the key-frames' own weights and, with --sweeps, the largest step along two lines
+//   of 1 001 weights against its neighbours' (continuity).
 
 #include "program_support.h"
 #include "reduced_solve.h"
@@ -63,7 +65,8 @@ using I::Vector3;
 struct Settings
 {
   bool quick = false;
-  bool large = false; // 100 000 faces (n_around 100, n_along 500), 8 key-frames, 5 test weights
+  bool large = false;
+  bool sweeps = false; // the continuity sweeps // 100 000 faces (n_around 100, n_along 500), 8 key-frames, 5 test weights
   std::vector<std::size_t> keys{8, 16};
   std::size_t random = 0;             // random snapshots; 0: 4K + 16
   bool midpoints = false;             // snapshots at the midpoints of every pair of key-frames
@@ -254,8 +257,6 @@ std::vector<Mesh> articulated_key_frames(std::size_t K, std::size_t n_around, st
 Case_result run_case(const std::string& name, const std::vector<Mesh>& keys, const Settings& settings)
 {
   const std::size_t K = keys.size();
-  Interpolation full(keys[0]);
-  for(const Mesh& key : keys) full.add_key_frame(key);
   Canonical_solve canonical(keys);
   const std::size_t nf = canonical.topo.number_of_faces();
   const double diagonal = I::bounding_box_diagonal(canonical.poses[0].positions);
@@ -275,41 +276,39 @@ Case_result run_case(const std::string& name, const std::vector<Mesh>& keys, con
   const std::size_t random = settings.random > 0 ? settings.random : 4 * K + 16;
   for(std::size_t i = 0; i < random; ++i)
     weights.push_back(random_hull_weights(K, rng, i % 2 == 0 ? 1. : settings.sparse_concentration));
-  auto start = std::chrono::steady_clock::now();
-  std::vector<std::vector<Matrix3>> frames, rotations;
-  std::vector<ISI_bench::Reduced_solve::Targets> targets;
+  // The snapshots, solved as the build asks for them (it keeps what it needs of them).
   std::size_t solves = 0;
-  for(std::size_t s = 0; s < weights.size(); ++s) {
+  double snapshot_seconds = 0.;
+  const auto snapshot = [&](std::size_t s, ISI_bench::Reduced_solve::Snapshot& out) {
+    const auto snapshot_start = std::chrono::steady_clock::now();
     const std::vector<double>& w = weights[s];
     // A key-frame needs no solve: the full one reproduces it, its frames those of its faces.
     const std::size_t key = s < first_random ? std::size_t(std::find(w.begin(), w.end(), 1.) - w.begin()) : K;
     if(key < K) {
       canonical.blend(w);
-      frames.push_back(canonical.key_frames(key));
+      out.frames = canonical.key_frames(key);
     } else {
       canonical.solve(w);
-      frames.push_back(canonical.reconstructor.frames());
+      out.frames = canonical.reconstructor.frames();
       ++solves;
     }
-    rotations.push_back(canonical.Q);
-    ISI_bench::Reduced_solve::Targets t(3 * nf);
-    for(std::size_t f = 0; f < nf; ++f)
-      for(int c = 0; c < 3; ++c) t[3 * f + c] = frames.back()[f] * canonical.triangles[f].d(c);
-    targets.push_back(std::move(t));
-  }
-  const double snapshot_seconds = seconds_since(start);
-  start = std::chrono::steady_clock::now();
+    out.rotations = canonical.Q;
+    out.triangles = canonical.triangles;
+    snapshot_seconds += seconds_since(snapshot_start);
+  };
+  const auto start_build = std::chrono::steady_clock::now();
   ISI_bench::Reduced_solve reduced;
-  reduced.build(canonical.topo, canonical.unknowns, canonical.poses, frames, rotations, targets,
+  reduced.build(canonical.topo, canonical.unknowns, canonical.poses, weights.size(), snapshot,
                 [&](const ISI_bench::Reduced_solve::Targets& t, Positions& P) {
                   P.setZero(3, Eigen::Index(canonical.topo.number_of_vertices));
                   canonical.vertex_system.solve_targets(t, canonical.anchor_positions, P);
                 },
                 settings.reduced);
-  const double build_seconds = seconds_since(start);
-  frames.clear();
-  rotations.clear();
-  targets.clear();
+  const double build_seconds = seconds_since(start_build) - snapshot_seconds;
+  // The process so far: the key-frames, one set-up and the build (the public class comes after).
+  const long build_peak_kb = ISI_bench::status_kb("VmHWM:");
+  Interpolation full(keys[0]);
+  for(const Mesh& key : keys) full.add_key_frame(key);
 
   // Test weights: full in-betweens of the public class against the reduced ones.
   std::mt19937 test_rng(7);
@@ -320,7 +319,7 @@ Case_result run_case(const std::string& name, const std::vector<Mesh>& keys, con
   Local_blend local(canonical, reduced);
   for(std::size_t t = 0; t < settings.tests; ++t) {
     const std::vector<double> w = random_hull_weights(K, test_rng);
-    start = std::chrono::steady_clock::now();
+    auto start = std::chrono::steady_clock::now();
     full.blend(w, output);
     full_seconds += seconds_since(start);
     const Positions reference = isi_support::read_positions(output);
@@ -337,17 +336,57 @@ Case_result run_case(const std::string& name, const std::vector<Mesh>& keys, con
     result.mean_rms += rms / double(settings.tests);
     if(rms > 1e-3 || max > 5e-3) ++result.beyond_target;
   }
+  // At the key-frames' own weights (the library's model would add each key-frame's residual,
+  // faded in near it, to be exact there: this is its size).
+  double at_keys = 0.;
+  for(std::size_t i = 0; i < K; ++i) {
+    std::vector<double> w(K, 0.);
+    w[i] = 1.;
+    local.blend(w);
+    reduced.evaluate(w, [&](std::size_t k) { return local.Q[k]; }, [&](std::size_t f) { return local.triangles[f]; }, P);
+    at_keys = std::max(at_keys, (P - canonical.poses[i].positions).colwise().norm().maxCoeff() / diagonal);
+  }
+  // Continuity: straight lines in weight space (1 001 points each), from the midpoint of key-frames
+  // 0 and 1 to that of 2 and 3 (crossing the inside), and from key-frame 0 to key-frame K - 1
+  // (along an edge of the hull); the largest step against both its neighbours' steps.
+  double worst_ratio = 0.;
+  if(settings.sweeps) {
+    std::vector<std::pair<std::vector<double>, std::vector<double>>> lines(2, {std::vector<double>(K, 0.), std::vector<double>(K, 0.)});
+    lines[0].first[0] = lines[0].first[1] = 0.5;
+    lines[0].second[2 % K] += 0.5;
+    lines[0].second[3 % K] += 0.5;
+    lines[1].first[0] = 1.;
+    lines[1].second[K - 1] = 1.;
+    for(const auto& line : lines) {
+      std::vector<double> steps;
+      Positions previous;
+      for(int j = 0; j <= 1000; ++j) {
+        const double s = j / 1000.;
+        std::vector<double> w(K);
+        for(std::size_t i = 0; i < K; ++i) w[i] = (1. - s) * line.first[i] + s * line.second[i];
+        local.blend(w);
+        reduced.evaluate(w, [&](std::size_t k) { return local.Q[k]; }, [&](std::size_t f) { return local.triangles[f]; }, P);
+        if(j > 0) steps.push_back((P - previous).colwise().norm().maxCoeff());
+        previous = P;
+      }
+      for(std::size_t j = 1; j + 1 < steps.size(); ++j)
+        worst_ratio = std::max(worst_ratio, steps[j] / std::max(steps[j - 1], steps[j + 1]));
+    }
+  }
+  std::printf("%s: at the key-frames' weights, max deviation from the key-frame %.2e of the diagonal", name.c_str(), at_keys);
+  if(settings.sweeps) std::printf("; on 2 lines of 1 001 weights, the largest step is %.3f times its larger neighbour", worst_ratio);
+  std::printf("\n");
   const double n = double(settings.tests);
   const double full_ms = 1e3 * full_seconds / n;
   const double online_ms = 1e3 * (blend_seconds + reduced_seconds) / n;
   std::printf("| %s | %zu | %zu | %zu + %zu | %zu / %zu (%.2g) / %zu | %.1f + %.1f | %.2e | %.2e | %.2e | %zu of %zu | %.1f | "
-              "%.3f + %.3f | %.0f | %.1f |\n",
+              "%.3f + %.3f | %.0f | %.1f | %.0f |\n",
               name.c_str(), K, nf, solves, weights.size() - solves, reduced.number_of_frame_modes(), reduced.number_of_cubature_edges(),
               reduced.cubature_residual(), reduced.number_of_target_modes(),
               1e3 * snapshot_seconds / full_ms,
               1e3 * build_seconds / full_ms, result.mean_rms, result.worst_rms, result.worst_max, result.beyond_target,
               settings.tests, full_ms, 1e3 * blend_seconds / n, 1e3 * reduced_seconds / n,
-              full_ms / online_ms, double(reduced.memory_bytes()) / 1048576.);
+              full_ms / online_ms, double(reduced.memory_bytes()) / 1048576., double(build_peak_kb) / 1024.);
   std::fflush(stdout);
   return result;
 }
@@ -366,6 +405,7 @@ int main(int argc, char** argv)
       };
       if(a == "--quick") settings.quick = true;
       else if(a == "--large") settings.large = true;
+      else if(a == "--sweeps") settings.sweeps = true;
       else if(a == "--keys") settings.keys = {std::stoul(value())};
       else if(a == "--real-only") { settings.keys.clear(); settings.only = value(); }
       else if(a == "--data") settings.data_dir = value();
@@ -399,8 +439,8 @@ int main(int argc, char** argv)
   }
   std::printf("| case | K | faces | snapshots: solved + key-frames | frame modes / cubature edges (its residual) / target modes | "
               "precompute (full in-betweens): snapshots + the rest | mean rms | worst rms | worst max | beyond "
-              "target | full in-between (ms) | reduced (ms): blend + solve and placement | speed-up | model (MB) |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+              "target | full in-between (ms) | reduced (ms): blend + solve and placement | speed-up | model (MB) | peak after the build (MB) |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   bool within = true;
   for(std::size_t K : settings.keys) {
     const Case_result r =
