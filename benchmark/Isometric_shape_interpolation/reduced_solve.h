@@ -261,9 +261,16 @@ public:
     std::size_t covariances = 0;
     for(const auto& per_key : m_key_covariances)
       for(const Dense_matrix& D : per_key) covariances += std::size_t(D.size());
-    return 8 * (std::size_t(m_U.size() + m_Zt.size() + m_target_fit.size()) + covariances + m_row_of.size()) +
+    std::size_t residuals = 0;
+    for(const Positions& r : m_key_residuals) residuals += std::size_t(r.size());
+    return 8 * (std::size_t(m_U.size() + m_Zt.size() + m_target_fit.size()) + covariances + residuals + m_row_of.size()) +
            m_cubature_edges.size() * (sizeof(std::size_t) + sizeof(double));
   }
+
+  /// Makes the in-betweens exact at the key-frames: `residuals[i]`, key-frame i less this
+  /// solve's in-between at its weights, is added faded in as w_i goes from 1/2 to 1
+  /// (smoothstep): continuous, and at most one key-frame's at any weights (pass it empty to drop).
+  void set_key_frame_residuals(std::vector<Positions> residuals) { m_key_residuals = std::move(residuals); }
 
   /// The positions of the in-between of `weights`, placed, whose relative rotations are
   /// `rotation_of(k)` (asked for the edges_needed() only) and whose local triangles are
@@ -325,12 +332,17 @@ public:
       const Dense_matrix placed = rotation[0] * e.transpose(); // 3 x modes
       P.noalias() = placed * m_Zt;
       P.colwise() += offset[0];
-      return;
+    } else {
+      P.noalias() = e.transpose() * m_Zt;
+      for(std::size_t c = 0; c < nc; ++c)
+        for(std::size_t v : topo.component_vertices[c])
+          P.col(Eigen::Index(v)) = rotation[c] * P.col(Eigen::Index(v)) + offset[c];
     }
-    P.noalias() = e.transpose() * m_Zt;
-    for(std::size_t c = 0; c < nc; ++c)
-      for(std::size_t v : topo.component_vertices[c])
-        P.col(Eigen::Index(v)) = rotation[c] * P.col(Eigen::Index(v)) + offset[c];
+    for(std::size_t i = 0; i < m_key_residuals.size(); ++i)
+      if(weights[i] > 0.5) {
+        const double x = (std::min)(1., 2. * weights[i] - 1.);
+        P += (x * x * (3. - 2. * x)) * m_key_residuals[i];
+      }
   }
 
 private:
@@ -519,6 +531,7 @@ private:
   const std::vector<Key_frame_pose>* m_keys = nullptr;
   std::vector<Eigen::VectorXd> m_mode_centroids;          // per component
   std::vector<std::vector<Dense_matrix>> m_key_covariances; // per component and key-frame
+  std::vector<Positions> m_key_residuals;                  // per key-frame, or none
 };
 
 } // namespace ISI_bench

@@ -23,8 +23,9 @@
 //                            [--cubature-edges N] [--cubature-candidates N] [--cubature-snapshots N]
 //                            [--target-modes N] [--frame-energy E]
 //                            [--data DIR] [--real-only cactus|leaf]
-//   --quick: 1 728 faces, 8 key-frames, 10 test weights; it fails (exit 1) if a test weight is
-//   beyond rms 1e-3 or max 5e-3 of the diagonal. Otherwise 19 200 faces (the cases of
+//   --quick: 1 728 faces, 8 key-frames, 10 test weights and the sweeps; it fails (exit 1) if a
+//   test weight is beyond rms 1e-3 or max 5e-3 of the diagonal, a key-frame is not reproduced
+//   to 1e-12 of it, or a step of the sweeps is more than 3 times its larger neighbour. Otherwise 19 200 faces (the cases of
 //   reduced_many_keys), 8 and 16 key-frames, 50 test weights, and the real key-frames of the
 //   directory of --data (default <source>/../shared/data) where it has them: the GOAST cactus
 //   (K = 6) and the leaf (K = 4); --real-only runs one of them alone. --large: 100 000 faces
@@ -243,6 +244,8 @@ struct Case_result
 {
   double worst_rms = 0., worst_max = 0., mean_rms = 0.;
   std::size_t beyond_target = 0;
+  double at_key_frames = 0.;   // the largest deviation at a key-frame's weights (with the residuals)
+  double largest_step_ratio = 0.; // of the sweeps, if run
 };
 
 std::vector<Mesh> articulated_key_frames(std::size_t K, std::size_t n_around, std::size_t n_along)
@@ -317,6 +320,29 @@ Case_result run_case(const std::string& name, const std::vector<Mesh>& keys, con
   Positions P;
   Mesh output = keys[0];
   Local_blend local(canonical, reduced);
+  const auto evaluate = [&](const std::vector<double>& w, Positions& out) {
+    local.blend(w);
+    reduced.evaluate(w, [&](std::size_t k) { return local.Q[k]; }, [&](std::size_t f) { return local.triangles[f]; }, out);
+  };
+  // Exact at the key-frames: their residuals, faded in near them (the deviation there before).
+  double at_keys = 0., at_keys_after = 0.;
+  {
+    std::vector<Positions> residuals(K);
+    for(std::size_t i = 0; i < K; ++i) {
+      std::vector<double> w(K, 0.);
+      w[i] = 1.;
+      evaluate(w, P);
+      residuals[i] = canonical.poses[i].positions - P;
+      at_keys = std::max(at_keys, residuals[i].colwise().norm().maxCoeff() / diagonal);
+    }
+    reduced.set_key_frame_residuals(std::move(residuals));
+    for(std::size_t i = 0; i < K; ++i) {
+      std::vector<double> w(K, 0.);
+      w[i] = 1.;
+      evaluate(w, P);
+      at_keys_after = std::max(at_keys_after, (P - canonical.poses[i].positions).colwise().norm().maxCoeff() / diagonal);
+    }
+  }
   for(std::size_t t = 0; t < settings.tests; ++t) {
     const std::vector<double> w = random_hull_weights(K, test_rng);
     auto start = std::chrono::steady_clock::now();
@@ -336,16 +362,7 @@ Case_result run_case(const std::string& name, const std::vector<Mesh>& keys, con
     result.mean_rms += rms / double(settings.tests);
     if(rms > 1e-3 || max > 5e-3) ++result.beyond_target;
   }
-  // At the key-frames' own weights (the library's model would add each key-frame's residual,
-  // faded in near it, to be exact there: this is its size).
-  double at_keys = 0.;
-  for(std::size_t i = 0; i < K; ++i) {
-    std::vector<double> w(K, 0.);
-    w[i] = 1.;
-    local.blend(w);
-    reduced.evaluate(w, [&](std::size_t k) { return local.Q[k]; }, [&](std::size_t f) { return local.triangles[f]; }, P);
-    at_keys = std::max(at_keys, (P - canonical.poses[i].positions).colwise().norm().maxCoeff() / diagonal);
-  }
+
   // Continuity: straight lines in weight space (1 001 points each), from the midpoint of key-frames
   // 0 and 1 to that of 2 and 3 (crossing the inside), and from key-frame 0 to key-frame K - 1
   // (along an edge of the hull); the largest step against both its neighbours' steps.
@@ -364,8 +381,7 @@ Case_result run_case(const std::string& name, const std::vector<Mesh>& keys, con
         const double s = j / 1000.;
         std::vector<double> w(K);
         for(std::size_t i = 0; i < K; ++i) w[i] = (1. - s) * line.first[i] + s * line.second[i];
-        local.blend(w);
-        reduced.evaluate(w, [&](std::size_t k) { return local.Q[k]; }, [&](std::size_t f) { return local.triangles[f]; }, P);
+        evaluate(w, P);
         if(j > 0) steps.push_back((P - previous).colwise().norm().maxCoeff());
         previous = P;
       }
@@ -373,7 +389,10 @@ Case_result run_case(const std::string& name, const std::vector<Mesh>& keys, con
         worst_ratio = std::max(worst_ratio, steps[j] / std::max(steps[j - 1], steps[j + 1]));
     }
   }
-  std::printf("%s: at the key-frames' weights, max deviation from the key-frame %.2e of the diagonal", name.c_str(), at_keys);
+  result.at_key_frames = at_keys_after;
+  result.largest_step_ratio = worst_ratio;
+  std::printf("%s: at the key-frames' weights, max deviation from the key-frame %.2e of the diagonal without their "
+              "residuals, %.2e with them", name.c_str(), at_keys, at_keys_after);
   if(settings.sweeps) std::printf("; on 2 lines of 1 001 weights, the largest step is %.3f times its larger neighbour", worst_ratio);
   std::printf("\n");
   const double n = double(settings.tests);
@@ -430,6 +449,7 @@ int main(int argc, char** argv)
     n_along = 72;
     if(settings.keys.size() > 1) settings.keys = {8};
     settings.tests = std::min<std::size_t>(settings.tests, 10);
+    settings.sweeps = true;
   } else if(settings.large) {
     n_around = 100;
     n_along = 500;
@@ -445,7 +465,7 @@ int main(int argc, char** argv)
   for(std::size_t K : settings.keys) {
     const Case_result r =
       run_case("articulated" + std::to_string(K), articulated_key_frames(K, n_around, n_along), settings);
-    within = within && r.beyond_target == 0;
+    within = within && r.beyond_target == 0 && r.at_key_frames <= 1e-12 && r.largest_step_ratio <= 3.;
   }
   if(!settings.quick) {
     const std::vector<std::pair<std::string, std::vector<std::string>>> real = {
@@ -463,7 +483,8 @@ int main(int argc, char** argv)
   }
   std::printf("peak memory (VmHWM) %ld MB\n", ISI_bench::status_kb("VmHWM:") / 1024);
   if(settings.quick && !within) {
-    std::cerr << "reduced_solve_study: a test weight is beyond the targets\n";
+    std::cerr << "reduced_solve_study: a test weight is beyond the targets, a key-frame is not reproduced to 1e-12 "
+                 "or a step of the sweeps is more than 3 times its neighbours\n";
     return 1;
   }
   return 0;
