@@ -192,57 +192,58 @@ class Reduced_solve
 {
   // Row major: a face's three rows are contiguous, and the products per edge read them.
   typedef Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> Rows;
+  // The snapshots' frames while it builds, in single precision: the largest matrix of the build.
+  typedef Eigen::MatrixXf Frames;
 
 public:
-  /// A solved snapshot: the canonical frames of every face, the relative rotations of every
-  /// edge, the local triangles of every face.
-  struct Snapshot
-  {
-    std::vector<Matrix3> frames, rotations;
-    std::vector<Local_triangle> triangles;
-  };
-  /// Fills snapshot s (of 0 ... n - 1), asked for once each, in order.
-  typedef std::function<void(std::size_t, Snapshot&)> Snapshot_source;
+  /// Solves snapshot s (of 0 ... n - 1) into the canonical frames of every face; asked for once
+  /// each, in order.
+  typedef std::function<void(std::size_t, std::vector<Matrix3>&)> Snapshot_source;
+  /// The relative rotations of every edge at snapshot s's weights (they cost a blend: asked for
+  /// again, for the cubature's snapshots, rather than kept).
+  typedef std::function<void(std::size_t, std::vector<Matrix3>&)> Rotation_source;
+  /// The local triangles of faces [first, first + count) at snapshot s's weights (they cost a
+  /// blend of their edges: asked for again rather than kept).
+  typedef std::function<void(std::size_t s, std::size_t first, std::size_t count, std::vector<Local_triangle>&)>
+    Triangle_source;
   /// The halfedge targets of a shape: per face f and corner c, the target of p_{c+1} - p_c.
   typedef std::vector<Vector3> Targets;
   /// Solves the vertex system for the halfedge targets given, anchor vertices at the origin.
   typedef std::function<void(const Targets&, Positions&)> Vertex_solve;
 
-  /// Builds from the `n` snapshots of `source`; `keys`: the key-frames, onto which in-betweens
-  /// are placed as the full solve places them. What it keeps of the snapshots while it builds:
-  /// their frames (in the matrix of the POD), their local triangles, and the rotations of the
-  /// cubature's snapshots.
+  /// Builds from the `n` snapshots of `source` (their rotations and triangles from `rotations`
+  /// and `triangles`); `keys`: the key-frames, onto which in-betweens are placed as the full
+  /// solve places them. What it keeps of the snapshots while it builds: their frames, in single
+  /// precision (the matrix of the POD).
   void build(const Mesh_topology& topo, const Frame_unknowns& unknowns, const std::vector<Key_frame_pose>& keys,
-             std::size_t n, const Snapshot_source& source, const Vertex_solve& vertex_solve,
-             const Reduced_solve_settings& settings)
+             std::size_t n, const Snapshot_source& source, const Rotation_source& rotations,
+             const Triangle_source& triangles, const Vertex_solve& vertex_solve, const Reduced_solve_settings& settings)
   {
     m_topo = &topo;
     m_unknowns = &unknowns;
     m_keys = &keys;
     const std::size_t step = (std::max)(std::size_t(1), n / (std::max)(std::size_t(1), settings.cubature_snapshots));
-    Dense_matrix Y(Eigen::Index(3 * unknowns.size), Eigen::Index(3 * n)); // the frame unknowns, 3 columns each
-    std::vector<std::vector<Local_triangle>> triangles(n);
-    std::vector<std::size_t> training;
-    std::vector<std::vector<Matrix3>> training_rotations;
-    Snapshot snapshot;
+    Frames Y(Eigen::Index(3 * unknowns.size), Eigen::Index(3 * n)); // the frame unknowns, 3 columns each
+    std::vector<Matrix3> frames;
     for(std::size_t s = 0; s < n; ++s) {
-      source(s, snapshot);
+      source(s, frames);
       for(std::size_t u = 0; u < unknowns.size; ++u)
-        Y.block<3, 3>(Eigen::Index(3 * u), Eigen::Index(3 * s)) = snapshot.frames[unknowns.face_of_unknown[u]].transpose();
-      triangles[s] = std::move(snapshot.triangles);
-      if(s % step == 0 && training.size() < settings.cubature_snapshots) {
-        training.push_back(s);
-        training_rotations.push_back(std::move(snapshot.rotations));
-      }
+        Y.block<3, 3>(Eigen::Index(3 * u), Eigen::Index(3 * s)) = frames[unknowns.face_of_unknown[u]].transpose().cast<float>();
     }
-    snapshot = Snapshot();
-    m_U = pod_modes(Y, settings.frame_energy, std::size_t(Y.cols()));
-    find_anchor_edges();
-    build_cubature(Y, training, training_rotations, settings);
-    training_rotations.clear();
+    frames = std::vector<Matrix3>();
+    // In this order, so that the largest matrices are not all held at once: the targets' modes
+    // (with Y), the frame basis (with Y), then the cubature (with the basis, without Y).
     build_target_interpolation(Y, triangles, vertex_solve, settings);
+    build_frame_basis(Y, settings);
+    std::vector<std::size_t> training;
+    std::vector<Dense_matrix> solutions; // the training snapshots' frames projected on the basis
+    for(std::size_t s = 0; s < n && training.size() < settings.cubature_snapshots; s += step) {
+      training.push_back(s);
+      solutions.push_back(m_U.transpose() * Y.middleCols(Eigen::Index(3 * s), 3).cast<double>());
+    }
     Y.resize(0, 0);
-    triangles.clear();
+    find_anchor_edges();
+    build_cubature(training, solutions, rotations, settings);
     build_placement();
     keep_rows_needed();
   }
@@ -346,6 +347,24 @@ public:
   }
 
 private:
+  /// The frame basis: the POD of Y, its Gram matrix and the basis itself computed in double
+  /// over blocks of rows (the basis written in place, without a copy).
+  void build_frame_basis(const Frames& Y, const Reduced_solve_settings& settings)
+  {
+    const Eigen::Index rows = Y.rows(), block = 12288;
+    Dense_matrix gram = Dense_matrix::Zero(Y.cols(), Y.cols());
+    for(Eigen::Index first = 0; first < rows; first += block) {
+      const Dense_matrix part = Y.middleRows(first, (std::min)(block, rows - first)).cast<double>();
+      gram.selfadjointView<Eigen::Lower>().rankUpdate(part.transpose());
+    }
+    const Dense_matrix coefficients = pod_coefficients(gram, settings.frame_energy, std::size_t(Y.cols()));
+    m_U.resize(rows, coefficients.cols());
+    for(Eigen::Index first = 0; first < rows; first += block) {
+      const Eigen::Index count = (std::min)(block, rows - first);
+      m_U.middleRows(first, count).noalias() = Y.middleRows(first, count).cast<double>() * coefficients;
+    }
+  }
+
   void find_anchor_edges()
   {
     const Mesh_topology& topo = *m_topo;
@@ -393,10 +412,10 @@ private:
     m_row_of = std::move(row_of);
   }
 
-  /// The cubature, fitted on the forces sum_k D_k^T D_k a_s at the solutions a_s of the
-  /// snapshots `training` (their frames, columns of Y, projected onto the basis), r x 3 each.
-  void build_cubature(const Dense_matrix& Y, const std::vector<std::size_t>& training,
-                      const std::vector<std::vector<Matrix3>>& rotations, const Reduced_solve_settings& settings)
+  /// The cubature, fitted on the forces sum_k D_k^T D_k a_s at the solutions a_s (r x 3) of the
+  /// snapshots `training`, their frames projected onto the basis.
+  void build_cubature(const std::vector<std::size_t>& training, const std::vector<Dense_matrix>& solutions,
+                      const Rotation_source& rotations, const Reduced_solve_settings& settings)
   {
     const Mesh_topology& topo = *m_topo;
     const Frame_unknowns& unknowns = *m_unknowns;
@@ -411,15 +430,15 @@ private:
     Dense_matrix G = Dense_matrix::Zero(block * Eigen::Index(training.size()), Eigen::Index(candidates.size()));
     Eigen::VectorXd total = Eigen::VectorXd::Zero(G.rows());
     Rows X(m_U.rows(), 3);
+    std::vector<Matrix3> Q;
     for(std::size_t i = 0; i < training.size(); ++i) {
-      X = Y.middleCols(Eigen::Index(3 * training[i]), 3);
-      const Dense_matrix a = m_U.transpose() * X;
-      X = m_U * a;
+      rotations(training[i], Q);
+      X = m_U * solutions[i];
       Dense_matrix force(r, 3);
       Eigen::Map<Dense_matrix> sum(total.data() + block * Eigen::Index(i), r, 3);
       for(std::size_t k : m_coupling_edges) {
         const std::size_t L = unknowns.unknown[topo.edge_left[k]], R = unknowns.unknown[topo.edge_right[k]];
-        const Matrix3& q = rotations[i][k];
+        const Matrix3& q = Q[k];
         const Matrix3 residual = X.middleRows(Eigen::Index(3 * L), 3) - q.transpose() * X.middleRows(Eigen::Index(3 * R), 3);
         const Matrix3 turned = q * residual;
         force.noalias() = basis(L).transpose() * residual;
@@ -444,29 +463,32 @@ private:
   /// The targets of faces [first, first + count) of every snapshot, one row per halfedge and
   /// three columns per snapshot (one per coordinate): F_f d_c, F_f from Y (the identity for an
   /// anchor face).
-  Dense_matrix target_rows(const Dense_matrix& Y, const std::vector<std::vector<Local_triangle>>& triangles,
-                           std::size_t first, std::size_t count) const
+  Dense_matrix target_rows(const Frames& Y, const Triangle_source& triangles, std::size_t first, std::size_t count) const
   {
     const Frame_unknowns& unknowns = *m_unknowns;
-    Dense_matrix S(Eigen::Index(3 * count), Eigen::Index(3 * triangles.size()));
-    for(std::size_t s = 0; s < triangles.size(); ++s)
+    const std::size_t n = std::size_t(Y.cols()) / 3;
+    Dense_matrix S(Eigen::Index(3 * count), Eigen::Index(3 * n));
+    std::vector<Local_triangle> block;
+    for(std::size_t s = 0; s < n; ++s) {
+      triangles(s, first, count, block);
       for(std::size_t i = 0; i < count; ++i) {
         const std::size_t f = first + i, u = unknowns.unknown[f];
         const Matrix3 F = u == NONE ? Matrix3::Identity()
-                                    : Matrix3(Y.block<3, 3>(Eigen::Index(3 * u), Eigen::Index(3 * s)).transpose());
+                                    : Matrix3(Y.block<3, 3>(Eigen::Index(3 * u), Eigen::Index(3 * s)).transpose().cast<double>());
         for(int c = 0; c < 3; ++c)
-          S.block<1, 3>(Eigen::Index(3 * i + c), Eigen::Index(3 * s)) = (F * triangles[s][f].d(c)).transpose();
+          S.block<1, 3>(Eigen::Index(3 * i + c), Eigen::Index(3 * s)) = (F * block[i].d(c)).transpose();
       }
+    }
     return S;
   }
 
   /// The POD of the targets, in blocks of faces (the targets of all faces are never held), and
   /// their DEIM.
-  void build_target_interpolation(const Dense_matrix& Y, const std::vector<std::vector<Local_triangle>>& triangles,
-                                  const Vertex_solve& vertex_solve, const Reduced_solve_settings& settings)
+  void build_target_interpolation(const Frames& Y, const Triangle_source& triangles, const Vertex_solve& vertex_solve,
+                                  const Reduced_solve_settings& settings)
   {
     const std::size_t nf = m_topo->number_of_faces(), nh = 3 * nf, block = 4096;
-    const Eigen::Index columns = Eigen::Index(3 * triangles.size());
+    const Eigen::Index columns = Y.cols();
     Dense_matrix gram = Dense_matrix::Zero(columns, columns);
     for(std::size_t first = 0; first < nf; first += block) {
       const Dense_matrix S = target_rows(Y, triangles, first, (std::min)(block, nf - first));

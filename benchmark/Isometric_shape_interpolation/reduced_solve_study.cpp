@@ -29,7 +29,8 @@
 //   reduced_many_keys), 8 and 16 key-frames, 50 test weights, and the real key-frames of the
 //   directory of --data (default <source>/../shared/data) where it has them: the GOAST cactus
 //   (K = 6) and the leaf (K = 4); --real-only runs one of them alone. --large: 100 000 faces
-//   (n_around 100, n_along 500), 8 key-frames, 5 test weights. For each case it also prints the
+//   (n_around 100, n_along 500), 8 key-frames, 5 test weights, and the peak memory of one full
+//   in-between in a fresh process (this program re-run). For each case it also prints the
 //   deviation at the key-frames' own weights and, with --sweeps, the largest step along two lines
 //   of 1 001 weights against its neighbours' (continuity).
 
@@ -282,26 +283,38 @@ Case_result run_case(const std::string& name, const std::vector<Mesh>& keys, con
   // The snapshots, solved as the build asks for them (it keeps what it needs of them).
   std::size_t solves = 0;
   double snapshot_seconds = 0.;
-  const auto snapshot = [&](std::size_t s, ISI_bench::Reduced_solve::Snapshot& out) {
+  const auto snapshot = [&](std::size_t s, std::vector<Matrix3>& frames) {
     const auto snapshot_start = std::chrono::steady_clock::now();
     const std::vector<double>& w = weights[s];
     // A key-frame needs no solve: the full one reproduces it, its frames those of its faces.
     const std::size_t key = s < first_random ? std::size_t(std::find(w.begin(), w.end(), 1.) - w.begin()) : K;
     if(key < K) {
-      canonical.blend(w);
-      out.frames = canonical.key_frames(key);
+      frames = canonical.key_frames(key);
     } else {
       canonical.solve(w);
-      out.frames = canonical.reconstructor.frames();
+      frames = canonical.reconstructor.frames();
       ++solves;
     }
-    out.rotations = canonical.Q;
-    out.triangles = canonical.triangles;
     snapshot_seconds += seconds_since(snapshot_start);
+  };
+  const auto rotations = [&](std::size_t s, std::vector<Matrix3>& Q) {
+    canonical.blend(weights[s]);
+    Q = canonical.Q;
+  };
+  // The triangles of a block of faces at a snapshot's weights: a blend of their edges' lengths.
+  const auto triangles = [&](std::size_t s, std::size_t first, std::size_t count, std::vector<I::Local_triangle>& out) {
+    const I::Mesh_topology& topo = canonical.topo;
+    out.resize(count);
+    for(std::size_t i = 0; i < count; ++i) {
+      const auto& fe = topo.face_edges[first + i];
+      double l[3], theta, phi;
+      for(int c = 0; c < 3; ++c) I::blend_edge(canonical.coordinates, fe[c], true, weights[s].data(), false, l[c], theta, phi);
+      I::lay_out_triangle(l[0], l[1], l[2], canonical.clamping, out[i]);
+    }
   };
   const auto start_build = std::chrono::steady_clock::now();
   ISI_bench::Reduced_solve reduced;
-  reduced.build(canonical.topo, canonical.unknowns, canonical.poses, weights.size(), snapshot,
+  reduced.build(canonical.topo, canonical.unknowns, canonical.poses, weights.size(), snapshot, rotations, triangles,
                 [&](const ISI_bench::Reduced_solve::Targets& t, Positions& P) {
                   P.setZero(3, Eigen::Index(canonical.topo.number_of_vertices));
                   canonical.vertex_system.solve_targets(t, canonical.anchor_positions, P);
@@ -412,8 +425,37 @@ Case_result run_case(const std::string& name, const std::vector<Mesh>& keys, con
 
 } // namespace
 
+/// The baseline of the memory: in a fresh process (this program, re-run with a hidden flag), the
+/// key-frames, the public class and one full in-between at the midpoint of key-frames 0 and 1
+/// (whose frames take the direct solve, as some snapshots do); its VmHWM in MB, -1 on failure.
+long full_solve_peak_mb(const char* program, std::size_t n_around, std::size_t n_along, std::size_t K)
+{
+  const std::string command = std::string(program) + " --full-peak-probe " + std::to_string(n_around) + " " +
+                              std::to_string(n_along) + " " + std::to_string(K);
+  FILE* pipe = popen(command.c_str(), "r");
+  if(pipe == nullptr) return -1;
+  long mb = -1;
+  if(std::fscanf(pipe, "%ld", &mb) != 1) mb = -1;
+  return pclose(pipe) == 0 ? mb : -1;
+}
+
+int full_peak_probe(std::size_t n_around, std::size_t n_along, std::size_t K)
+{
+  const std::vector<Mesh> keys = articulated_key_frames(K, n_around, n_along);
+  Interpolation full(keys[0]);
+  for(const Mesh& key : keys) full.add_key_frame(key);
+  std::vector<double> w(K, 0.);
+  w[0] = w[1] = 0.5;
+  Mesh output = keys[0];
+  full.blend(w, output);
+  std::printf("%ld\n", ISI_bench::status_kb("VmHWM:") / 1024);
+  return 0;
+}
+
 int main(int argc, char** argv)
 {
+  if(argc == 5 && std::string(argv[1]) == "--full-peak-probe")
+    return full_peak_probe(std::stoul(argv[2]), std::stoul(argv[3]), std::stoul(argv[4]));
   Settings settings;
   try {
     for(int i = 1; i < argc; ++i) {
@@ -482,6 +524,9 @@ int main(int argc, char** argv)
     }
   }
   std::printf("peak memory (VmHWM) %ld MB\n", ISI_bench::status_kb("VmHWM:") / 1024);
+  if(settings.large)
+    std::printf("a full in-between's peak memory in a fresh process (the midpoint of key-frames 0 and 1): %ld MB\n",
+                full_solve_peak_mb(argv[0], n_around, n_along, 8));
   if(settings.quick && !within) {
     std::cerr << "reduced_solve_study: a test weight is beyond the targets, a key-frame is not reproduced to 1e-12 "
                  "or a step of the sweeps is more than 3 times its neighbours\n";
