@@ -138,8 +138,8 @@ inline std::vector<std::size_t> nonnegative_least_squares(const Dense_matrix& G,
 }
 
 /// DEIM of the columns of `modes` (orthonormal): the rows where the greedy selection
-/// interpolates each mode in turn, grouped by `group` (an edge's 9 entries, a face's 3
-/// halfedges): returns the groups chosen, in order, without repetition.
+/// interpolates each mode in turn, grouped by `group` consecutive rows (a face's 3 halfedges):
+/// returns the groups chosen, in order, without repetition.
 inline std::vector<std::size_t> deim_groups(const Dense_matrix& modes, std::size_t group)
 {
   std::vector<Eigen::Index> rows;
@@ -178,14 +178,6 @@ inline Dense_matrix pod_coefficients(const Dense_matrix& gram, double energy, st
   for(Eigen::Index j = 0; j < kept; ++j)
     coefficients.col(j) = eigen.eigenvectors().col(n - 1 - j) / std::sqrt(lambda(n - 1 - j));
   return coefficients;
-}
-
-/// The POD modes of the columns of S (see pod_coefficients()).
-inline Dense_matrix pod_modes(const Dense_matrix& S, double energy, std::size_t max_modes)
-{
-  Dense_matrix gram = Dense_matrix::Zero(S.cols(), S.cols());
-  gram.selfadjointView<Eigen::Lower>().rankUpdate(S.transpose());
-  return S * pod_coefficients(gram, energy, max_modes); // one product: the snapshots are read once
 }
 
 class Reduced_solve
@@ -242,8 +234,7 @@ public:
       solutions.push_back(m_U.transpose() * Y.middleCols(Eigen::Index(3 * s), 3).cast<double>());
     }
     Y.resize(0, 0);
-    find_anchor_edges();
-    build_cubature(training, solutions, rotations, settings);
+    build_cubature(training, solutions, rotations, find_coupling_and_anchor_edges(), settings);
     build_placement();
     keep_rows_needed();
   }
@@ -363,22 +354,25 @@ private:
       const Eigen::Index count = (std::min)(block, rows - first);
       m_U.middleRows(first, count).noalias() = Y.middleRows(first, count).cast<double>() * coefficients;
     }
+    m_row_of.resize(m_unknowns->size);
+    for(std::size_t u = 0; u < m_row_of.size(); ++u) m_row_of[u] = u;
   }
 
-  void find_anchor_edges()
+  /// Sets the anchor edges (interior, one face an anchor) and returns the coupling edges (both
+  /// faces unknown).
+  std::vector<std::size_t> find_coupling_and_anchor_edges()
   {
     const Mesh_topology& topo = *m_topo;
     const Frame_unknowns& unknowns = *m_unknowns;
-    m_row_of.resize(unknowns.size);
-    for(std::size_t u = 0; u < unknowns.size; ++u) m_row_of[u] = u;
+    std::vector<std::size_t> coupling;
     m_anchor_edges.clear();
-    m_coupling_edges.clear();
     for(std::size_t k = 0; k < topo.number_of_edges(); ++k) {
       if(topo.is_border_edge(k)) continue;
       const bool left_free = unknowns.unknown[topo.edge_left[k]] != NONE, right_free = unknowns.unknown[topo.edge_right[k]] != NONE;
-      if(left_free && right_free) m_coupling_edges.push_back(k);
+      if(left_free && right_free) coupling.push_back(k);
       else if(left_free || right_free) m_anchor_edges.push_back(k);
     }
+    return coupling;
   }
 
   /// The rows of the frame basis of unknown face u.
@@ -415,12 +409,13 @@ private:
   /// The cubature, fitted on the forces sum_k D_k^T D_k a_s at the solutions a_s (r x 3) of the
   /// snapshots `training`, their frames projected onto the basis.
   void build_cubature(const std::vector<std::size_t>& training, const std::vector<Dense_matrix>& solutions,
-                      const Rotation_source& rotations, const Reduced_solve_settings& settings)
+                      const Rotation_source& rotations, const std::vector<std::size_t>& coupling,
+                      const Reduced_solve_settings& settings)
   {
     const Mesh_topology& topo = *m_topo;
     const Frame_unknowns& unknowns = *m_unknowns;
     const Eigen::Index r = m_U.cols();
-    std::vector<std::size_t> candidates = m_coupling_edges;
+    std::vector<std::size_t> candidates = coupling;
     std::mt19937 random(20261223);
     std::shuffle(candidates.begin(), candidates.end(), random);
     if(candidates.size() > settings.cubature_candidates) candidates.resize(settings.cubature_candidates);
@@ -436,7 +431,7 @@ private:
       X = m_U * solutions[i];
       Dense_matrix force(r, 3);
       Eigen::Map<Dense_matrix> sum(total.data() + block * Eigen::Index(i), r, 3);
-      for(std::size_t k : m_coupling_edges) {
+      for(std::size_t k : coupling) {
         const std::size_t L = unknowns.unknown[topo.edge_left[k]], R = unknowns.unknown[topo.edge_right[k]];
         const Matrix3& q = Q[k];
         const Matrix3 residual = X.middleRows(Eigen::Index(3 * L), 3) - q.transpose() * X.middleRows(Eigen::Index(3 * R), 3);
@@ -545,7 +540,7 @@ private:
   const Frame_unknowns* m_unknowns = nullptr;
   Rows m_U;                        // frame basis: 3 rows per unknown face, those an in-between reads once built
   std::vector<std::size_t> m_row_of; // per unknown face: its rows in m_U (of 3), NONE if not kept
-  std::vector<std::size_t> m_coupling_edges, m_anchor_edges, m_cubature_edges, m_edges_needed, m_sampled_faces;
+  std::vector<std::size_t> m_anchor_edges, m_cubature_edges, m_edges_needed, m_sampled_faces;
   std::vector<double> m_root_weights; // square roots of the cubature's weights
   double m_cubature_residual = 0.;
   Dense_matrix m_target_fit; // sampled halfedges -> target coefficients

@@ -67,8 +67,8 @@ using I::Vector3;
 struct Settings
 {
   bool quick = false;
-  bool large = false;
-  bool sweeps = false; // the continuity sweeps // 100 000 faces (n_around 100, n_along 500), 8 key-frames, 5 test weights
+  bool large = false;  // 100 000 faces (n_around 100, n_along 500), 8 key-frames, 5 test weights
+  bool sweeps = false; // the continuity sweeps
   std::vector<std::size_t> keys{8, 16};
   std::size_t random = 0;             // random snapshots; 0: 4K + 16
   bool midpoints = false;             // snapshots at the midpoints of every pair of key-frames
@@ -117,8 +117,6 @@ public:
     }
     clamping = I::clamping_length(coordinates[0].lengths);
     reconstructor.set_up(topo, options);
-    unknowns.set_up(topo);
-    vertex_system.set_up(topo);
     anchor_frames.assign(topo.number_of_components, Matrix3::Identity());
     anchor_positions.assign(topo.number_of_components, Vector3::Zero());
   }
@@ -156,8 +154,6 @@ public:
   double clamping = 0.;
   CGAL::Isometric_interpolation::Options options;
   I::Reconstructor<Solver_traits, CGAL::Sequential_tag> reconstructor; // as the public class solves
-  I::Frame_unknowns unknowns;                                            // the same numbering as its own
-  I::Vertex_system<Solver_traits, CGAL::Sequential_tag> vertex_system;   // for the modes of the targets
   std::vector<Matrix3> anchor_frames;
   std::vector<Vector3> anchor_positions;
   // Of the last blend() or solve().
@@ -265,7 +261,7 @@ Case_result run_case(const std::string& name, const std::vector<Mesh>& keys, con
   const std::size_t nf = canonical.topo.number_of_faces();
   const double diagonal = I::bounding_box_diagonal(canonical.poses[0].positions);
 
-  // The snapshots: every key-frame, every pair's midpoint, some random weights.
+  // The snapshots: every key-frame, with --midpoints every pair's midpoint, and random weights.
   std::mt19937 rng(20261223);
   std::vector<std::vector<double>> weights;
   for(std::size_t i = 0; i < K; ++i)
@@ -314,10 +310,10 @@ Case_result run_case(const std::string& name, const std::vector<Mesh>& keys, con
   };
   const auto start_build = std::chrono::steady_clock::now();
   ISI_bench::Reduced_solve reduced;
-  reduced.build(canonical.topo, canonical.unknowns, canonical.poses, weights.size(), snapshot, rotations, triangles,
+  reduced.build(canonical.topo, canonical.reconstructor.frame_unknowns(), canonical.poses, weights.size(), snapshot, rotations, triangles,
                 [&](const ISI_bench::Reduced_solve::Targets& t, Positions& P) {
                   P.setZero(3, Eigen::Index(canonical.topo.number_of_vertices));
-                  canonical.vertex_system.solve_targets(t, canonical.anchor_positions, P);
+                  canonical.reconstructor.vertex_system().solve_targets(t, canonical.anchor_positions, P);
                 },
                 settings.reduced);
   const double build_seconds = seconds_since(start_build) - snapshot_seconds;
@@ -340,19 +336,20 @@ Case_result run_case(const std::string& name, const std::vector<Mesh>& keys, con
   // Exact at the key-frames: their residuals, faded in near them (the deviation there before).
   double at_keys = 0., at_keys_after = 0.;
   {
-    std::vector<Positions> residuals(K);
-    for(std::size_t i = 0; i < K; ++i) {
+    const auto key_weights = [K](std::size_t i) {
       std::vector<double> w(K, 0.);
       w[i] = 1.;
-      evaluate(w, P);
+      return w;
+    };
+    std::vector<Positions> residuals(K);
+    for(std::size_t i = 0; i < K; ++i) {
+      evaluate(key_weights(i), P);
       residuals[i] = canonical.poses[i].positions - P;
       at_keys = std::max(at_keys, residuals[i].colwise().norm().maxCoeff() / diagonal);
     }
     reduced.set_key_frame_residuals(std::move(residuals));
     for(std::size_t i = 0; i < K; ++i) {
-      std::vector<double> w(K, 0.);
-      w[i] = 1.;
-      evaluate(w, P);
+      evaluate(key_weights(i), P);
       at_keys_after = std::max(at_keys_after, (P - canonical.poses[i].positions).colwise().norm().maxCoeff() / diagonal);
     }
   }
@@ -423,8 +420,6 @@ Case_result run_case(const std::string& name, const std::vector<Mesh>& keys, con
   return result;
 }
 
-} // namespace
-
 /// The baseline of the memory: in a fresh process (this program, re-run with a hidden flag), the
 /// key-frames, the public class and one full in-between at the midpoint of key-frames 0 and 1
 /// (whose frames take the direct solve, as some snapshots do); its VmHWM in MB, -1 on failure.
@@ -451,6 +446,8 @@ int full_peak_probe(std::size_t n_around, std::size_t n_along, std::size_t K)
   std::printf("%ld\n", ISI_bench::status_kb("VmHWM:") / 1024);
   return 0;
 }
+
+} // namespace
 
 int main(int argc, char** argv)
 {
@@ -526,7 +523,7 @@ int main(int argc, char** argv)
   std::printf("peak memory (VmHWM) %ld MB\n", ISI_bench::status_kb("VmHWM:") / 1024);
   if(settings.large)
     std::printf("a full in-between's peak memory in a fresh process (the midpoint of key-frames 0 and 1): %ld MB\n",
-                full_solve_peak_mb(argv[0], n_around, n_along, 8));
+                full_solve_peak_mb(argv[0], n_around, n_along, settings.keys[0]));
   if(settings.quick && !within) {
     std::cerr << "reduced_solve_study: a test weight is beyond the targets, a key-frame is not reproduced to 1e-12 "
                  "or a step of the sweeps is more than 3 times its neighbours\n";

@@ -49,12 +49,6 @@ inline std::vector<double> time_weights(double t, std::size_t K, Time_curve curv
   return w;
 }
 
-/// Blends the key-frames' coordinates with the weights of each edge: `weights_of(k)` points to
-/// the K weights of edge k (which sum to one), the same row for every edge in a global blend,
-/// the edge's own in a painted one (manual section isi_painted). Angles are unwrapped against
-/// the reference key-frame 0. In CONSISTENT mode phi is recomputed from the blended lengths,
-/// laid out into `triangles` (the number of clamped faces is returned); in BLENDED mode it is
-/// blended like theta and `triangles` is filled all the same.
 /// The blended length, dihedral angle and (if `blends_phi`) in-plane angle of edge k (a border
 /// edge if `is_border`: its angles are key-frame 0's) with `weights`, the angles blended as their
 /// differences from key-frame 0's, wrapped; one edge of blend_coordinates(), for a caller that
@@ -80,6 +74,12 @@ inline void blend_edge(const std::vector<Coordinate_arrays>& keys, std::size_t k
   phi = wrap_angle_positive(p);
 }
 
+/// Blends the key-frames' coordinates with the weights of each edge: `weights_of(k)` points to
+/// the K weights of edge k (which sum to one), the same row for every edge in a global blend,
+/// the edge's own in a painted one (manual section isi_painted). Angles are unwrapped against
+/// the reference key-frame 0. In CONSISTENT mode phi is recomputed from the blended lengths,
+/// laid out into `triangles` (the number of clamped faces is returned); in BLENDED mode it is
+/// blended like theta and `triangles` is filled all the same.
 template <typename EdgeWeights>
 std::size_t blend_coordinates(const Mesh_topology& topo, const std::vector<Coordinate_arrays>& keys,
                               EdgeWeights weights_of, In_plane_angle phi_mode, double min_length,

@@ -79,6 +79,9 @@ public:
 
   /// The frames of the last reconstruction, one per face.
   const std::vector<Matrix3>& frames() const { return m_frames; }
+  /// The numbering of the frame unknowns, and the vertex system (for targets of one's own).
+  const Frame_unknowns& frame_unknowns() const { return m_frame_unknowns; }
+  Vertex_system<SolverTraits, ConcurrencyTag>& vertex_system() { return m_vertex_system; }
 
 private:
   void set_up_direct()
