@@ -5,8 +5,8 @@
 // The interactive mode (the reduced model, `precompute_reduced_model()`) with many key-frames,
 // through the public interface only.
 //
-//   reduced_many_keys [--quick] [--sweeps] [--large] [--uncertified] [--data DIR] [--out DIR]
-//                     [--case SUBSTRING]
+//   reduced_many_keys [--quick] [--sweeps] [--large] [--uncertified] [--hull-tolerance X]
+//                     [--data DIR] [--out DIR] [--case SUBSTRING]
 //
 // Cases: `articulated8` and `articulated16` (isi_support::articulated_tube(40, 240, 0.5, 8, pose k)
 // with the poses isi_support::articulated_motion(k, 3), k = 0..K-1: 19 200 faces, K = 8 and 16),
@@ -19,6 +19,9 @@
 // key-frames) both make the in-between: the full one timed once, the model object's the best of
 // 5 CPU times (once when it handed over to the full solve). Deviations: rms and largest vertex
 // distance between the two, over the bounding-box diagonal of key-frame 0.
+//
+// --hull-tolerance X: Reduced_model_options::tolerance of the convex-hull models (default: the
+// library's default, as for the time curve).
 //
 // --uncertified: where a model did not reach its tolerance (its in-betweens are full solves),
 // that domain again with Reduced_model_options::accept_uncertified, to measure the deviation of
@@ -378,6 +381,9 @@ Report timed_model_blend(Interpolation& model, const std::vector<double>& w, Mes
   return report;
 }
 
+/// Reduced_model_options::tolerance of the convex-hull models (--hull-tolerance).
+double g_hull_tolerance = Reduced_model_options().tolerance;
+
 Summary evaluate(const Case& c, Reduced_domain domain, bool accept_uncertified)
 {
   Summary s;
@@ -398,6 +404,7 @@ Summary evaluate(const Case& c, Reduced_domain domain, bool accept_uncertified)
   add_key_frames(model, c.keys);
   Reduced_model_options options;
   options.domain = domain;
+  if(domain == Reduced_domain::CONVEX_HULL) options.tolerance = g_hull_tolerance;
   options.accept_uncertified = accept_uncertified;
   const double t0 = cpu_seconds();
   s.report = model.precompute_reduced_model(options);
@@ -574,6 +581,7 @@ std::vector<Sweep> sweeps_of(const Case& c, std::size_t time_steps_per_unit, std
     add_key_frames(model, c.keys);
     Reduced_model_options options;
     options.domain = Reduced_domain::CONVEX_HULL;
+    options.tolerance = g_hull_tolerance;
     options.accept_uncertified = accept;
     const Reduced_model_report report = model.precompute_reduced_model(options);
     if(!accept) hull_report = report;
@@ -993,7 +1001,8 @@ void write_summary_csv(const std::vector<Summary>& rows, const std::string& name
 void usage(const char* argv0)
 {
   std::cerr << "usage: " << argv0
-            << " [--quick] [--sweeps] [--large] [--uncertified] [--data DIR] [--out DIR] [--case SUBSTRING]\n";
+            << " [--quick] [--sweeps] [--large] [--uncertified] [--hull-tolerance X] [--data DIR] [--out DIR]"
+               " [--case SUBSTRING]\n";
 }
 
 } // namespace
@@ -1028,6 +1037,13 @@ int main(int argc, char* argv[])
     else if(a == "--sweeps") sweeps = true;
     else if(a == "--large") large = true;
     else if(a == "--uncertified") uncertified = true;
+    else if(a == "--hull-tolerance") {
+      g_hull_tolerance = std::atof(value().c_str());
+      if(!(g_hull_tolerance > 0.)) {
+        std::cerr << "error: --hull-tolerance needs a positive number\n";
+        return 2;
+      }
+    }
     else if(a == "--data") data_dir = value();
     else if(a == "--out") out_dir = value();
     else if(a == "--case") only = value();

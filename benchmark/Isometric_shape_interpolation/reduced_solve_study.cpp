@@ -2,11 +2,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Author(s): The Isometric_shape_interpolation authors
 
-// A study of a reduced solve (reduced_solve.h), which the library does not have yet: the frame
-// and vertex systems solved in the span of solved in-betweens, for the convex hull of many
-// key-frames, where interpolating in-betweens over the weights cannot reach the tolerance within
+// A study of the reduced solve (internal/Reduced_solve.h), the library's model of the convex hull
+// of five or more key-frames: the frame and vertex systems solved in the span of solved
+// in-betweens, where interpolating in-betweens over the weights cannot reach the tolerance within
 // a budget linear in the number of key-frames (benchmark README, "The interactive mode with many
-// key-frames").
+// key-frames"). It runs the parts apart, with settings the library fixes (snapshots, cubature,
+// modes), and times the blend and the solve separately.
 //
 // For each case: the snapshots, solved in full canonically (anchor frame the identity, anchor
 // vertex the origin): the key-frames (no solve: their own frames) and 4K + 16 random weights,
@@ -35,12 +36,13 @@
 //   of 1 001 weights against its neighbours' (continuity).
 
 #include "program_support.h"
-#include "reduced_solve.h"
 
 #include <isi_support/generated_key_frames.h>
 #include <isi_support/positions.h>
 
 #include <CGAL/Isometric_shape_interpolation.h>
+#include <CGAL/Isometric_shape_interpolation/internal/Partial_blend.h>
+#include <CGAL/Isometric_shape_interpolation/internal/Reduced_solve.h>
 
 #include <algorithm>
 #include <chrono>
@@ -76,7 +78,7 @@ struct Settings
   std::size_t tests = 50;
   std::string data_dir = std::string(ISI_SOURCE_DIR) + "/../shared/data";
   std::string only; // of the real cases, only this one ("cactus", "leaf")
-  ISI_bench::Reduced_solve_settings reduced;
+  I::Reduced_solve_settings reduced;
 };
 
 double seconds_since(std::chrono::steady_clock::time_point start)
@@ -88,12 +90,7 @@ double seconds_since(std::chrono::steady_clock::time_point start)
 /// `concentration` below 1, nearer its faces and corners (Dirichlet(concentration)).
 std::vector<double> random_hull_weights(std::size_t K, std::mt19937& rng, double concentration = 1.)
 {
-  std::gamma_distribution<double> gamma(concentration, 1.);
-  std::vector<double> w(K);
-  double sum = 0.;
-  for(double& x : w) sum += (x = gamma(rng));
-  for(double& x : w) x /= sum;
-  return w;
+  return I::dirichlet_weights(K, rng, concentration);
 }
 
 /// The pipeline of a full in-between from the library's internal parts, canonically placed
@@ -161,80 +158,6 @@ public:
   std::vector<I::Local_triangle> triangles;
   std::vector<Matrix3> Q;
   Positions P;
-};
-
-/// The blended coordinates the reduced solve reads, and only those: the relative rotations of
-/// its edges and the local triangles of its faces (and of its edges' faces), from the key-frames'
-/// coordinates of the edges it needs, copied together (a blend reads them all).
-class Local_blend
-{
-public:
-  Local_blend(const Canonical_solve& c, const ISI_bench::Reduced_solve& reduced)
-    : m_c(c), m_edges(reduced.edges_needed())
-  {
-    const I::Mesh_topology& topo = c.topo;
-    std::vector<bool> face_in(topo.number_of_faces(), false);
-    for(std::size_t k : m_edges) face_in[topo.edge_left[k]] = face_in[topo.edge_right[k]] = true;
-    for(std::size_t f : reduced.faces_needed()) face_in[f] = true;
-    m_compact.assign(topo.number_of_edges(), I::NONE);
-    for(std::size_t f = 0; f < topo.number_of_faces(); ++f)
-      if(face_in[f]) {
-        m_faces.push_back(f);
-        for(std::size_t k : topo.face_edges[f])
-          if(m_compact[k] == I::NONE) {
-            m_compact[k] = m_length_edges.size();
-            m_length_edges.push_back(k);
-          }
-      }
-    for(const I::Coordinate_arrays& key : c.coordinates) {
-      I::Coordinate_arrays few;
-      few.resize(m_length_edges.size());
-      for(std::size_t j = 0; j < m_length_edges.size(); ++j) {
-        const std::size_t k = m_length_edges[j];
-        few.lengths[j] = key.lengths[k];
-        few.dihedral_angles[j] = key.dihedral_angles[k];
-        few.in_plane_angles[j] = key.in_plane_angles[k];
-      }
-      m_keys.push_back(std::move(few));
-    }
-    m_needs_angles.assign(m_length_edges.size(), false);
-    for(std::size_t k : m_edges) m_needs_angles[m_compact[k]] = true;
-    m_lengths.assign(m_length_edges.size(), 0.);
-    m_thetas.assign(m_length_edges.size(), 0.);
-    m_phis.assign(m_length_edges.size(), 0.);
-    triangles.resize(topo.number_of_faces());
-    Q.resize(topo.number_of_edges());
-  }
-
-  void blend(const std::vector<double>& w)
-  {
-    const I::Mesh_topology& topo = m_c.topo;
-    const bool blends_phi = m_c.options.in_plane_angle == CGAL::Isometric_interpolation::In_plane_angle::BLENDED;
-    // Angles only where a rotation is asked for: blended as on a border edge elsewhere.
-    for(std::size_t j = 0; j < m_length_edges.size(); ++j)
-      I::blend_edge(m_keys, j, !m_needs_angles[j], w.data(), blends_phi, m_lengths[j], m_thetas[j], m_phis[j]);
-    for(std::size_t f : m_faces) {
-      const auto& fe = topo.face_edges[f];
-      I::lay_out_triangle(m_lengths[m_compact[fe[0]]], m_lengths[m_compact[fe[1]]], m_lengths[m_compact[fe[2]]], m_c.clamping,
-                          triangles[f]);
-    }
-    for(std::size_t k : m_edges) {
-      const std::size_t j = m_compact[k];
-      const double phi = blends_phi ? m_phis[j] : I::consistent_in_plane_angle(topo, triangles, k);
-      Q[k] = I::relative_rotation(topo, triangles, k, m_thetas[j], phi);
-    }
-  }
-
-  std::vector<I::Local_triangle> triangles; // of the faces needed
-  std::vector<Matrix3> Q;                   // of the edges needed
-
-private:
-  const Canonical_solve& m_c;
-  std::vector<std::size_t> m_edges, m_faces, m_length_edges;
-  std::vector<std::size_t> m_compact; // per edge: its place among m_length_edges, or NONE
-  std::vector<I::Coordinate_arrays> m_keys; // the key-frames' coordinates of m_length_edges
-  std::vector<bool> m_needs_angles;         // per edge of m_length_edges: one of m_edges
-  std::vector<double> m_lengths, m_thetas, m_phis; // blended, of m_length_edges
 };
 
 struct Case_result
@@ -309,9 +232,9 @@ Case_result run_case(const std::string& name, const std::vector<Mesh>& keys, con
     }
   };
   const auto start_build = std::chrono::steady_clock::now();
-  ISI_bench::Reduced_solve reduced;
+  I::Reduced_solve reduced;
   reduced.build(canonical.topo, canonical.reconstructor.frame_unknowns(), canonical.poses, weights.size(), snapshot, rotations, triangles,
-                [&](const ISI_bench::Reduced_solve::Targets& t, Positions& P) {
+                [&](const I::Reduced_solve::Targets& t, Positions& P) {
                   P.setZero(3, Eigen::Index(canonical.topo.number_of_vertices));
                   canonical.reconstructor.vertex_system().solve_targets(t, canonical.anchor_positions, P);
                 },
@@ -328,10 +251,12 @@ Case_result run_case(const std::string& name, const std::vector<Mesh>& keys, con
   double full_seconds = 0., blend_seconds = 0., reduced_seconds = 0.;
   Positions P;
   Mesh output = keys[0];
-  Local_blend local(canonical, reduced);
+  I::Partial_blend local;
+  local.set_up(canonical.topo, canonical.coordinates, canonical.options.in_plane_angle, canonical.clamping, reduced.edges_needed(),
+               reduced.faces_needed());
   const auto evaluate = [&](const std::vector<double>& w, Positions& out) {
     local.blend(w);
-    reduced.evaluate(w, [&](std::size_t k) { return local.Q[k]; }, [&](std::size_t f) { return local.triangles[f]; }, out);
+    reduced.evaluate(w, local.rotations, local.triangles, out);
   };
   // Exact at the key-frames: their residuals, faded in near them (the deviation there before).
   double at_keys = 0., at_keys_after = 0.;
@@ -363,7 +288,7 @@ Case_result run_case(const std::string& name, const std::vector<Mesh>& keys, con
     local.blend(w);
     blend_seconds += seconds_since(start);
     start = std::chrono::steady_clock::now();
-    reduced.evaluate(w, [&](std::size_t k) { return local.Q[k]; }, [&](std::size_t f) { return local.triangles[f]; }, P);
+    reduced.evaluate(w, local.rotations, local.triangles, P);
     reduced_seconds += seconds_since(start);
     const Eigen::VectorXd d = (P - reference).colwise().norm();
     const double rms = std::sqrt(d.squaredNorm() / double(d.size())) / diagonal, max = d.maxCoeff() / diagonal;

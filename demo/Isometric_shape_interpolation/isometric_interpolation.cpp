@@ -638,11 +638,15 @@ inline void print_summary(const Plan& plan, const Run_record& run, const std::st
       if(s.blend.used_reduced_model && !s.blend.reduced_model_is_certified) ++uncertified;
       if(s.reduced_deviation_max) worst = (std::max)(worst, *s.reduced_deviation_max);
     }
-    out << "reduced model (" << run.reduced_domain << "): " << r.number_of_samples << " full in-betweens, " << r.number_of_modes
-        << " modes, precomputed in " << r.seconds << " s, ";
+    out << "reduced model (" << run.reduced_domain << (r.uses_reduced_solve ? ", a reduced solve" : "")
+        << "): " << r.number_of_samples << " full in-betweens, " << r.number_of_modes << " modes, precomputed in " << r.seconds
+        << " s, ";
     if(std::isnan(r.estimated_max_deviation)) out << "no estimate of its deviation";
     else out << "estimated deviation " << r.estimated_max_deviation;
-    out << (r.reached_tolerance ? "" : " (above the tolerance: the sample budget ran out)") << "; " << from_model << " of "
+    out << (r.reached_tolerance ? ""
+                                : r.uses_reduced_solve ? " (above the tolerance, measured at full in-betweens it was not built from)"
+                                                       : " (above the tolerance: the sample budget ran out)")
+        << "; " << from_model << " of "
         << run.shapes.size() << " shapes from it";
     if(uncertified > 0) out << " (" << uncertified << " above its tolerance)";
     out << ", " << 1e3 * seconds / double(run.shapes.size()) << " ms per shape";

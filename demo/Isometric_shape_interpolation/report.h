@@ -140,7 +140,7 @@ inline std::string to_json(const Run_record& run)
     for(std::size_t i = 0; i < r.degrees.size(); ++i) out << (i ? ", " : "") << r.degrees[i];
     out << "], \"estimated_max_deviation\": " << in::number(r.estimated_max_deviation)
         << ", \"reached_tolerance\": " << (r.reached_tolerance ? "true" : "false") << ", \"memory_bytes\": " << r.memory_bytes
-        << "},\n";
+        << ", \"uses_reduced_solve\": " << (r.uses_reduced_solve ? "true" : "false") << "},\n";
   }
   out
       << "  \"timings\": {\"read\": " << in::number(run.read_seconds) << ", \"set_up\": " << in::number(run.set_up_seconds)

@@ -166,11 +166,14 @@ weights of domain ("time_curve": interpolate(t) for t in [0, K-1]; "convex_hull"
 with non-negative weights), refined until the estimated deviation is at most tolerance (a
 fraction of key-frame 0's bounding-box diagonal) or max_samples in-betweens were computed (0:
 the library's budget, max(27, 13 (K-1) + 1)), then compressed. From then on every in-between it
-covers costs a matrix-vector product; where the model's estimated deviation is above the
+covers costs a matrix-vector product. The convex hull of five or more key-frames is instead a
+reduced solve (both linear systems solved in subspaces of K (K-1) / 2 + 16 full in-betweens, its
+deviation measured at (K + 1) / 2 more; report["uses_reduced_solve"] is True, "degrees" empty) where the budget
+allows them; an in-between then costs about a millisecond. Where the model's estimated deviation is above the
 tolerance (the budget ran out), the in-betweens are full solves unless accept_uncertified, and
 report["reduced_model_choice"] says why. The polish is not part of the model. Returns the C++
 Reduced_model_report as a dict: number_of_samples, sample_budget, number_of_modes, degrees
-(list), estimated_max_deviation, reached_tolerance, memory_bytes, seconds. Raises InvalidInput
+(list), estimated_max_deviation, reached_tolerance, memory_bytes, seconds, uses_reduced_solve. Raises InvalidInput
 with fewer than two key-frames, a bad tolerance or too few samples allowed.)";
 
 constexpr const char* clear_reduced_model = R"(Drops the reduced model: every in-between is a full solve again.)";

@@ -562,7 +562,7 @@ py::dict reduced_report_dict(const ISI::Reduced_model_report& r)
   return py::dict("number_of_samples"_a = r.number_of_samples, "sample_budget"_a = r.sample_budget,
                   "number_of_modes"_a = r.number_of_modes, "degrees"_a = r.degrees,
                   "estimated_max_deviation"_a = r.estimated_max_deviation, "reached_tolerance"_a = r.reached_tolerance,
-                  "memory_bytes"_a = r.memory_bytes, "seconds"_a = r.seconds);
+                  "memory_bytes"_a = r.memory_bytes, "seconds"_a = r.seconds, "uses_reduced_solve"_a = r.uses_reduced_solve);
 }
 
 // ----- The class -------------------------------------------------------------------------

@@ -64,7 +64,9 @@ def test_reduced_model_is_close_to_the_full_solve(tube, domain, tolerance):
     report = reduced.precompute_reduced_model(domain=domain, tolerance=tolerance)
     assert report["reached_tolerance"]
     assert set(report) == {"number_of_samples", "sample_budget", "number_of_modes", "degrees",
-                           "estimated_max_deviation", "reached_tolerance", "memory_bytes", "seconds"}
+                           "estimated_max_deviation", "reached_tolerance", "memory_bytes", "seconds",
+                           "uses_reduced_solve"}
+    assert not report["uses_reduced_solve"]
     assert reduced.has_reduced_model
     scale = diagonal(frames[0])
     for t in (0.1, 0.5, 1.3, 1.9):
@@ -81,6 +83,32 @@ def test_reduced_model_is_close_to_the_full_solve(tube, domain, tolerance):
     assert not reduced.has_reduced_model
     assert np.array_equal(reduced.interpolate(0.5), full.interpolate(0.5))
 
+
+
+# The convex hull of six key-frames is a reduced solve: within the default tolerance at weights it
+# was not built from, and exact at the key-frames.
+def test_convex_hull_of_six_key_frames_is_a_reduced_solve():
+    frames = []
+    for bend, twist in ((0.0, 0.0), (1.6, 0.4), (-0.9, 0.0), (2.4, -0.6), (0.8, 1.0), (-1.8, 0.5)):
+        V, F = bent_tube(12, 24, bend=bend, twist=twist)
+        frames.append(V)
+    full = isi.Interpolation(F, frames)
+    reduced = isi.Interpolation(F, frames)
+    report = reduced.precompute_reduced_model(domain="convex_hull")
+    assert report["uses_reduced_solve"] and report["degrees"] == []
+    assert report["number_of_samples"] == 15 + 16 + 3
+    assert report["reached_tolerance"]
+    scale = diagonal(frames[0])
+    rng = np.random.default_rng(5)
+    for _ in range(4):
+        w = rng.dirichlet(np.ones(6))
+        V = reduced.blend(w)
+        assert reduced.report["used_reduced_model"] and reduced.report["reduced_model_is_certified"]
+        assert np.max(np.linalg.norm(V - full.blend(w), axis=1)) <= 5e-3 * scale
+    for i, V in enumerate(frames):
+        w = np.zeros(6)
+        w[i] = 1.0
+        assert np.max(np.abs(reduced.blend(w) - V)) <= 1e-12 * scale
 
 def test_uncertified_reduced_model_is_used_only_when_accepted(tube):
     F, frames = tube

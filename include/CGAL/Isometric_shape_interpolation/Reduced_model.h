@@ -25,16 +25,21 @@ enum class Reduced_domain {
   /// sample count grows linearly with the number of key-frames (the default).
   TIME_CURVE,
   /// Every blend of the key-frames with non-negative weights (their convex hull), for `blend()`
-  /// and `interpolate()`: an interpolation over the weights of full in-betweens at the points
-  /// of a lattice of the simplex (of order 4 for three and four key-frames, 2 for five to sixteen
-  /// within the default budget: the key-frames and the midpoints of every pair), then at points
-  /// inside it, in batches that each measure the model before they join it. For two key-frames
-  /// it is the time curve's. Its accuracy is that of an interpolation over a simplex of
-  /// dimension `K-1` from a number of samples that grows about linearly with K: within the
-  /// default budget it meets the default tolerance for three key-frames of strongly bent
-  /// limbs, but not beyond (about 8e-3 of the diagonal at most and 7e-4 rms at random weights
-  /// inside the hull of eight such key-frames; manual section \ref isi_reduced), where by
-  /// default its in-betweens are then full solves.
+  /// and `interpolate()`. For three and four key-frames: an interpolation over the weights of
+  /// full in-betweens at the points of a lattice of the simplex (of order 4 within the default
+  /// budget), then at points inside it, in batches that each measure the model before they join
+  /// it. For five or more, where such an interpolation needs a number of samples that grows
+  /// much faster than K: a reduced solve, the method's two linear systems solved in subspaces of
+  /// the key-frames and `K(K-1)/2 + 16` full in-betweens (the midpoint of every pair and 16
+  /// random weights; the frames' energy evaluated on about 150 edges, the vertex solve's targets
+  /// on 45 faces), its deviation measured at `(K+1)/2` full in-betweens of other weights; an
+  /// in-between then costs about a millisecond whatever the mesh size (manual section \ref
+  /// isi_reduced). When `max_samples` is below `K(K-1)/2 + 16 + (K+1)/2` (the default budget
+  /// holds it up to 23 key-frames), or the placement is `Placement::ANCHOR`, five or more
+  /// key-frames get the interpolation instead. For two
+  /// key-frames it is the time curve's model. Just outside the hull (a weight down to -0.01)
+  /// the in-between is blended from the model's and the full solve's, so that it does not jump
+  /// where the model ends.
   CONVEX_HULL
 };
 
@@ -50,7 +55,10 @@ struct Reduced_model_options
   /// at its samples the model deviates by at most a hundredth of it in rms vertex distance
   /// (manual section \ref isi_reduced, "Where it is exact").
   double tolerance = 1e-3;
-  /// The most full in-betweens the precomputation computes (its cost), or 0 (the default) for a
+  /// The most full in-betweens the precomputation computes (its cost; for the reduced solve of
+  /// the convex hull, the full in-betweens it is built from and measured at, not counting the
+  /// key-frames, which need no solve, nor the build, which cost about 23 and 36 more full
+  /// in-betweens' time for eight and sixteen key-frames of 19 200 faces), or 0 (the default) for a
   /// budget that grows with the number of key-frames K: `max(27, 13 (K-1) + 1)`, about 13 per
   /// key-frame segment (92 for eight key-frames, 196 for sixteen), which keeps the
   /// precomputation, compression included, within the time of about 30 in-betweens for two or
@@ -90,7 +98,9 @@ struct Reduced_model_report
   /// overestimate too). Over the convex hull: the largest deviation of the model at the last
   /// samples it took, measured before they joined it (the last batch inside the simplex, or the
   /// nodes of the finest lattice); a measurement at a few weights, not a bound. NaN for a convex
-  /// hull left with the key-frames only (a budget of K samples).
+  /// hull left with the key-frames only (a budget of K samples). For the reduced solve: its
+  /// largest deviation at `(K+1)/2` full in-betweens at random weights it was not built from
+  /// (a measurement too).
   double estimated_max_deviation = 0.;
   /// Whether `estimated_max_deviation` is at most `Reduced_model_options::tolerance`; if not,
   /// the sample budget was spent first.
@@ -100,6 +110,10 @@ struct Reduced_model_report
   std::size_t memory_bytes = 0;
   /// Wall-clock seconds of the precomputation.
   double seconds = 0.;
+  /// Whether the model is a reduced solve (the convex hull of five or more key-frames within
+  /// the budget, manual section \ref isi_reduced) rather than an interpolation of full
+  /// in-betweens; `degrees` is then empty.
+  bool uses_reduced_solve = false;
 };
 
 } // namespace Isometric_interpolation

@@ -153,13 +153,20 @@ public:
     }
     m_reduced.reset();
     std::unique_ptr<Reduced_model<ConcurrencyTag>> model(new Reduced_model<ConcurrencyTag>());
-    Reduced_model_report report = model->build(
-      K, m_options.time_curve, budgeted, bounding_box_diagonal(m_key_poses.front().positions),
-      [&](const std::vector<double>& w) -> const Positions& {
-        // Unpolished: the polish is not part of the model.
-        full_blend(w, std::string(), Reconstruction_use::REDUCED_MODEL_SAMPLE);
-        return m_positions;
-      });
+    const double diagonal = bounding_box_diagonal(m_key_poses.front().positions);
+    // Unpolished: the polish is not part of the model.
+    const auto full_in_between = [&](const std::vector<double>& w) -> const Positions& {
+      full_blend(w, std::string(), Reconstruction_use::REDUCED_MODEL_SAMPLE);
+      return m_positions;
+    };
+    // The convex hull of five or more key-frames is a reduced solve where the budget allows it
+    // (for three or four, the interpolation reaches the tolerance at less cost) and the
+    // in-betweens are placed onto the key-frames, as the reduced solve places them.
+    const bool reduced_solve = !on_curve && K >= 5 && m_options.placement == Placement::KEY_FRAME_ALIGNMENT &&
+                               budgeted.max_samples >= Reduced_model<ConcurrencyTag>::reduced_solve_cost(K);
+    Reduced_model_report report = reduced_solve
+      ? model->build_reduced_solve(K, budgeted, diagonal, reduced_solve_sources(full_in_between))
+      : model->build(K, m_options.time_curve, budgeted, diagonal, full_in_between);
     m_reduced = std::move(model);
     report.sample_budget = budgeted.max_samples;
     return report;
@@ -214,6 +221,59 @@ private:
     return report;
   }
 
+  /// The full solve's parts, in terms of blend weights, that the reduced solve is built from
+  /// (canonically: the anchor frames the identity, the anchor vertices the origin).
+  template <typename FullInBetween>
+  Reduced_solve_sources reduced_solve_sources(const FullInBetween& full_in_between)
+  {
+    const Mesh_topology& topo = m_topology;
+    Reduced_solve_sources sources;
+    sources.topology = &topo;
+    sources.frame_unknowns = &m_reconstructor.frame_unknowns();
+    sources.key_frame_poses = &m_key_poses;
+    sources.key_frame_coordinates = &m_key_coordinates;
+    sources.in_plane_angle = m_options.in_plane_angle;
+    sources.clamping_length = m_clamping_length;
+    sources.key_frame_frames = [this](std::size_t i, std::vector<Matrix3>& F) {
+      const Key_frame_pose& pose = m_key_poses[i];
+      F.resize(m_topology.number_of_faces());
+      for(std::size_t f = 0; f < F.size(); ++f) {
+        const auto& fv = m_topology.face_vertices[f];
+        F[f] = pose.anchor_frames[m_topology.face_component[f]].transpose() *
+               triangle_frame(pose.positions.col(fv[0]), pose.positions.col(fv[1]), pose.positions.col(fv[2]));
+      }
+    };
+    sources.frames = [this](const std::vector<double>& w, std::vector<Matrix3>& F) {
+      blend_coordinates(w, m_blended, m_triangles);
+      const std::size_t nc = m_topology.number_of_components;
+      Report ignored;
+      m_reconstructor.reconstruct(m_blended, m_triangles, std::vector<Matrix3>(nc, Matrix3::Identity()),
+                                  std::vector<Vector3>(nc, Vector3::Zero()), m_positions, ignored);
+      F = m_reconstructor.frames();
+    };
+    sources.rotations = [this](const std::vector<double>& w, std::vector<Matrix3>& Q) {
+      blend_coordinates(w, m_blended, m_triangles);
+      relative_rotations<ConcurrencyTag>(m_topology, m_triangles, m_blended, Q);
+    };
+    sources.triangles = [this](const std::vector<double>& w, std::size_t first, std::size_t count,
+                               std::vector<Local_triangle>& out) {
+      out.resize(count);
+      for(std::size_t i = 0; i < count; ++i) {
+        const auto& fe = m_topology.face_edges[first + i];
+        double l[3], theta, phi;
+        for(int c = 0; c < 3; ++c) blend_edge(m_key_coordinates, fe[c], true, w.data(), false, l[c], theta, phi);
+        lay_out_triangle(l[0], l[1], l[2], m_clamping_length, out[i]);
+      }
+    };
+    sources.vertex_solve = [this](const std::vector<Vector3>& targets, Positions& P) {
+      P.setZero(3, Eigen::Index(m_topology.number_of_vertices));
+      m_reconstructor.vertex_system().solve_targets(
+        targets, std::vector<Vector3>(m_topology.number_of_components, Vector3::Zero()), P);
+    };
+    sources.full_in_between = full_in_between;
+    return sources;
+  }
+
   /// Why the part of the reduced model at `coverage` is not certified, for the report (only
   /// formatted where the report says it: not on the certified in-betweens' path).
   std::string uncertified_reason(const Reduced_coverage& coverage, const char* what) const
@@ -222,7 +282,8 @@ private:
     if(std::isnan(coverage.estimated_deviation)) out << "has no estimate of its deviation";
     else out << "has an estimated deviation of " << coverage.estimated_deviation;
     out << " where it covers " << what << ", above its tolerance " << m_reduced->tolerance()
-        << " (the sample budget ran out)";
+        << (coverage.by_reduced_solve ? " (the reduced solve's, measured at full in-betweens it was not built from)"
+                                      : " (the sample budget ran out)");
     return out.str();
   }
 
@@ -235,6 +296,16 @@ private:
       return full_blend(weights, std::string("the full solve: the reduced model does not cover ") + what);
     if(!coverage.is_certified && !m_reduced->accepts_uncertified())
       return full_blend(weights, "the full solve: the reduced model " + uncertified_reason(coverage, what));
+    if(coverage.full_solve_share > 0.) {
+      m_reduced->evaluate(coverage, weights, m_hand_over);
+      std::ostringstream note;
+      note << "the full solve, blended with the reduced model's in-between (share " << 1. - coverage.full_solve_share
+           << "): the weights are within " << Reduced_coverage::HAND_OVER_MARGIN
+           << " outside the convex hull, where the model hands over to the full solve gradually";
+      Report report = full_blend(weights, note.str());
+      m_positions = coverage.full_solve_share * m_positions + (1. - coverage.full_solve_share) * m_hand_over;
+      return report;
+    }
     m_reduced->evaluate(coverage, weights, m_positions);
     Report report;
     report.used_reduced_model = true;
@@ -313,6 +384,7 @@ private:
   std::vector<Matrix3> m_anchor_frames;
   std::vector<Vector3> m_anchor_positions;
   Positions m_positions;
+  Positions m_hand_over; // the reduced model's share of an in-between just outside the convex hull
   Weight_rows m_edge_weights;   // of a painted blend
   Placement_weights m_placement;
   Flip_count_arrays m_flip_count;

@@ -22,12 +22,19 @@
 // The interpolation over the nodes is a polyharmonic spline (|w - w_j|^5) with the
 // polynomials of total degree L: exact at the nodes, of degree L where they are the lattice
 // only, and continuously differentiable in the weights.
+//
+// Over the convex hull of five or more key-frames, where such an interpolation cannot reach the
+// tolerance with a number of samples linear in K, the model is instead a reduced solve
+// (Reduced_solve.h): the two linear systems solved in subspaces of solved in-betweens, its
+// estimated deviation measured at full in-betweens of weights it was not built from.
 
 #include <CGAL/Isometric_shape_interpolation/Options.h>
 #include <CGAL/Isometric_shape_interpolation/Reduced_model.h>
 #include <CGAL/Isometric_shape_interpolation/internal/Blending.h>
 #include <CGAL/Isometric_shape_interpolation/internal/Geometry.h>
 #include <CGAL/Isometric_shape_interpolation/internal/Parallel.h>
+#include <CGAL/Isometric_shape_interpolation/internal/Partial_blend.h>
+#include <CGAL/Isometric_shape_interpolation/internal/Reduced_solve.h>
 
 #include <CGAL/assertions.h>
 
@@ -38,9 +45,12 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <map>
+#include <memory>
 #include <numeric>
+#include <random>
 #include <vector>
 
 namespace CGAL {
@@ -97,6 +107,18 @@ inline void integer_tuples(std::size_t size, unsigned int total, bool exact_sum,
   fill(fill, 0, total);
 }
 
+/// K weights drawn from the Dirichlet distribution of this concentration on the simplex
+/// (uniform for 1, nearer its faces and corners below 1).
+inline std::vector<double> dirichlet_weights(std::size_t K, std::mt19937& random, double concentration)
+{
+  std::gamma_distribution<double> gamma(concentration, 1.);
+  std::vector<double> w(K);
+  double sum = 0.;
+  for(double& x : w) sum += (x = gamma(random));
+  for(double& x : w) x /= sum;
+  return w;
+}
+
 /// One interpolation of the model: its nodes (indices into the samples) and how to get their
 /// Lagrange weights.
 struct Reduced_piece
@@ -113,8 +135,34 @@ struct Reduced_piece
   // coefficients); convex hull: at its last batch of interior nodes before they joined (or of the
   // coarser lattice at the finest one's nodes, if there is no batch).
   double estimated_deviation = std::numeric_limits<double>::quiet_NaN();
+  bool is_reduced_solve = false; // convex hull: the reduced solve (no nodes)
 
   bool on_lattice() const { return !exponents.empty(); }
+};
+
+/// What the reduced solve's build asks of the whole method: the full solve's parts, all in
+/// terms of blend weights.
+struct Reduced_solve_sources
+{
+  const Mesh_topology* topology = nullptr;
+  const Frame_unknowns* frame_unknowns = nullptr;
+  const std::vector<Key_frame_pose>* key_frame_poses = nullptr;
+  const std::vector<Coordinate_arrays>* key_frame_coordinates = nullptr;
+  In_plane_angle in_plane_angle = In_plane_angle::CONSISTENT;
+  double clamping_length = 0.;
+  /// The face frames of key-frame i seen from its anchor faces' (the frames of its solve with
+  /// the anchor frames the identity: no solve needed).
+  std::function<void(std::size_t, std::vector<Matrix3>&)> key_frame_frames;
+  /// The face frames of the full solve of some weights, the anchor frames the identity.
+  std::function<void(const std::vector<double>&, std::vector<Matrix3>&)> frames;
+  /// The relative rotations of every edge at some weights.
+  std::function<void(const std::vector<double>&, std::vector<Matrix3>&)> rotations;
+  /// The local triangles of faces [first, first + count) at some weights.
+  std::function<void(const std::vector<double>&, std::size_t, std::size_t, std::vector<Local_triangle>&)> triangles;
+  /// The vertex solve of halfedge targets, the anchor vertices at the origin.
+  Reduced_solve::Vertex_solve vertex_solve;
+  /// The full in-between of some weights, placed as blend() places it, unpolished.
+  std::function<const Positions&(const std::vector<double>&)> full_in_between;
 };
 
 /// Where a reduced model stands at some weights: the piece that covers them (`NOT_COVERED`
@@ -127,6 +175,11 @@ struct Reduced_coverage
   double s = 0.; // time curve: the parameter in the segment
   bool is_certified = false;
   double estimated_deviation = std::numeric_limits<double>::quiet_NaN();
+  bool by_reduced_solve = false; // the estimate was measured at held-out full in-betweens
+  // Convex hull: 0 inside it; just outside, the share of the full solve in an in-between blended
+  // from the model's and the full solve's, rising from 0 on the hull to 1 at HAND_OVER_MARGIN.
+  double full_solve_share = 0.;
+  static constexpr double HAND_OVER_MARGIN = 0.01; // in the most negative weight
 
   bool is_covered() const { return piece != NOT_COVERED; }
 };
@@ -153,6 +206,7 @@ public:
     m_sample_weights.clear();
     m_index.clear();
     m_pieces.clear();
+    m_solve.reset();
     if(is_time_curve()) build_time_curve(options.max_samples, full);
     else build_convex_hull(options.max_samples, full);
     Reduced_model_report report;
@@ -174,6 +228,93 @@ public:
     return report;
   }
 
+  /// Full solves of the reduced solve of K key-frames: its snapshots (beside the key-frames,
+  /// which need none: the midpoint of every pair and 16 random weights) and the held-out
+  /// in-betweens that measure it.
+  static std::size_t reduced_solve_random_snapshots() { return 16; }
+  static std::size_t reduced_solve_snapshots(std::size_t K) { return K * (K - 1) / 2 + reduced_solve_random_snapshots(); }
+  static std::size_t reduced_solve_held_out(std::size_t K) { return (K + 1) / 2; }
+  static std::size_t reduced_solve_cost(std::size_t K) { return reduced_solve_snapshots(K) + reduced_solve_held_out(K); }
+
+  /// Builds the convex hull's model of K key-frames as a reduced solve (manual section
+  /// isi_reduced, "The convex hull of five or more key-frames"), from the parts of `sources`.
+  Reduced_model_report build_reduced_solve(std::size_t K, const Reduced_model_options& options, double diagonal,
+                                           const Reduced_solve_sources& sources)
+  {
+    const auto start = std::chrono::steady_clock::now();
+    m_K = K;
+    m_domain = Reduced_domain::CONVEX_HULL;
+    m_tolerance = options.tolerance;
+    m_accepts_uncertified = options.accept_uncertified;
+    m_diagonal = diagonal;
+    m_pieces.assign(1, Reduced_piece());
+    m_pieces.front().is_reduced_solve = true;
+    // The snapshots: the key-frames; the midpoint of every pair, one on every edge of the simplex
+    // (blends of two key-frames, as sliders give, are one-dimensional families of shapes each of
+    // its own: without them the subspace misses them, by up to 8e-3 of the diagonal where random
+    // weights were within 2e-3); and random weights, every other one uniform on the simplex
+    // (Dirichlet(1)) and the others near its faces and corners (Dirichlet(0.2)), from a fixed
+    // seed, so that a model is reproducible.
+    std::vector<std::vector<double>> weights;
+    for(std::size_t i = 0; i < K; ++i) weights.push_back(one_hot(i));
+    for(std::size_t i = 0; i < K; ++i)
+      for(std::size_t j = i + 1; j < K; ++j) weights.push_back(pair_weights(i, j, 0.5));
+    std::mt19937 random(20261223);
+    for(std::size_t i = 0; i < reduced_solve_random_snapshots(); ++i)
+      weights.push_back(dirichlet_weights(K, random, i % 2 == 0 ? 1. : 0.2));
+    m_solve.reset(new Hull_solve());
+    Reduced_solve& solve = m_solve->solve;
+    solve.build(
+      *sources.topology, *sources.frame_unknowns, *sources.key_frame_poses, weights.size(),
+      [&](std::size_t s, std::vector<Matrix3>& frames) {
+        if(s < K) sources.key_frame_frames(s, frames);
+        else sources.frames(weights[s], frames);
+      },
+      [&](std::size_t s, std::vector<Matrix3>& Q) { sources.rotations(weights[s], Q); },
+      [&](std::size_t s, std::size_t first, std::size_t count, std::vector<Local_triangle>& out) {
+        sources.triangles(weights[s], first, count, out);
+      },
+      sources.vertex_solve, Reduced_solve_settings());
+    m_solve->blend.set_up(*sources.topology, *sources.key_frame_coordinates, sources.in_plane_angle,
+                          sources.clamping_length, solve.edges_needed(), solve.faces_needed());
+    // Exact at the key-frames: what the solve misses there, faded in near each.
+    std::vector<Positions> residuals(K);
+    Positions P;
+    for(std::size_t i = 0; i < K; ++i) {
+      evaluate_reduced_solve(one_hot(i), P);
+      residuals[i] = (*sources.key_frame_poses)[i].positions - P;
+    }
+    solve.set_key_frame_residuals(std::move(residuals));
+    // The estimate: the largest deviation at full in-betweens of weights it was not built from,
+    // every other one uniform on the simplex and the others a blend of two random key-frames
+    // (where it errs most).
+    std::mt19937 held_out(20261224);
+    std::uniform_real_distribution<double> share(0.2, 0.8);
+    double worst = 0.;
+    for(std::size_t i = 0; i < reduced_solve_held_out(K); ++i) {
+      std::vector<double> w;
+      if(i % 2 == 0) {
+        w = dirichlet_weights(K, held_out, 1.);
+      } else {
+        const std::size_t a = held_out() % K, b = (a + 1 + held_out() % (K - 1)) % K;
+        w = pair_weights(a, b, share(held_out));
+      }
+      const Positions& full = sources.full_in_between(w);
+      evaluate_reduced_solve(w, P);
+      worst = (std::max)(worst, (P - full).colwise().norm().maxCoeff() / m_diagonal);
+    }
+    m_pieces.front().estimated_deviation = worst;
+    Reduced_model_report report;
+    report.uses_reduced_solve = true;
+    report.number_of_samples = weights.size() - K + reduced_solve_held_out(K);
+    report.estimated_max_deviation = worst;
+    report.reached_tolerance = worst <= m_tolerance;
+    report.number_of_modes = solve.number_of_target_modes();
+    report.memory_bytes = memory_bytes();
+    report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return report;
+  }
+
   /// Whether blend() and interpolate() may use a piece whose estimated deviation is above the
   /// tolerance (Reduced_model_options::accept_uncertified).
   bool accepts_uncertified() const { return m_accepts_uncertified; }
@@ -183,8 +324,16 @@ public:
   Reduced_coverage cover_weights(const std::vector<double>& weights) const
   {
     const double eps = 1e-12;
-    for(double w : weights)
-      if(w < -eps) return Reduced_coverage(); // outside the hull: extrapolation is left to the full solve
+    const double outside = -*std::min_element(weights.begin(), weights.end());
+    if(!is_time_curve() && outside > eps && outside < Reduced_coverage::HAND_OVER_MARGIN) {
+      // Just outside the hull the full solve takes over gradually (smoothstep), so that an
+      // in-between does not jump by the model's deviation where the hull ends.
+      Reduced_coverage c = covered(0, 0., weights);
+      const double x = outside / Reduced_coverage::HAND_OVER_MARGIN;
+      c.full_solve_share = x * x * (3. - 2. * x);
+      return c;
+    }
+    if(outside > eps) return Reduced_coverage(); // outside the hull: extrapolation is left to the full solve
     if(!is_time_curve()) return covered(0, 0., weights);
     // Time curve: the weights of a point of a segment, which only a piecewise-linear curve
     // (or two key-frames) has.
@@ -215,6 +364,10 @@ public:
   {
     CGAL_precondition(coverage.is_covered());
     const Reduced_piece& piece = m_pieces[coverage.piece];
+    if(piece.is_reduced_solve) {
+      evaluate_reduced_solve(weights, P);
+      return;
+    }
     if(piece.on_lattice()) lattice_weights(piece, weights, m_lagrange);
     else chebyshev_lobatto_weights(piece.degree, coverage.s, m_lagrange);
     expand(piece, P);
@@ -224,15 +377,45 @@ public:
   {
     std::size_t interpolation = m_sample_weights.size() * m_K; // the convex hull's node weights
     for(const Reduced_piece& p : m_pieces) interpolation += std::size_t(p.lagrange_operator.size());
+    const std::size_t solve = m_solve ? m_solve->solve.memory_bytes() + m_solve->blend.memory_bytes() : 0;
     return std::size_t(m_basis.size()) * sizeof(float) +
            (std::size_t(m_mean.size() + m_coefficients.size()) + interpolation) * sizeof(double) +
-           m_key_residuals.size() * std::size_t(m_mean.size()) * sizeof(double);
+           m_key_residuals.size() * std::size_t(m_mean.size()) * sizeof(double) + solve;
   }
 
 private:
   typedef Eigen::MatrixXf Basis;
 
   bool is_time_curve() const { return m_domain == Reduced_domain::TIME_CURVE || m_K == 2; }
+
+  /// The reduced solve and the blend of the few edges it reads.
+  struct Hull_solve
+  {
+    Reduced_solve solve;
+    Partial_blend blend;
+  };
+
+  void evaluate_reduced_solve(const std::vector<double>& weights, Positions& P) const
+  {
+    m_solve->blend.blend(weights);
+    m_solve->solve.evaluate(weights, m_solve->blend.rotations, m_solve->blend.triangles, P);
+  }
+
+  std::vector<double> one_hot(std::size_t i) const
+  {
+    std::vector<double> w(m_K, 0.);
+    w[i] = 1.;
+    return w;
+  }
+
+  /// The weights 1 - s of key-frame i and s of key-frame j.
+  std::vector<double> pair_weights(std::size_t i, std::size_t j, double s) const
+  {
+    std::vector<double> w(m_K, 0.);
+    w[i] = 1. - s;
+    w[j] = s;
+    return w;
+  }
 
   /// The key-frame whose own weights `w` are (one weight exactly 1, the others exactly 0), or NOT_COVERED.
   static std::size_t key_frame_of(const std::vector<double>& w)
@@ -250,6 +433,7 @@ private:
     Reduced_coverage c;
     c.piece = piece;
     c.s = s;
+    c.by_reduced_solve = m_pieces[piece].is_reduced_solve;
     if(key_frame_of(weights) != Reduced_coverage::NOT_COVERED) {
       // Every piece reproduces its key-frames (see compress()).
       c.estimated_deviation = 0.;
@@ -695,6 +879,9 @@ private:
   std::vector<Eigen::VectorXd> m_key_residuals;
   std::vector<std::size_t> m_residual_of_sample;
   mutable std::vector<Correction> m_corrections; // of an in-between: its key-frames' residuals
+  // Convex hull of five or more key-frames: the reduced solve instead of the pieces' nodes (an
+  // in-between writes to its work arrays).
+  std::unique_ptr<Hull_solve> m_solve;
 };
 
 } // namespace internal

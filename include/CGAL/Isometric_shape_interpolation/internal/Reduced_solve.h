@@ -2,14 +2,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Author(s): The Isometric_shape_interpolation authors
 
-#ifndef ISI_BENCHMARK_REDUCED_SOLVE_H
-#define ISI_BENCHMARK_REDUCED_SOLVE_H
+#ifndef CGAL_ISOMETRIC_SHAPE_INTERPOLATION_INTERNAL_REDUCED_SOLVE_H
+#define CGAL_ISOMETRIC_SHAPE_INTERPOLATION_INTERNAL_REDUCED_SOLVE_H
 
-// A study, not part of the library: the frame and vertex systems solved in subspaces of solved
-// in-betweens (manual section isi_reduced, "What bounds the convex hull of many key-frames"):
-// where the in-betweens of many key-frames are far from polynomial in the weights, they still
-// lie close to the span of a few dozen solved ones, and the two linear least-squares problems of
-// the reconstruction can be solved there. reduced_solve_study.cpp measures it.
+// The reduced solve of the convex hull of many key-frames (manual section isi_reduced, "The
+// convex hull of five or more key-frames"): where the in-betweens of many key-frames are far
+// from polynomial in the weights, they still lie close to the span of a few dozen solved ones,
+// and the two linear least-squares problems of the reconstruction can be solved there.
 //
 // Offline, from solved snapshots (canonical: anchor frame the identity, anchor vertex the origin):
 //  - U, an orthonormal basis of the frame unknowns X (POD of the snapshots' frames, three columns
@@ -33,28 +32,22 @@
 #include <CGAL/Isometric_shape_interpolation/internal/Geometry.h>
 #include <CGAL/Isometric_shape_interpolation/internal/Mesh_topology.h>
 #include <CGAL/Isometric_shape_interpolation/internal/Placement.h>
+#include <CGAL/Isometric_shape_interpolation/internal/Reduced_bases.h>
+#include <CGAL/Isometric_shape_interpolation/internal/Sparse_solver.h>
+#include <CGAL/Isometric_shape_interpolation/internal/Vertex_weights.h>
 
 #include <Eigen/Dense>
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <functional>
 #include <random>
 #include <vector>
 
-namespace ISI_bench {
-
-using CGAL::Isometric_interpolation::internal::Dense_matrix;
-using CGAL::Isometric_interpolation::internal::Frame_unknowns;
-using CGAL::Isometric_interpolation::internal::Key_frame_pose;
-using CGAL::Isometric_interpolation::internal::Local_triangle;
-using CGAL::Isometric_interpolation::internal::Matrix3;
-using CGAL::Isometric_interpolation::internal::Mesh_topology;
-using CGAL::Isometric_interpolation::internal::NONE;
-using CGAL::Isometric_interpolation::internal::Positions;
-using CGAL::Isometric_interpolation::internal::Vector3;
-using CGAL::Isometric_interpolation::internal::key_frame_alignment;
-using CGAL::Isometric_interpolation::internal::nearest_rotation;
+namespace CGAL {
+namespace Isometric_interpolation {
+namespace internal {
 
 struct Reduced_solve_settings
 {
@@ -65,120 +58,6 @@ struct Reduced_solve_settings
   std::size_t cubature_snapshots = 8;  // the snapshots it is fitted on (evenly spaced)
   std::size_t target_modes = 45;       // DEIM modes of the halfedge targets
 };
-
-/// Non-negative least squares min |G x - t|, x >= 0 (Lawson and Hanson's active set, its normal
-/// equations updated column by column), stopped at `max_columns` positive entries or a relative
-/// residual below `tolerance`. Returns the columns of the positive entries and sets their values.
-inline std::vector<std::size_t> nonnegative_least_squares(const Dense_matrix& G, const Eigen::VectorXd& t,
-                                                         std::size_t max_columns, double tolerance,
-                                                         std::vector<double>& values, double& relative_residual)
-{
-  std::vector<std::size_t> passive;
-  Eigen::VectorXd x = Eigen::VectorXd::Zero(G.cols());
-  Eigen::VectorXd residual = t;
-  const double t_norm = t.norm();
-  Dense_matrix normal(0, 0); // G_P^T G_P
-  Eigen::VectorXd projected(0); // G_P^T t
-  auto remove = [&](std::size_t i) {
-    const Eigen::Index n = Eigen::Index(passive.size()), ii = Eigen::Index(i);
-    Dense_matrix reduced(n - 1, n - 1);
-    reduced << normal.topLeftCorner(ii, ii), normal.block(0, ii + 1, ii, n - 1 - ii),
-      normal.block(ii + 1, 0, n - 1 - ii, ii), normal.bottomRightCorner(n - 1 - ii, n - 1 - ii);
-    normal = reduced;
-    Eigen::VectorXd p(n - 1);
-    p << projected.head(ii), projected.tail(n - 1 - ii);
-    projected = p;
-    passive.erase(passive.begin() + std::ptrdiff_t(i));
-  };
-  while(passive.size() < max_columns && residual.norm() > tolerance * t_norm) {
-    Eigen::VectorXd gradient = G.transpose() * residual;
-    for(std::size_t j : passive) gradient(Eigen::Index(j)) = -1.;
-    Eigen::Index best;
-    if(gradient.maxCoeff(&best) <= 0.) break;
-    const Eigen::Index n = Eigen::Index(passive.size());
-    Eigen::VectorXd cross(n);
-    for(Eigen::Index i = 0; i < n; ++i) cross(i) = G.col(Eigen::Index(passive[std::size_t(i)])).dot(G.col(best));
-    normal.conservativeResize(n + 1, n + 1);
-    normal.row(n).head(n) = cross.transpose();
-    normal.col(n).head(n) = cross;
-    normal(n, n) = G.col(best).squaredNorm();
-    projected.conservativeResize(n + 1);
-    projected(n) = G.col(best).dot(t);
-    passive.push_back(std::size_t(best));
-    for(;;) {
-      const Eigen::VectorXd z = normal.ldlt().solve(projected);
-      if(z.minCoeff() > 0.) {
-        for(std::size_t i = 0; i < passive.size(); ++i) x(Eigen::Index(passive[i])) = z(Eigen::Index(i));
-        break;
-      }
-      // Back along the segment to where the first entry reaches zero; those leave the set.
-      double alpha = 1.;
-      for(std::size_t i = 0; i < passive.size(); ++i) {
-        const double xi = x(Eigen::Index(passive[i])), zi = z(Eigen::Index(i));
-        if(zi <= 0.) alpha = (std::min)(alpha, xi / (xi - zi));
-      }
-      for(std::size_t i = 0; i < passive.size(); ++i) {
-        double& xi = x(Eigen::Index(passive[i]));
-        xi += alpha * (z(Eigen::Index(i)) - xi);
-      }
-      for(std::size_t i = passive.size(); i-- > 0;)
-        if(!(x(Eigen::Index(passive[i])) > 1e-14)) {
-          x(Eigen::Index(passive[i])) = 0.;
-          remove(i);
-        }
-      if(passive.empty()) break;
-    }
-    residual = t;
-    for(std::size_t j : passive) residual -= x(Eigen::Index(j)) * G.col(Eigen::Index(j));
-  }
-  values.clear();
-  for(std::size_t j : passive) values.push_back(x(Eigen::Index(j)));
-  relative_residual = t_norm > 0. ? residual.norm() / t_norm : 0.;
-  return passive;
-}
-
-/// DEIM of the columns of `modes` (orthonormal): the rows where the greedy selection
-/// interpolates each mode in turn, grouped by `group` consecutive rows (a face's 3 halfedges):
-/// returns the groups chosen, in order, without repetition.
-inline std::vector<std::size_t> deim_groups(const Dense_matrix& modes, std::size_t group)
-{
-  std::vector<Eigen::Index> rows;
-  std::vector<std::size_t> groups;
-  for(Eigen::Index j = 0; j < modes.cols(); ++j) {
-    Eigen::VectorXd residual = modes.col(j);
-    if(j > 0) {
-      Dense_matrix picked(j, j);
-      Eigen::VectorXd value(j);
-      for(Eigen::Index i = 0; i < j; ++i) {
-        picked.row(i) = modes.row(rows[std::size_t(i)]).head(j);
-        value(i) = modes(rows[std::size_t(i)], j);
-      }
-      residual -= modes.leftCols(j) * picked.fullPivLu().solve(value);
-    }
-    Eigen::Index row;
-    residual.cwiseAbs().maxCoeff(&row);
-    rows.push_back(row);
-    const std::size_t g = std::size_t(row) / group;
-    if(std::find(groups.begin(), groups.end(), g) == groups.end()) groups.push_back(g);
-  }
-  return groups;
-}
-
-/// The POD of columns whose Gram matrix is `gram` (lower triangle read): the coefficients that
-/// make their leading left singular vectors (columns times coefficients), those whose squared
-/// singular value is above `energy` times the largest, at most `max_modes`.
-inline Dense_matrix pod_coefficients(const Dense_matrix& gram, double energy, std::size_t max_modes)
-{
-  const Eigen::SelfAdjointEigenSolver<Dense_matrix> eigen(gram);
-  const Eigen::VectorXd& lambda = eigen.eigenvalues(); // ascending
-  const Eigen::Index n = lambda.size();
-  Eigen::Index kept = 0;
-  while(kept < n && std::size_t(kept) < max_modes && lambda(n - 1 - kept) > energy * lambda(n - 1)) ++kept;
-  Dense_matrix coefficients(n, kept);
-  for(Eigen::Index j = 0; j < kept; ++j)
-    coefficients.col(j) = eigen.eigenvectors().col(n - 1 - j) / std::sqrt(lambda(n - 1 - j));
-  return coefficients;
-}
 
 class Reduced_solve
 {
@@ -264,54 +143,63 @@ public:
   /// (smoothstep): continuous, and at most one key-frame's at any weights (pass it empty to drop).
   void set_key_frame_residuals(std::vector<Positions> residuals) { m_key_residuals = std::move(residuals); }
 
-  /// The positions of the in-between of `weights`, placed, whose relative rotations are
-  /// `rotation_of(k)` (asked for the edges_needed() only) and whose local triangles are
-  /// `triangle_of(f)` (the faces_needed() only).
-  void evaluate(const std::vector<double>& weights, const std::function<Matrix3(std::size_t)>& rotation_of,
-                const std::function<Local_triangle(std::size_t)>& triangle_of, Positions& P) const
+  /// The positions of the in-between of `weights`, placed, whose relative rotations are `Q`
+  /// (read at the edges_needed() only) and whose local triangles are `triangles` (read at the
+  /// faces_needed() only).
+  void evaluate(const std::vector<double>& weights, const std::vector<Matrix3>& Q,
+                const std::vector<Local_triangle>& triangles, Positions& P) const
   {
     const Mesh_topology& topo = *m_topo;
     const Frame_unknowns& unknowns = *m_unknowns;
     const Eigen::Index r = m_U.cols();
     // The cubature's edges: A = M^T M with M's rows sqrt(w_k) D_k.
-    Rows M(Eigen::Index(3 * m_cubature_edges.size()), r);
+    Rows& M = m_work.M;
+    M.resize(Eigen::Index(3 * m_cubature_edges.size()), r);
     for(std::size_t i = 0; i < m_cubature_edges.size(); ++i) {
       const std::size_t k = m_cubature_edges[i];
       const std::size_t L = unknowns.unknown[topo.edge_left[k]], R = unknowns.unknown[topo.edge_right[k]];
-      const Matrix3 qt = m_root_weights[i] * rotation_of(k).transpose();
+      const Matrix3 qt = m_root_weights[i] * Q[k].transpose();
       auto rows = M.middleRows(Eigen::Index(3 * i), 3);
       rows = m_root_weights[i] * basis(L);
       rows.noalias() -= qt * basis(R);
     }
-    Dense_matrix A = Dense_matrix::Zero(r, r);
+    Dense_matrix& A = m_work.A;
+    A.setZero(r, r);
     A.selfadjointView<Eigen::Lower>().rankUpdate(M.transpose());
     // The edges to an anchor frame (the identity), exactly: |U_f a - target|^2.
-    Dense_matrix b = Dense_matrix::Zero(r, 3);
+    Dense_matrix& b = m_work.b;
+    b.setZero(r, 3);
     for(std::size_t k : m_anchor_edges) {
       const std::size_t L = unknowns.unknown[topo.edge_left[k]], R = unknowns.unknown[topo.edge_right[k]];
-      const Matrix3 q = rotation_of(k);
+      const Matrix3& q = Q[k];
       const std::size_t u = L != NONE ? L : R;
       const auto Uf = basis(u);
       A.triangularView<Eigen::Lower>() += Uf.transpose() * Uf;
       b += Uf.transpose() * (L != NONE ? Matrix3(q.transpose()) : q);
     }
-    const Dense_matrix a = A.selfadjointView<Eigen::Lower>().llt().solve(b);
+    m_work.llt.compute(A);
+    const Dense_matrix& a = m_work.a = m_work.llt.solve(b);
     // The targets of the sampled faces, from their frames projected to rotations.
-    Dense_matrix t(Eigen::Index(3 * m_sampled_faces.size()), 3);
+    Dense_matrix& t = m_work.t;
+    t.resize(Eigen::Index(3 * m_sampled_faces.size()), 3);
     for(std::size_t i = 0; i < m_sampled_faces.size(); ++i) {
       const std::size_t f = m_sampled_faces[i], u = unknowns.unknown[f];
       const Matrix3 F = u == NONE ? Matrix3::Identity()
                                   : nearest_rotation(Matrix3((basis(u) * a).transpose()));
-      const Local_triangle triangle = triangle_of(f);
+      const Local_triangle& triangle = triangles[f];
       for(int corner = 0; corner < 3; ++corner) t.row(Eigen::Index(3 * i + corner)) = (F * triangle.d(corner)).transpose();
     }
-    const Dense_matrix e = m_target_fit * t; // modes x 3
+    Dense_matrix& e = m_work.e;
+    e.noalias() = m_target_fit * t; // modes x 3
     // The placement, from the covariances of the modes with the key-frames: linear in e, so that
     // the shape is written once, placed (in one product where there is one component).
-    std::vector<Matrix3> covariances(m_keys->size(), Matrix3::Zero());
+    std::vector<Matrix3>& covariances = m_work.covariances;
+    covariances.assign(m_keys->size(), Matrix3::Zero());
     const std::size_t nc = topo.number_of_components;
-    std::vector<Matrix3> rotation(nc);
-    std::vector<Vector3> offset(nc);
+    std::vector<Matrix3>& rotation = m_work.rotation;
+    std::vector<Vector3>& offset = m_work.offset;
+    rotation.resize(nc);
+    offset.resize(nc);
     for(std::size_t c = 0; c < nc; ++c) {
       const Vector3 cP = e.transpose() * m_mode_centroids[c];
       for(std::size_t i = 0; i < m_keys->size(); ++i)
@@ -321,8 +209,8 @@ public:
       offset[c] = target_centroid - rotation[c] * cP;
     }
     if(nc == 1) {
-      const Dense_matrix placed = rotation[0] * e.transpose(); // 3 x modes
-      P.noalias() = placed * m_Zt;
+      m_work.placed.noalias() = rotation[0] * e.transpose(); // 3 x modes
+      P.noalias() = m_work.placed * m_Zt;
       P.colwise() += offset[0];
     } else {
       P.noalias() = e.transpose() * m_Zt;
@@ -335,6 +223,8 @@ public:
         const double x = (std::min)(1., 2. * weights[i] - 1.);
         P += (x * x * (3. - 2. * x)) * m_key_residuals[i];
       }
+    uniform_placement_weights(topo, weights, m_work.placement);
+    place_isolated_vertices(topo, *m_keys, m_work.placement, P);
   }
 
 private:
@@ -549,8 +439,21 @@ private:
   std::vector<Eigen::VectorXd> m_mode_centroids;          // per component
   std::vector<std::vector<Dense_matrix>> m_key_covariances; // per component and key-frame
   std::vector<Positions> m_key_residuals;                  // per key-frame, or none
+  // Work arrays of an in-between, kept so that it does not allocate.
+  struct Work
+  {
+    Rows M;
+    Dense_matrix A, a, b, t, e, placed;
+    Eigen::LLT<Dense_matrix> llt;
+    std::vector<Matrix3> covariances, rotation;
+    std::vector<Vector3> offset;
+    Placement_weights placement;
+  };
+  mutable Work m_work;
 };
 
-} // namespace ISI_bench
+} // namespace internal
+} // namespace Isometric_interpolation
+} // namespace CGAL
 
-#endif // ISI_BENCHMARK_REDUCED_SOLVE_H
+#endif // CGAL_ISOMETRIC_SHAPE_INTERPOLATION_INTERNAL_REDUCED_SOLVE_H
