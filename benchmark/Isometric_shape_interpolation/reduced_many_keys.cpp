@@ -36,10 +36,11 @@
 // touch an integer t on the time curve (where the piecewise-linear curve changes speed), and
 // the hand-overs between the model and the full solve.
 //
-// --large: articulated8 at n_around 100, n_along 500 (100k faces), time curve only: precompute,
-// a reduced in-between (CPU, best of 20) against a full one, and the peak memory (VmHWM) of two
-// fresh processes (this program again, with the hidden flag --isi_memory_probe=...): set-up +
-// precompute + one reduced in-between, and set-up + one full in-between.
+// --large: articulated8 at n_around 100, n_along 500 (100k faces), time curve and convex hull
+// (articulated8_large, articulated8_large_hull): precompute, a reduced in-between (CPU, best of
+// 20) against a full one, and the peak memory (VmHWM) of two fresh processes (this program again,
+// with the hidden flag --isi_memory_probe=...): set-up + precompute + one reduced in-between, and
+// set-up + one full in-between.
 //
 // --quick: the articulated cases at n_around 12, n_along 72 only (also for --sweeps and --large,
 // with coarser sweeps), for ctest. --case keeps the cases, sweeps and large row whose name holds
@@ -71,6 +72,7 @@
 #include <iostream>
 #include <limits>
 #include <map>
+#include <iomanip>
 #include <random>
 #include <sstream>
 #include <string>
@@ -638,24 +640,56 @@ struct Probe
 
 const double LARGE_T = 3.37; // the time of the large row's in-betweens (inside segment 3)
 
-/// The child side: --isi_memory_probe=MODE:n_around:n_along:K, MODE reduced or full.
+/// The weights of the large row's in-betweens: of LARGE_T, 0.37, 6.37 on the time curve; over the
+/// convex hull, three drawn uniformly on the simplex (fixed seed). The first is the timed one.
+std::vector<std::vector<double>> large_weights(const Interpolation& i, std::size_t K, Reduced_domain domain)
+{
+  std::vector<std::vector<double>> out;
+  if(domain == Reduced_domain::TIME_CURVE) {
+    for(double t : {LARGE_T, 0.37, 6.37}) out.push_back(i.time_weights(t));
+  } else {
+    std::mt19937 rng(20261223);
+    std::exponential_distribution<double> exponential(1.);
+    for(int j = 0; j < 3; ++j) {
+      std::vector<double> w(K);
+      double sum = 0.;
+      for(double& x : w) sum += (x = exponential(rng));
+      for(double& x : w) x /= sum;
+      out.push_back(w);
+    }
+  }
+  return out;
+}
+
+Reduced_model_options large_options(Reduced_domain domain)
+{
+  Reduced_model_options options;
+  options.domain = domain;
+  if(domain == Reduced_domain::CONVEX_HULL) options.tolerance = g_hull_tolerance;
+  return options;
+}
+
+/// The child side: --isi_memory_probe=MODE:n_around:n_along:K[:hull:TOLERANCE], MODE reduced or full.
 int run_memory_probe(const std::string& spec)
 {
   char mode[32] = {0};
   std::size_t n_around = 0, n_along = 0, K = 0;
-  if(std::sscanf(spec.c_str(), "%31[a-z]:%zu:%zu:%zu", mode, &n_around, &n_along, &K) != 4 || K < 2 ||
-     (std::string(mode) != "reduced" && std::string(mode) != "full")) {
-    std::cerr << "error: --isi_memory_probe=reduced|full:N_AROUND:N_ALONG:K\n";
+  double hull_tolerance = 0.;
+  const int fields = std::sscanf(spec.c_str(), "%31[a-z]:%zu:%zu:%zu:hull:%lf", mode, &n_around, &n_along, &K, &hull_tolerance);
+  if((fields != 4 && fields != 5) || K < 2 || (std::string(mode) != "reduced" && std::string(mode) != "full")) {
+    std::cerr << "error: --isi_memory_probe=reduced|full:N_AROUND:N_ALONG:K[:hull:TOLERANCE]\n";
     return 2;
   }
+  const Reduced_domain domain = fields == 5 ? Reduced_domain::CONVEX_HULL : Reduced_domain::TIME_CURVE;
+  if(fields == 5) g_hull_tolerance = hull_tolerance;
   const Key_frames keys = articulated_keys(n_around, n_along, K);
   const long rss_keys = status_kb("VmRSS:");
   Interpolation interpolation(keys.front());
   add_key_frames(interpolation, keys);
   Mesh out = keys.front();
   Report r;
-  if(std::string(mode) == "reduced") interpolation.precompute_reduced_model();
-  r = interpolation.interpolate(LARGE_T, get(CGAL::vertex_point, out));
+  if(std::string(mode) == "reduced") interpolation.precompute_reduced_model(large_options(domain));
+  r = interpolation.blend(large_weights(interpolation, K, domain).front(), get(CGAL::vertex_point, out));
   std::printf("probe hwm_kb=%ld rss_keys_kb=%ld used=%d finite=%d\n", status_kb("VmHWM:"), rss_keys,
               r.used_reduced_model ? 1 : 0, read_positions(out).allFinite() ? 1 : 0);
   return 0;
@@ -701,6 +735,7 @@ Probe spawn_memory_probe(const std::string& spec)
 struct Large_row
 {
   std::string name, status = "ok";
+  Reduced_domain domain = Reduced_domain::TIME_CURVE;
   std::size_t K = 0, faces = 0, vertices = 0;
   Reduced_model_report report;
   double precompute_cpu_s = NaN;
@@ -722,12 +757,16 @@ struct Large_row
   }
 };
 
-Large_row large_row(const std::string& name, std::size_t n_around, std::size_t n_along, std::size_t K)
+Large_row large_row(const std::string& name, std::size_t n_around, std::size_t n_along, std::size_t K, Reduced_domain domain)
 {
   Large_row L;
   L.name = name;
   L.K = K;
-  const std::string spec = std::to_string(n_around) + ":" + std::to_string(n_along) + ":" + std::to_string(K);
+  L.domain = domain;
+  std::ostringstream spec_out;
+  spec_out << n_around << ":" << n_along << ":" << K;
+  if(domain == Reduced_domain::CONVEX_HULL) spec_out << ":hull:" << std::setprecision(17) << g_hull_tolerance;
+  const std::string spec = spec_out.str();
   // The fresh processes first, while this one is small.
   std::cerr << "  memory probe reduced ..." << std::flush;
   L.reduced_probe = spawn_memory_probe("reduced:" + spec);
@@ -746,26 +785,28 @@ Large_row large_row(const std::string& name, std::size_t n_around, std::size_t n
     Interpolation full(keys.front());
     add_key_frames(full, keys);
     full.interpolate(0.5, get(CGAL::vertex_point, out_full)); // untimed: one-time work
-    for(double t : {LARGE_T, 0.37, 6.37}) {
+    const std::vector<std::vector<double>> weights = large_weights(full, K, domain);
+    for(const std::vector<double>& w : weights) {
       const double c0 = cpu_seconds(), w0 = wall_seconds();
-      full.interpolate(t, get(CGAL::vertex_point, out_full));
+      full.blend(w, get(CGAL::vertex_point, out_full));
       L.full_cpu_ms.push_back(1e3 * (cpu_seconds() - c0));
       L.full_wall_ms.push_back(1e3 * (wall_seconds() - w0));
-      if(t == LARGE_T) full_positions = read_positions(out_full);
+      if(&w == &weights.front()) full_positions = read_positions(out_full);
     }
   }
   std::cerr << "  precompute ..." << std::flush;
   Interpolation model(keys.front());
   add_key_frames(model, keys);
   const double t0 = cpu_seconds();
-  L.report = model.precompute_reduced_model();
+  L.report = model.precompute_reduced_model(large_options(domain));
   L.precompute_cpu_s = cpu_seconds() - t0;
   std::cerr << " " << number(L.report.seconds) << " s\n";
+  const std::vector<double> timed = large_weights(model, K, domain).front();
   double best = INF;
   Report r;
   for(int i = 0; i < 20; ++i) {
     const double c0 = cpu_seconds();
-    r = model.interpolate(LARGE_T, get(CGAL::vertex_point, out_model));
+    r = model.blend(timed, get(CGAL::vertex_point, out_model));
     best = (std::min)(best, cpu_seconds() - c0);
     if(!r.used_reduced_model) break; // a full solve: once is enough
   }
@@ -921,15 +962,17 @@ void write_sweeps_markdown(std::ostream& md, const std::vector<Sweep>& sweeps,
 
 void write_large_markdown(std::ostream& md, const Large_row& L)
 {
-  md << "## Speed and memory at " << L.faces << " faces (" << L.name << ", K = " << L.K << ", time curve)\n\n";
+  const bool hull = L.domain == Reduced_domain::CONVEX_HULL;
+  md << "## Speed and memory at " << L.faces << " faces (" << L.name << ", K = " << L.K << ", "
+     << (hull ? "convex hull, tolerance " + number(g_hull_tolerance) : std::string("time curve")) << ")\n\n";
   if(L.status != "ok") {
     md << L.status << "\n\n";
     return;
   }
   const double full_cpu = L.mean(L.full_cpu_ms), full_wall = L.mean(L.full_wall_ms);
-  md << "Full in-between: mean of " << L.full_cpu_ms.size() << " (t = " << LARGE_T
-     << ", 0.37, 6.37); reduced: the best of 20 CPU times at t = " << LARGE_T
-     << ". Peak memory: VmHWM of a fresh process (this program again) that builds the key-frames and "
+  md << "Full in-between: mean of " << L.full_cpu_ms.size()
+     << (hull ? " (weights uniform on the simplex, fixed seed)" : " (t = " + number(LARGE_T) + ", 0.37, 6.37)")
+     << "; reduced: the best of 20 CPU times at the first of them. Peak memory: VmHWM of a fresh process (this program again) that builds the key-frames and "
         "sets up, then precomputes and makes one reduced in-between, or makes one full in-between.\n\n";
   md << "| | value | target |\n|---|---|---|\n";
   md << "| faces / vertices | " << L.faces << " / " << L.vertices << " | |\n";
@@ -944,7 +987,7 @@ void write_large_markdown(std::ostream& md, const Large_row& L)
      << (L.used ? (L.certified ? "" : " (uncertified)") : " (not served: a full solve)") << " | <= "
      << number(TARGET_LARGE_MS) << " |\n";
   md << "| speed-up (full CPU / reduced CPU) | " << number(full_cpu / L.reduced_cpu_ms) << " | |\n";
-  md << "| deviation at t = " << LARGE_T << " (rms; max, of the diagonal) | " << number(L.rms) << "; " << number(L.max)
+  md << "| deviation there (rms; max, of the diagonal) | " << number(L.rms) << "; " << number(L.max)
      << " | " << number(TARGET_RMS) << "; " << number(TARGET_MAX) << " |\n";
   md << "| model memory (`memory_bytes`) | " << fixed(double(L.report.memory_bytes) / 1e6, 2) << " MB | |\n";
   auto mb = [](const Probe& p) { return p.ok ? number(double(p.hwm_kb) / 1024., 4) + " MB" : std::string("failed"); };
@@ -1140,7 +1183,12 @@ int main(int argc, char* argv[])
     std::vector<Large_row> large_rows;
     if(large && wanted("articulated8_large")) {
       std::cerr << "articulated8_large ...\n";
-      large_rows.push_back(large_row("articulated8_large", quick ? 12 : 100, quick ? 72 : 500, 8));
+      large_rows.push_back(large_row("articulated8_large", quick ? 12 : 100, quick ? 72 : 500, 8, Reduced_domain::TIME_CURVE));
+    }
+    if(large && wanted("articulated8_large_hull")) {
+      std::cerr << "articulated8_large_hull ...\n";
+      large_rows.push_back(
+        large_row("articulated8_large_hull", quick ? 12 : 100, quick ? 72 : 500, 8, Reduced_domain::CONVEX_HULL));
     }
 
     // The report.

@@ -169,7 +169,7 @@ the library's budget, max(27, 13 (K-1) + 1)), then compressed. From then on ever
 covers costs a matrix-vector product. The convex hull of five or more key-frames is instead a
 reduced solve (both linear systems solved in subspaces of K (K-1) / 2 + 16 full in-betweens, its
 deviation measured at (K + 1) / 2 more; report["uses_reduced_solve"] is True, "degrees" empty) where the budget
-allows them; an in-between then costs about a millisecond. Where the model's estimated deviation is above the
+allows them; an in-between then costs about a millisecond at 20k faces. Where the model's estimated deviation is above the
 tolerance (the budget ran out), the in-betweens are full solves unless accept_uncertified, and
 report["reduced_model_choice"] says why. The polish is not part of the model. Returns the C++
 Reduced_model_report as a dict: number_of_samples, sample_budget, number_of_modes, degrees

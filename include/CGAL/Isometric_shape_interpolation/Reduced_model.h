@@ -33,7 +33,7 @@ enum class Reduced_domain {
   /// the key-frames and `K(K-1)/2 + 16` full in-betweens (the midpoint of every pair and 16
   /// random weights; the frames' energy evaluated on about 150 edges, the vertex solve's targets
   /// on 45 faces), its deviation measured at `(K+1)/2` full in-betweens of other weights; an
-  /// in-between then costs about a millisecond whatever the mesh size (manual section \ref
+  /// in-between then costs about a millisecond at 20k faces, 3 ms at 100k (manual section \ref
   /// isi_reduced). When `max_samples` is below `K(K-1)/2 + 16 + (K+1)/2` (the default budget
   /// holds it up to 23 key-frames), or the placement is `Placement::ANCHOR`, five or more
   /// key-frames get the interpolation instead. For two

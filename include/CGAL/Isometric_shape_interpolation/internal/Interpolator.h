@@ -298,6 +298,8 @@ private:
       return full_blend(weights, "the full solve: the reduced model " + uncertified_reason(coverage, what));
     if(coverage.full_solve_share > 0.) {
       m_reduced->evaluate(coverage, weights, m_hand_over);
+      if(!m_hand_over.allFinite())
+        throw Numerical_failure("the reduced model produced positions that are not finite");
       std::ostringstream note;
       note << "the full solve, blended with the reduced model's in-between (share " << 1. - coverage.full_solve_share
            << "): the weights are within " << Reduced_coverage::HAND_OVER_MARGIN
