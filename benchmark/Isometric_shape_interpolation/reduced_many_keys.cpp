@@ -641,22 +641,16 @@ struct Probe
 const double LARGE_T = 3.37; // the time of the large row's in-betweens (inside segment 3)
 
 /// The weights of the large row's in-betweens: of LARGE_T, 0.37, 6.37 on the time curve; over the
-/// convex hull, three drawn uniformly on the simplex (fixed seed). The first is the timed one.
+/// convex hull, the first three random ones of the evaluation (hull_points()). The first is the
+/// timed one.
 std::vector<std::vector<double>> large_weights(const Interpolation& i, std::size_t K, Reduced_domain domain)
 {
   std::vector<std::vector<double>> out;
   if(domain == Reduced_domain::TIME_CURVE) {
     for(double t : {LARGE_T, 0.37, 6.37}) out.push_back(i.time_weights(t));
   } else {
-    std::mt19937 rng(20261223);
-    std::exponential_distribution<double> exponential(1.);
-    for(int j = 0; j < 3; ++j) {
-      std::vector<double> w(K);
-      double sum = 0.;
-      for(double& x : w) sum += (x = exponential(rng));
-      for(double& x : w) x /= sum;
-      out.push_back(w);
-    }
+    const std::vector<Evaluation_point> points = hull_points(K);
+    for(std::size_t j = 0; j < 3; ++j) out.push_back(points[j].weights);
   }
   return out;
 }
@@ -971,7 +965,7 @@ void write_large_markdown(std::ostream& md, const Large_row& L)
   }
   const double full_cpu = L.mean(L.full_cpu_ms), full_wall = L.mean(L.full_wall_ms);
   md << "Full in-between: mean of " << L.full_cpu_ms.size()
-     << (hull ? " (weights uniform on the simplex, fixed seed)" : " (t = " + number(LARGE_T) + ", 0.37, 6.37)")
+     << (hull ? " (the first three random weights of the convex hull's evaluation)" : " (t = " + number(LARGE_T) + ", 0.37, 6.37)")
      << "; reduced: the best of 20 CPU times at the first of them. Peak memory: VmHWM of a fresh process (this program again) that builds the key-frames and "
         "sets up, then precomputes and makes one reduced in-between, or makes one full in-between.\n\n";
   md << "| | value | target |\n|---|---|---|\n";

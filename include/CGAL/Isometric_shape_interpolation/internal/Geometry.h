@@ -32,6 +32,13 @@ inline double wrap_angle(double a)
   return (a <= -CGAL_PI) ? a + 2. * CGAL_PI : a;
 }
 
+/// 3x^2 - 2x^3 of x clamped to [0, 1]: a fade from 0 to 1 with zero slope at both ends.
+inline double smoothstep(double x)
+{
+  x = (std::min)(1., (std::max)(0., x));
+  return x * x * (3. - 2. * x);
+}
+
 /// Wraps an angle to [0, 2pi).
 inline double wrap_angle_positive(double a)
 {

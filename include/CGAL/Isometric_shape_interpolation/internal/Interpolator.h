@@ -282,7 +282,7 @@ private:
     if(std::isnan(coverage.estimated_deviation)) out << "has no estimate of its deviation";
     else out << "has an estimated deviation of " << coverage.estimated_deviation;
     out << " where it covers " << what << ", above its tolerance " << m_reduced->tolerance()
-        << (coverage.by_reduced_solve ? " (the reduced solve's, measured at full in-betweens it was not built from)"
+        << (m_reduced->is_reduced_solve() ? " (the reduced solve's, measured at full in-betweens it was not built from)"
                                       : " (the sample budget ran out)");
     return out.str();
   }

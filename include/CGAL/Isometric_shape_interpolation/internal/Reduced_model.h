@@ -135,7 +135,6 @@ struct Reduced_piece
   // coefficients); convex hull: at its last batch of interior nodes before they joined (or of the
   // coarser lattice at the finest one's nodes, if there is no batch).
   double estimated_deviation = std::numeric_limits<double>::quiet_NaN();
-  bool is_reduced_solve = false; // convex hull: the reduced solve (no nodes)
 
   bool on_lattice() const { return !exponents.empty(); }
 };
@@ -175,7 +174,6 @@ struct Reduced_coverage
   double s = 0.; // time curve: the parameter in the segment
   bool is_certified = false;
   double estimated_deviation = std::numeric_limits<double>::quiet_NaN();
-  bool by_reduced_solve = false; // the estimate was measured at held-out full in-betweens
   // Convex hull: 0 inside it; just outside, the share of the full solve in an in-between blended
   // from the model's and the full solve's, rising from 0 on the hull to 1 at HAND_OVER_MARGIN.
   double full_solve_share = 0.;
@@ -247,8 +245,7 @@ public:
     m_tolerance = options.tolerance;
     m_accepts_uncertified = options.accept_uncertified;
     m_diagonal = diagonal;
-    m_pieces.assign(1, Reduced_piece());
-    m_pieces.front().is_reduced_solve = true;
+    m_pieces.assign(1, Reduced_piece()); // the hull, without nodes: its estimate
     // The snapshots: the key-frames; the midpoint of every pair, one on every edge of the simplex
     // (blends of two key-frames, as sliders give, are one-dimensional families of shapes each of
     // its own: without them the subspace misses them, by up to 8e-3 of the diagonal where random
@@ -318,6 +315,9 @@ public:
   /// Whether blend() and interpolate() may use a piece whose estimated deviation is above the
   /// tolerance (Reduced_model_options::accept_uncertified).
   bool accepts_uncertified() const { return m_accepts_uncertified; }
+  /// Whether the model is the convex hull's reduced solve (its estimate measured at held-out
+  /// full in-betweens) rather than an interpolation.
+  bool is_reduced_solve() const { return m_solve != nullptr; }
   double tolerance() const { return m_tolerance; }
 
   /// The piece that covers `weights`, if any.
@@ -329,8 +329,7 @@ public:
       // Just outside the hull the full solve takes over gradually (smoothstep), so that an
       // in-between does not jump by the model's deviation where the hull ends.
       Reduced_coverage c = covered(0, 0., weights);
-      const double x = outside / Reduced_coverage::HAND_OVER_MARGIN;
-      c.full_solve_share = x * x * (3. - 2. * x);
+      c.full_solve_share = smoothstep(outside / Reduced_coverage::HAND_OVER_MARGIN);
       return c;
     }
     if(outside > eps) return Reduced_coverage(); // outside the hull: extrapolation is left to the full solve
@@ -364,7 +363,7 @@ public:
   {
     CGAL_precondition(coverage.is_covered());
     const Reduced_piece& piece = m_pieces[coverage.piece];
-    if(piece.is_reduced_solve) {
+    if(is_reduced_solve()) {
       evaluate_reduced_solve(weights, P);
       return;
     }
@@ -433,7 +432,6 @@ private:
     Reduced_coverage c;
     c.piece = piece;
     c.s = s;
-    c.by_reduced_solve = m_pieces[piece].is_reduced_solve;
     if(key_frame_of(weights) != Reduced_coverage::NOT_COVERED) {
       // Every piece reproduces its key-frames (see compress()).
       c.estimated_deviation = 0.;

@@ -219,10 +219,7 @@ public:
           P.col(Eigen::Index(v)) = rotation[c] * P.col(Eigen::Index(v)) + offset[c];
     }
     for(std::size_t i = 0; i < m_key_residuals.size(); ++i)
-      if(weights[i] > 0.5) {
-        const double x = (std::min)(1., 2. * weights[i] - 1.);
-        P += (x * x * (3. - 2. * x)) * m_key_residuals[i];
-      }
+      if(weights[i] > 0.5) P += smoothstep(2. * weights[i] - 1.) * m_key_residuals[i];
     uniform_placement_weights(topo, weights, m_work.placement);
     place_isolated_vertices(topo, *m_keys, m_work.placement, P);
   }
