@@ -199,23 +199,23 @@ Case_result run_case(const std::string& name, const std::vector<Mesh>& keys, con
   const std::size_t random = settings.random > 0 ? settings.random : 4 * K + 16;
   for(std::size_t i = 0; i < random; ++i)
     weights.push_back(random_hull_weights(K, rng, i % 2 == 0 ? 1. : settings.sparse_concentration));
-  // The snapshots, solved as the build asks for them (it keeps what it needs of them).
+  // The snapshots, solved before the build (it keeps their frames as quaternions).
   std::size_t solves = 0;
-  double snapshot_seconds = 0.;
-  const auto snapshot = [&](std::size_t s, std::vector<Matrix3>& frames) {
-    const auto snapshot_start = std::chrono::steady_clock::now();
+  const auto snapshot_start = std::chrono::steady_clock::now();
+  I::Snapshot_frames snapshots(canonical.reconstructor.frame_unknowns(), weights.size());
+  for(std::size_t s = 0; s < weights.size(); ++s) {
     const std::vector<double>& w = weights[s];
     // A key-frame needs no solve: the full one reproduces it, its frames those of its faces.
     const std::size_t key = s < first_random ? std::size_t(std::find(w.begin(), w.end(), 1.) - w.begin()) : K;
     if(key < K) {
-      frames = canonical.key_frames(key);
+      snapshots.set(s, canonical.key_frames(key));
     } else {
       canonical.solve(w);
-      frames = canonical.reconstructor.frames();
+      snapshots.set(s, canonical.reconstructor.frames());
       ++solves;
     }
-    snapshot_seconds += seconds_since(snapshot_start);
-  };
+  }
+  const double snapshot_seconds = seconds_since(snapshot_start);
   const auto rotations = [&](std::size_t s, std::vector<Matrix3>& Q) {
     canonical.blend(weights[s]);
     Q = canonical.Q;
@@ -226,20 +226,20 @@ Case_result run_case(const std::string& name, const std::vector<Mesh>& keys, con
     out.resize(count);
     for(std::size_t i = 0; i < count; ++i) {
       const auto& fe = topo.face_edges[first + i];
-      double l[3], theta, phi;
-      for(int c = 0; c < 3; ++c) I::blend_edge(canonical.coordinates, fe[c], true, weights[s].data(), false, l[c], theta, phi);
+      double l[3];
+      for(int c = 0; c < 3; ++c) l[c] = I::blend_length(canonical.coordinates, fe[c], weights[s].data());
       I::lay_out_triangle(l[0], l[1], l[2], canonical.clamping, out[i]);
     }
   };
   const auto start_build = std::chrono::steady_clock::now();
   I::Reduced_solve reduced;
-  reduced.build(canonical.topo, canonical.reconstructor.frame_unknowns(), canonical.poses, weights.size(), snapshot, rotations, triangles,
+  reduced.build(canonical.topo, canonical.reconstructor.frame_unknowns(), canonical.poses, snapshots, rotations, triangles,
                 [&](const I::Reduced_solve::Targets& t, Positions& P) {
                   P.setZero(3, Eigen::Index(canonical.topo.number_of_vertices));
                   canonical.reconstructor.vertex_system().solve_targets(t, canonical.anchor_positions, P);
                 },
                 settings.reduced);
-  const double build_seconds = seconds_since(start_build) - snapshot_seconds;
+  const double build_seconds = seconds_since(start_build);
   // The process so far: the key-frames, one set-up and the build (the public class comes after).
   const long build_peak_kb = ISI_bench::status_kb("VmHWM:");
   Interpolation full(keys[0]);

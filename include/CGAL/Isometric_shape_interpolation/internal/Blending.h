@@ -74,6 +74,16 @@ inline void blend_edge(const std::vector<Coordinate_arrays>& keys, std::size_t k
   phi = wrap_angle_positive(p);
 }
 
+/// The length of edge k blended with `weights`, as blend_edge() blends it, for a caller that
+/// needs the lengths alone (the layout of a few triangles).
+inline double blend_length(const std::vector<Coordinate_arrays>& keys, std::size_t k, const double* weights)
+{
+  double l = 0.;
+  for(std::size_t i = 0; i < keys.size(); ++i)
+    if(weights[i] != 0.) l += weights[i] * keys[i].lengths[k];
+  return l;
+}
+
 /// Blends the key-frames' coordinates with the weights of each edge: `weights_of(k)` points to
 /// the K weights of edge k (which sum to one), the same row for every edge in a global blend,
 /// the edge's own in a painted one (manual section isi_painted). Angles are unwrapped against

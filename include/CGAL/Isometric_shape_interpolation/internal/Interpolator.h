@@ -205,7 +205,8 @@ public:
 private:
   /// What a reconstruction is for: an in-between, with its whole report, or a sample of the
   /// reduced model, of which only the positions are kept (its flip count, a pass over the faces,
-  /// and its placement weights would be thrown away).
+  /// and its placement weights would be thrown away) and whose frame system is one of a batch
+  /// (Reconstructor::Frame_solve_use).
   enum class Reconstruction_use { IN_BETWEEN, REDUCED_MODEL_SAMPLE };
 
   /// A full solve at `weights`, polished if the options ask for it and it is an in-between.
@@ -248,7 +249,8 @@ private:
       const std::size_t nc = m_topology.number_of_components;
       Report ignored;
       m_reconstructor.reconstruct(m_blended, m_triangles, std::vector<Matrix3>(nc, Matrix3::Identity()),
-                                  std::vector<Vector3>(nc, Vector3::Zero()), m_positions, ignored);
+                                  std::vector<Vector3>(nc, Vector3::Zero()), m_positions, ignored,
+                                  Reconstructor_type::Frame_solve_use::SNAPSHOT);
       F = m_reconstructor.frames();
     };
     sources.rotations = [this](const std::vector<double>& w, std::vector<Matrix3>& Q) {
@@ -260,8 +262,8 @@ private:
       out.resize(count);
       for(std::size_t i = 0; i < count; ++i) {
         const auto& fe = m_topology.face_edges[first + i];
-        double l[3], theta, phi;
-        for(int c = 0; c < 3; ++c) blend_edge(m_key_coordinates, fe[c], true, w.data(), false, l[c], theta, phi);
+        double l[3];
+        for(int c = 0; c < 3; ++c) l[c] = blend_length(m_key_coordinates, fe[c], w.data());
         lay_out_triangle(l[0], l[1], l[2], m_clamping_length, out[i]);
       }
     };
@@ -271,6 +273,7 @@ private:
         targets, std::vector<Vector3>(m_topology.number_of_components, Vector3::Zero()), P);
     };
     sources.full_in_between = full_in_between;
+    sources.release_full_solve_memory = [this] { m_reconstructor.release_direct_frame_solver(); };
     return sources;
   }
 
@@ -352,7 +355,10 @@ private:
     const bool starts_from_key_frame =
       polish && m_options.polish_start == Polish_start::KEY_FRAME_0 && has_key_frames;
     if(starts_from_key_frame) m_positions = m_key_poses[0].positions;
-    else m_reconstructor.reconstruct(x, m_triangles, m_anchor_frames, m_anchor_positions, m_positions, report);
+    else
+      m_reconstructor.reconstruct(x, m_triangles, m_anchor_frames, m_anchor_positions, m_positions, report,
+                                  use == Reconstruction_use::REDUCED_MODEL_SAMPLE ? Reconstructor_type::Frame_solve_use::BATCH
+                                                                                  : Reconstructor_type::Frame_solve_use::ONE_SOLVE);
     if(polish)
       m_polish.polish(x, m_triangles, m_options.bending_weight, m_options.polish_iterations, m_options.polish_tolerance,
                       m_positions, report);
@@ -374,7 +380,8 @@ private:
 
   const Options m_options;
   Mesh_topology m_topology;
-  Reconstructor<SolverTraits, ConcurrencyTag> m_reconstructor;
+  typedef Reconstructor<SolverTraits, ConcurrencyTag> Reconstructor_type;
+  Reconstructor_type m_reconstructor;
   Nonlinear_polish<SolverTraits> m_polish; // set up only with options.polish
   std::vector<Coordinate_arrays> m_key_coordinates;
   std::vector<Key_frame_pose> m_key_poses;

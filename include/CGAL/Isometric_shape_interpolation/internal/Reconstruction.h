@@ -19,6 +19,7 @@
 #include <CGAL/Isometric_shape_interpolation/internal/Mesh_topology.h>
 #include <CGAL/Isometric_shape_interpolation/internal/Vertex_system.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -55,26 +56,50 @@ public:
     m_vertex_system.set_up(topo);
   }
 
+  /// What AUTOMATIC weighs when it chooses the frame solver (manual section isi_frame_solve).
+  /// ONE_SOLVE: one in-between, whose time is what counts; conjugate gradients are given up as
+  /// soon as a direct solve is predicted cheaper. BATCH: one of the many full solves a reduced
+  /// model is built from, whose total counts: conjugate gradients are tried on every one, up to
+  /// BATCH_BUDGET times what a direct solve costs, since the predictions made after a few
+  /// iterations err towards the direct solve (measured on blends of two of sixteen key-frames
+  /// of articulated motion, 19 200 faces: 43 of 120 sent to the direct solve, at 143 ms each,
+  /// by a gauge defect of 1 to 1.6 or a predicted 47 to 108 more iterations, converged in 24 to
+  /// 39 iterations, 61 to 92 ms, where a direct solve costs 46); a batch that needs no direct
+  /// solve never holds its factorization. SNAPSHOT: one of a batch whose frames only enter a
+  /// subspace truncated far above the solver's tolerance (the reduced solve's POD keeps modes
+  /// down to 1e-8 of the energy, 1e-4 in amplitude): the conjugate gradients stop at a relative
+  /// residual of SNAPSHOT_TOLERANCE unless the options ask for less (measured there: the same
+  /// estimate and deviations to three digits, 13 % less time for sixteen key-frames).
+  enum class Frame_solve_use { ONE_SOLVE, BATCH, SNAPSHOT };
+  static constexpr double BATCH_BUDGET = 3., SNAPSHOT_TOLERANCE = 1e-6;
+
   /// Rebuilds the shape of the coordinates x, whose faces are laid out in `triangles`, into P
   /// with the anchors fixed as given, then runs the refinement iterations of the options.
   /// Adds the frame solver's figures to `report`.
   void reconstruct(const Coordinate_arrays& x, const std::vector<Local_triangle>& triangles,
                    const std::vector<Matrix3>& anchor_frames, const std::vector<Vector3>& anchor_positions,
-                   Positions& P, Report& report)
+                   Positions& P, Report& report, Frame_solve_use use = Frame_solve_use::ONE_SOLVE)
   {
     relative_rotations<ConcurrencyTag>(*m_topo, triangles, x, m_Q);
     Frame_problem problem;
     problem.Q = &m_Q;
     problem.anchor_frames = &anchor_frames;
-    solve_frames(problem, report);
+    solve_frames(problem, report, use);
     m_vertex_system.solve(m_frames, triangles, anchor_positions, P);
     for(unsigned int it = 0; it < m_options.refinement_iterations; ++it) {
       current_frames(P, triangles);
       problem.soft_targets = &m_current_frames;
       problem.soft_weight = m_options.refinement_weight;
-      solve_frames(problem, report);
+      solve_frames(problem, report, use);
       m_vertex_system.solve(m_frames, triangles, anchor_positions, P);
     }
+  }
+
+  /// Frees the direct frame solver where the conjugate gradients set it up for a frame system
+  /// far from integrable (it is set up again when one needs it); kept where the options ask for it.
+  void release_direct_frame_solver()
+  {
+    if(m_options.frame_solver != Frame_solver::DIRECT) m_direct.reset();
   }
 
   /// The frames of the last reconstruction, one per face.
@@ -90,7 +115,7 @@ private:
     m_direct->set_up(m_frame_unknowns);
   }
 
-  void solve_frames(const Frame_problem& problem, Report& report)
+  void solve_frames(const Frame_problem& problem, Report& report, Frame_solve_use use)
   {
     typedef Gauge_preconditioned_frame_solver<SolverTraits, ConcurrencyTag> Cg;
     const Frame_solver choice = m_options.frame_solver;
@@ -102,8 +127,13 @@ private:
       why = "the direct solve: on this mesh it costs as much as the set-up of the conjugate gradients and " +
             rounded(m_direct_in_iterations) + " iterations, too few to converge";
     } else {
-      const double budget = is_automatic ? m_direct_in_iterations : std::numeric_limits<double>::infinity();
-      const double defect_limit = is_automatic ? Cg::DEFAULT_DEFECT_LIMIT : std::numeric_limits<double>::infinity();
+      const bool is_batch = use != Frame_solve_use::ONE_SOLVE;
+      m_cg.tolerance = use == Frame_solve_use::SNAPSHOT ? (std::max)(m_options.frame_solver_tolerance, SNAPSHOT_TOLERANCE)
+                                                        : m_options.frame_solver_tolerance;
+      const double budget = is_automatic ? (is_batch ? BATCH_BUDGET : 1.) * m_direct_in_iterations
+                                         : std::numeric_limits<double>::infinity();
+      const double defect_limit =
+        is_automatic && !is_batch ? Cg::DEFAULT_DEFECT_LIMIT : std::numeric_limits<double>::infinity();
       const typename Cg::Result result = m_cg.solve(problem, m_frames, budget, defect_limit);
       report.frame_solver_iterations += result.iterations;
       auto direct_cost = [&] {

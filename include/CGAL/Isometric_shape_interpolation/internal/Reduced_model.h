@@ -162,6 +162,9 @@ struct Reduced_solve_sources
   Reduced_solve::Vertex_solve vertex_solve;
   /// The full in-between of some weights, placed as blend() places it, unpolished.
   std::function<const Positions&(const std::vector<double>&)> full_in_between;
+  /// Frees what the full solve holds only for some weights (the direct frame solver that a
+  /// frame system far from integrable takes), once the full solves of the build are done.
+  std::function<void()> release_full_solve_memory;
 };
 
 /// Where a reduced model stands at some weights: the piece that covers them (`NOT_COVERED`
@@ -259,14 +262,35 @@ public:
     std::mt19937 random(20261223);
     for(std::size_t i = 0; i < reduced_solve_random_snapshots(); ++i)
       weights.push_back(dirichlet_weights(K, random, i % 2 == 0 ? 1. : 0.2));
+    // The full solves first: the snapshots, then the held-out in-betweens of the estimate, every
+    // other one uniform on the simplex and the others a blend of two random key-frames (where it
+    // errs most). What the full solve holds for them is released before the build.
+    Snapshot_frames snapshots(*sources.frame_unknowns, weights.size());
+    std::vector<Matrix3> frames;
+    for(std::size_t s = 0; s < weights.size(); ++s) {
+      if(s < K) sources.key_frame_frames(s, frames);
+      else sources.frames(weights[s], frames);
+      snapshots.set(s, frames);
+    }
+    frames = std::vector<Matrix3>();
+    std::vector<std::vector<double>> held_out_weights;
+    std::vector<Positions> held_out_in_betweens;
+    std::mt19937 held_out(20261224);
+    std::uniform_real_distribution<double> share(0.2, 0.8);
+    for(std::size_t i = 0; i < reduced_solve_held_out(K); ++i) {
+      if(i % 2 == 0) {
+        held_out_weights.push_back(dirichlet_weights(K, held_out, 1.));
+      } else {
+        const std::size_t a = held_out() % K, b = (a + 1 + held_out() % (K - 1)) % K;
+        held_out_weights.push_back(pair_weights(a, b, share(held_out)));
+      }
+      held_out_in_betweens.push_back(sources.full_in_between(held_out_weights.back()));
+    }
+    if(sources.release_full_solve_memory) sources.release_full_solve_memory();
     m_solve.reset(new Hull_solve());
     Reduced_solve& solve = m_solve->solve;
     solve.build(
-      *sources.topology, *sources.frame_unknowns, *sources.key_frame_poses, weights.size(),
-      [&](std::size_t s, std::vector<Matrix3>& frames) {
-        if(s < K) sources.key_frame_frames(s, frames);
-        else sources.frames(weights[s], frames);
-      },
+      *sources.topology, *sources.frame_unknowns, *sources.key_frame_poses, snapshots,
       [&](std::size_t s, std::vector<Matrix3>& Q) { sources.rotations(weights[s], Q); },
       [&](std::size_t s, std::size_t first, std::size_t count, std::vector<Local_triangle>& out) {
         sources.triangles(weights[s], first, count, out);
@@ -282,23 +306,11 @@ public:
       residuals[i] = (*sources.key_frame_poses)[i].positions - P;
     }
     solve.set_key_frame_residuals(std::move(residuals));
-    // The estimate: the largest deviation at full in-betweens of weights it was not built from,
-    // every other one uniform on the simplex and the others a blend of two random key-frames
-    // (where it errs most).
-    std::mt19937 held_out(20261224);
-    std::uniform_real_distribution<double> share(0.2, 0.8);
+    // The estimate: the largest deviation at the held-out in-betweens.
     double worst = 0.;
-    for(std::size_t i = 0; i < reduced_solve_held_out(K); ++i) {
-      std::vector<double> w;
-      if(i % 2 == 0) {
-        w = dirichlet_weights(K, held_out, 1.);
-      } else {
-        const std::size_t a = held_out() % K, b = (a + 1 + held_out() % (K - 1)) % K;
-        w = pair_weights(a, b, share(held_out));
-      }
-      const Positions& full = sources.full_in_between(w);
-      evaluate_reduced_solve(w, P);
-      worst = (std::max)(worst, (P - full).colwise().norm().maxCoeff() / m_diagonal);
+    for(std::size_t i = 0; i < held_out_weights.size(); ++i) {
+      evaluate_reduced_solve(held_out_weights[i], P);
+      worst = (std::max)(worst, (P - held_out_in_betweens[i]).colwise().norm().maxCoeff() / m_diagonal);
     }
     m_pieces.front().estimated_deviation = worst;
     Reduced_model_report report;

@@ -37,6 +37,7 @@
 #include <CGAL/Isometric_shape_interpolation/internal/Vertex_weights.h>
 
 #include <Eigen/Dense>
+#include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>
@@ -57,19 +58,78 @@ struct Reduced_solve_settings
   std::size_t cubature_candidates = 3000; // the edges it chooses from (a fixed random subset)
   std::size_t cubature_snapshots = 8;  // the snapshots it is fitted on (evenly spaced)
   std::size_t target_modes = 45;       // DEIM modes of the halfedge targets
+  // The snapshots of the targets' POD (at most, evenly spaced): its 45 modes need fewer than the
+  // frames' hundred (sixteen key-frames, 152 snapshots: every other one gives the same estimate
+  // and deviations within 10 %, in a third of the time; every third one is worse).
+  std::size_t target_snapshots = 80;
+};
+
+/// At most `count` of 0 ... n - 1, evenly spaced from 0 over all of them.
+inline std::vector<std::size_t> evenly_spaced(std::size_t n, std::size_t count)
+{
+  const std::size_t step = (std::max)(std::size_t(1), (n + count - 1) / (std::max)(std::size_t(1), count));
+  std::vector<std::size_t> chosen;
+  for(std::size_t s = 0; s < n; s += step) chosen.push_back(s);
+  return chosen;
+}
+
+/// The snapshots' face frames while the reduced solve is built, the largest array of the build:
+/// the rotation of every unknown face at every snapshot as a unit quaternion in single precision
+/// (16 bytes per face and snapshot; a 3 x 3 matrix in single precision takes 36). Read as the
+/// blocks Y_us = F_f^T of the matrix of the POD, three columns per snapshot.
+class Snapshot_frames
+{
+public:
+  Snapshot_frames(const Frame_unknowns& unknowns, std::size_t n)
+    : m_unknowns(&unknowns), m_quaternions(Eigen::Index(4 * unknowns.size), Eigen::Index(n))
+  {}
+
+  std::size_t number_of_snapshots() const { return std::size_t(m_quaternions.cols()); }
+  std::size_t number_of_unknowns() const { return m_unknowns->size; }
+
+  /// Sets snapshot s from the frames of every face (rotations).
+  void set(std::size_t s, const std::vector<Matrix3>& frames)
+  {
+    for(std::size_t u = 0; u < m_unknowns->size; ++u) {
+      const Eigen::Quaterniond q(frames[m_unknowns->face_of_unknown[u]]);
+      m_quaternions.block<4, 1>(Eigen::Index(4 * u), Eigen::Index(s)) = q.coeffs().cast<float>();
+    }
+  }
+
+  /// The frame of unknown face u at snapshot s.
+  Matrix3 frame(std::size_t u, std::size_t s) const
+  {
+    const Eigen::Vector4d c = m_quaternions.block<4, 1>(Eigen::Index(4 * u), Eigen::Index(s)).cast<double>();
+    return Eigen::Quaterniond(c(3), c(0), c(1), c(2)).normalized().toRotationMatrix();
+  }
+
+  /// Rows [3 first, 3 (first + count)) of the matrix of the POD (three rows per unknown face,
+  /// three columns per snapshot).
+  Dense_matrix rows(std::size_t first, std::size_t count) const
+  {
+    const std::size_t n = number_of_snapshots();
+    Dense_matrix Y(Eigen::Index(3 * count), Eigen::Index(3 * n));
+    for(std::size_t s = 0; s < n; ++s)
+      for(std::size_t i = 0; i < count; ++i)
+        Y.block<3, 3>(Eigen::Index(3 * i), Eigen::Index(3 * s)) = frame(first + i, s).transpose();
+    return Y;
+  }
+
+  void clear() { m_quaternions.resize(0, 0); }
+
+private:
+  const Frame_unknowns* m_unknowns;
+  Eigen::MatrixXf m_quaternions; // (x, y, z, w) per unknown face, a column per snapshot
 };
 
 class Reduced_solve
 {
   // Row major: a face's three rows are contiguous, and the products per edge read them.
   typedef Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> Rows;
-  // The snapshots' frames while it builds, in single precision: the largest matrix of the build.
-  typedef Eigen::MatrixXf Frames;
+  // The frame basis of every face while it builds, in single precision.
+  typedef Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> Float_rows;
 
 public:
-  /// Solves snapshot s (of 0 ... n - 1) into the canonical frames of every face; asked for once
-  /// each, in order.
-  typedef std::function<void(std::size_t, std::vector<Matrix3>&)> Snapshot_source;
   /// The relative rotations of every edge at snapshot s's weights (they cost a blend: asked for
   /// again, for the cubature's snapshots, rather than kept).
   typedef std::function<void(std::size_t, std::vector<Matrix3>&)> Rotation_source;
@@ -82,40 +142,29 @@ public:
   /// Solves the vertex system for the halfedge targets given, anchor vertices at the origin.
   typedef std::function<void(const Targets&, Positions&)> Vertex_solve;
 
-  /// Builds from the `n` snapshots of `source` (their rotations and triangles from `rotations`
-  /// and `triangles`); `keys`: the key-frames, onto which in-betweens are placed as the full
-  /// solve places them. What it keeps of the snapshots while it builds: their frames, in single
-  /// precision (the matrix of the POD).
+  /// Builds from the solved snapshots `Y` (canonical frames; emptied as it builds), their
+  /// rotations and triangles from `rotations` and `triangles`; `keys`: the key-frames, onto
+  /// which in-betweens are placed as the full solve places them.
   void build(const Mesh_topology& topo, const Frame_unknowns& unknowns, const std::vector<Key_frame_pose>& keys,
-             std::size_t n, const Snapshot_source& source, const Rotation_source& rotations,
-             const Triangle_source& triangles, const Vertex_solve& vertex_solve, const Reduced_solve_settings& settings)
+             Snapshot_frames& Y, const Rotation_source& rotations, const Triangle_source& triangles,
+             const Vertex_solve& vertex_solve, const Reduced_solve_settings& settings)
   {
     m_topo = &topo;
     m_unknowns = &unknowns;
     m_keys = &keys;
+    const std::size_t n = Y.number_of_snapshots();
     const std::size_t step = (std::max)(std::size_t(1), n / (std::max)(std::size_t(1), settings.cubature_snapshots));
-    Frames Y(Eigen::Index(3 * unknowns.size), Eigen::Index(3 * n)); // the frame unknowns, 3 columns each
-    std::vector<Matrix3> frames;
-    for(std::size_t s = 0; s < n; ++s) {
-      source(s, frames);
-      for(std::size_t u = 0; u < unknowns.size; ++u)
-        Y.block<3, 3>(Eigen::Index(3 * u), Eigen::Index(3 * s)) = frames[unknowns.face_of_unknown[u]].transpose().cast<float>();
-    }
-    frames = std::vector<Matrix3>();
-    // In this order, so that the largest matrices are not all held at once: the targets' modes
+    std::vector<std::size_t> training; // the cubature's snapshots: every step-th, the first ones
+    for(std::size_t s = 0; s < n && training.size() < settings.cubature_snapshots; s += step) training.push_back(s);
+    // In this order, so that the largest arrays are not all held at once: the targets' modes
     // (with Y), the frame basis (with Y), then the cubature (with the basis, without Y).
     build_target_interpolation(Y, triangles, vertex_solve, settings);
-    build_frame_basis(Y, settings);
-    std::vector<std::size_t> training;
     std::vector<Dense_matrix> solutions; // the training snapshots' frames projected on the basis
-    for(std::size_t s = 0; s < n && training.size() < settings.cubature_snapshots; s += step) {
-      training.push_back(s);
-      solutions.push_back(m_U.transpose() * Y.middleCols(Eigen::Index(3 * s), 3).cast<double>());
-    }
-    Y.resize(0, 0);
-    build_cubature(training, solutions, rotations, find_coupling_and_anchor_edges(), settings);
+    Float_rows U = frame_basis(Y, training, settings, solutions);
+    Y.clear();
+    build_cubature(U, training, solutions, rotations, find_coupling_and_anchor_edges(), settings);
+    keep_rows_needed(U);
     build_placement();
-    keep_rows_needed();
   }
 
   std::size_t number_of_frame_modes() const { return std::size_t(m_U.cols()); }
@@ -225,24 +274,31 @@ public:
   }
 
 private:
-  /// The frame basis: the POD of Y, its Gram matrix and the basis itself computed in double
-  /// over blocks of rows (the basis written in place, without a copy).
-  void build_frame_basis(const Frames& Y, const Reduced_solve_settings& settings)
+  /// The frame basis of every face, in single precision: the POD of Y, its Gram matrix and the
+  /// basis computed in double over blocks of rows; and the projections on it of the `training`
+  /// snapshots (r x 3 each).
+  Float_rows frame_basis(const Snapshot_frames& Y, const std::vector<std::size_t>& training,
+                         const Reduced_solve_settings& settings, std::vector<Dense_matrix>& solutions) const
   {
-    const Eigen::Index rows = Y.rows(), block = 12288;
-    Dense_matrix gram = Dense_matrix::Zero(Y.cols(), Y.cols());
-    for(Eigen::Index first = 0; first < rows; first += block) {
-      const Dense_matrix part = Y.middleRows(first, (std::min)(block, rows - first)).cast<double>();
+    const std::size_t unknowns = Y.number_of_unknowns(), block = 4096;
+    const Eigen::Index columns = Eigen::Index(3 * Y.number_of_snapshots());
+    Dense_matrix gram = Dense_matrix::Zero(columns, columns);
+    for(std::size_t first = 0; first < unknowns; first += block) {
+      const Dense_matrix part = Y.rows(first, (std::min)(block, unknowns - first));
       gram.selfadjointView<Eigen::Lower>().rankUpdate(part.transpose());
     }
-    const Dense_matrix coefficients = pod_coefficients(gram, settings.frame_energy, std::size_t(Y.cols()));
-    m_U.resize(rows, coefficients.cols());
-    for(Eigen::Index first = 0; first < rows; first += block) {
-      const Eigen::Index count = (std::min)(block, rows - first);
-      m_U.middleRows(first, count).noalias() = Y.middleRows(first, count).cast<double>() * coefficients;
+    const Dense_matrix coefficients = pod_coefficients(gram, settings.frame_energy, std::size_t(columns));
+    Float_rows U(Eigen::Index(3 * unknowns), coefficients.cols());
+    solutions.assign(training.size(), Dense_matrix::Zero(coefficients.cols(), 3));
+    for(std::size_t first = 0; first < unknowns; first += block) {
+      const std::size_t count = (std::min)(block, unknowns - first);
+      const Dense_matrix part = Y.rows(first, count);
+      const Dense_matrix modes = part * coefficients;
+      for(std::size_t i = 0; i < training.size(); ++i)
+        solutions[i].noalias() += modes.transpose() * part.middleCols(Eigen::Index(3 * training[i]), 3);
+      U.middleRows(Eigen::Index(3 * first), Eigen::Index(3 * count)) = modes.cast<float>();
     }
-    m_row_of.resize(m_unknowns->size);
-    for(std::size_t u = 0; u < m_row_of.size(); ++u) m_row_of[u] = u;
+    return U;
   }
 
   /// Sets the anchor edges (interior, one face an anchor) and returns the coupling edges (both
@@ -268,9 +324,9 @@ private:
     return m_U.middleRows(Eigen::Index(3 * m_row_of[u]), 3);
   }
 
-  /// Keeps the rows of the frame basis that an in-between reads: the faces of the cubature's
-  /// edges and of the anchor edges, and the sampled faces.
-  void keep_rows_needed()
+  /// Keeps, in double precision, the rows of the frame basis `U` that an in-between reads: the
+  /// faces of the cubature's edges and of the anchor edges, and the sampled faces.
+  void keep_rows_needed(const Float_rows& U)
   {
     const Mesh_topology& topo = *m_topo;
     const Frame_unknowns& unknowns = *m_unknowns;
@@ -287,44 +343,49 @@ private:
       row_of[u] = kept.size();
       kept.push_back(u);
     }
-    Rows rows(Eigen::Index(3 * kept.size()), m_U.cols());
-    for(std::size_t i = 0; i < kept.size(); ++i) rows.middleRows(Eigen::Index(3 * i), 3) = basis(kept[i]);
-    m_U = std::move(rows);
+    m_U.resize(Eigen::Index(3 * kept.size()), U.cols());
+    for(std::size_t i = 0; i < kept.size(); ++i)
+      m_U.middleRows(Eigen::Index(3 * i), 3) = U.middleRows(Eigen::Index(3 * kept[i]), 3).cast<double>();
     m_row_of = std::move(row_of);
   }
 
   /// The cubature, fitted on the forces sum_k D_k^T D_k a_s at the solutions a_s (r x 3) of the
   /// snapshots `training`, their frames projected onto the basis.
-  void build_cubature(const std::vector<std::size_t>& training, const std::vector<Dense_matrix>& solutions,
-                      const Rotation_source& rotations, const std::vector<std::size_t>& coupling,
-                      const Reduced_solve_settings& settings)
+  void build_cubature(const Float_rows& U, const std::vector<std::size_t>& training,
+                      const std::vector<Dense_matrix>& solutions, const Rotation_source& rotations,
+                      const std::vector<std::size_t>& coupling, const Reduced_solve_settings& settings)
   {
     const Mesh_topology& topo = *m_topo;
     const Frame_unknowns& unknowns = *m_unknowns;
-    const Eigen::Index r = m_U.cols();
+    const Eigen::Index r = U.cols();
     std::vector<std::size_t> candidates = coupling;
     std::mt19937 random(20261223);
     std::shuffle(candidates.begin(), candidates.end(), random);
     if(candidates.size() > settings.cubature_candidates) candidates.resize(settings.cubature_candidates);
     std::vector<std::ptrdiff_t> column(topo.number_of_edges(), -1);
     for(std::size_t i = 0; i < candidates.size(); ++i) column[candidates[i]] = std::ptrdiff_t(i);
-    const Eigen::Index block = 3 * r;
+    const Eigen::Index block = 3 * r, rows = U.rows(), row_block = 12288;
     Dense_matrix G = Dense_matrix::Zero(block * Eigen::Index(training.size()), Eigen::Index(candidates.size()));
     Eigen::VectorXd total = Eigen::VectorXd::Zero(G.rows());
-    Rows X(m_U.rows(), 3);
+    Rows X(rows, 3);
+    Dense_matrix force(r, 3), UL(3, r), UR(3, r);
     std::vector<Matrix3> Q;
     for(std::size_t i = 0; i < training.size(); ++i) {
       rotations(training[i], Q);
-      X = m_U * solutions[i];
-      Dense_matrix force(r, 3);
+      for(Eigen::Index first = 0; first < rows; first += row_block) {
+        const Eigen::Index count = (std::min)(row_block, rows - first);
+        X.middleRows(first, count).noalias() = U.middleRows(first, count).cast<double>() * solutions[i];
+      }
       Eigen::Map<Dense_matrix> sum(total.data() + block * Eigen::Index(i), r, 3);
       for(std::size_t k : coupling) {
         const std::size_t L = unknowns.unknown[topo.edge_left[k]], R = unknowns.unknown[topo.edge_right[k]];
         const Matrix3& q = Q[k];
         const Matrix3 residual = X.middleRows(Eigen::Index(3 * L), 3) - q.transpose() * X.middleRows(Eigen::Index(3 * R), 3);
         const Matrix3 turned = q * residual;
-        force.noalias() = basis(L).transpose() * residual;
-        force.noalias() -= basis(R).transpose() * turned;
+        UL = U.middleRows(Eigen::Index(3 * L), 3).cast<double>();
+        UR = U.middleRows(Eigen::Index(3 * R), 3).cast<double>();
+        force.noalias() = UL.transpose() * residual;
+        force.noalias() -= UR.transpose() * turned;
         sum += force;
         if(column[k] >= 0) Eigen::Map<Dense_matrix>(G.col(column[k]).data() + block * Eigen::Index(i), r, 3) = force;
       }
@@ -345,20 +406,20 @@ private:
   /// The targets of faces [first, first + count) of every snapshot, one row per halfedge and
   /// three columns per snapshot (one per coordinate): F_f d_c, F_f from Y (the identity for an
   /// anchor face).
-  Dense_matrix target_rows(const Frames& Y, const Triangle_source& triangles, std::size_t first, std::size_t count) const
+  Dense_matrix target_rows(const Snapshot_frames& Y, const std::vector<std::size_t>& snapshots,
+                           const Triangle_source& triangles, std::size_t first, std::size_t count) const
   {
     const Frame_unknowns& unknowns = *m_unknowns;
-    const std::size_t n = std::size_t(Y.cols()) / 3;
-    Dense_matrix S(Eigen::Index(3 * count), Eigen::Index(3 * n));
+    Dense_matrix S(Eigen::Index(3 * count), Eigen::Index(3 * snapshots.size()));
     std::vector<Local_triangle> block;
-    for(std::size_t s = 0; s < n; ++s) {
+    for(std::size_t j = 0; j < snapshots.size(); ++j) {
+      const std::size_t s = snapshots[j];
       triangles(s, first, count, block);
       for(std::size_t i = 0; i < count; ++i) {
         const std::size_t f = first + i, u = unknowns.unknown[f];
-        const Matrix3 F = u == NONE ? Matrix3::Identity()
-                                    : Matrix3(Y.block<3, 3>(Eigen::Index(3 * u), Eigen::Index(3 * s)).transpose().cast<double>());
+        const Matrix3 F = u == NONE ? Matrix3::Identity() : Y.frame(u, s);
         for(int c = 0; c < 3; ++c)
-          S.block<1, 3>(Eigen::Index(3 * i + c), Eigen::Index(3 * s)) = (F * block[i].d(c)).transpose();
+          S.block<1, 3>(Eigen::Index(3 * i + c), Eigen::Index(3 * j)) = (F * block[i].d(c)).transpose();
       }
     }
     return S;
@@ -366,21 +427,22 @@ private:
 
   /// The POD of the targets, in blocks of faces (the targets of all faces are never held), and
   /// their DEIM.
-  void build_target_interpolation(const Frames& Y, const Triangle_source& triangles, const Vertex_solve& vertex_solve,
-                                  const Reduced_solve_settings& settings)
+  void build_target_interpolation(const Snapshot_frames& Y, const Triangle_source& triangles,
+                                  const Vertex_solve& vertex_solve, const Reduced_solve_settings& settings)
   {
     const std::size_t nf = m_topo->number_of_faces(), nh = 3 * nf, block = 4096;
-    const Eigen::Index columns = Y.cols();
+    const std::vector<std::size_t> snapshots = evenly_spaced(Y.number_of_snapshots(), settings.target_snapshots);
+    const Eigen::Index columns = Eigen::Index(3 * snapshots.size());
     Dense_matrix gram = Dense_matrix::Zero(columns, columns);
     for(std::size_t first = 0; first < nf; first += block) {
-      const Dense_matrix S = target_rows(Y, triangles, first, (std::min)(block, nf - first));
+      const Dense_matrix S = target_rows(Y, snapshots, triangles, first, (std::min)(block, nf - first));
       gram.selfadjointView<Eigen::Lower>().rankUpdate(S.transpose());
     }
     const Dense_matrix coefficients = pod_coefficients(gram, 1e-20, settings.target_modes);
     Dense_matrix W(Eigen::Index(nh), coefficients.cols());
     for(std::size_t first = 0; first < nf; first += block) {
       const std::size_t count = (std::min)(block, nf - first);
-      W.middleRows(Eigen::Index(3 * first), Eigen::Index(3 * count)) = target_rows(Y, triangles, first, count) * coefficients;
+      W.middleRows(Eigen::Index(3 * first), Eigen::Index(3 * count)) = target_rows(Y, snapshots, triangles, first, count) * coefficients;
     }
     const std::vector<std::size_t> picked = deim_groups(W, 3);
     m_sampled_faces = picked;
@@ -425,7 +487,7 @@ private:
 
   const Mesh_topology* m_topo = nullptr;
   const Frame_unknowns* m_unknowns = nullptr;
-  Rows m_U;                        // frame basis: 3 rows per unknown face, those an in-between reads once built
+  Rows m_U;                        // frame basis: 3 rows per unknown face that an in-between reads
   std::vector<std::size_t> m_row_of; // per unknown face: its rows in m_U (of 3), NONE if not kept
   std::vector<std::size_t> m_anchor_edges, m_cubature_edges, m_edges_needed, m_sampled_faces;
   std::vector<double> m_root_weights; // square roots of the cubature's weights
