@@ -59,8 +59,8 @@ struct Reduced_solve_settings
   std::size_t cubature_snapshots = 8;  // the snapshots it is fitted on (evenly spaced)
   std::size_t target_modes = 45;       // DEIM modes of the halfedge targets
   // The snapshots of the targets' POD (at most, evenly spaced): its 45 modes need fewer than the
-  // frames' hundred (sixteen key-frames, 152 snapshots: every other one gives the same estimate
-  // and deviations within 10 %, in a third of the time; every third one is worse).
+  // frames' hundred (sixteen key-frames, 152 snapshots: every other one gives deviations within
+  // 6 % of those from all, in a third of the time; every third one is worse).
   std::size_t target_snapshots = 80;
 };
 
