@@ -74,9 +74,10 @@ class IsometricShapeKeysSettings(bpy.types.PropertyGroup):
     max_samples: bpy.props.IntProperty(
         name="Samples",
         description="Most full solves the interactive model may spend. Over the blends of K keys "
-        "it needs about 10 for two, 45 for three, many more beyond: where it stops short of the "
+        "it needs about 10 for two, 45 for three; from five keys on it is a reduced solve of "
+        "K(K-1)/2 + 16 + (K+1)/2 (52 for eight, 144 for sixteen). Where it stops short of the "
         "tolerance, full solves run instead (the panel says so)",
-        default=64, min=3, max=1000, options=set(), update=_settings_changed)
+        default=160, min=3, max=1000, options=set(), update=_settings_changed)
     message: bpy.props.StringProperty(
         name="Problem", description="Why the isometric mix is not shown (empty when it is)",
         default="", options=set())

@@ -73,8 +73,12 @@ class DATA_PT_isometric_shape_keys(bpy.types.Panel):
                 col.label(text="%d modes, %.1f MB, %.1f s" % (r["number_of_modes"], r["memory_bytes"] / 1e6, r["seconds"]))
                 if not r["reached_tolerance"]:
                     col.label(text="Estimate %s > tolerance:" % _percent(r["estimated_max_deviation"]), icon="ERROR")
-                    col.label(text="full solves run; raise Samples")
-                    col.label(text="or Tolerance.")
+                    if r.get("uses_reduced_solve"):
+                        # Its accuracy is set by its fixed sizes: more samples do not buy it more.
+                        col.label(text="full solves run; raise Tolerance.")
+                    else:
+                        col.label(text="full solves run; raise Samples")
+                        col.label(text="or Tolerance.")
             solve = status.get("solve")
             if solve == "reduced":
                 col.label(text="Last update: interactive, %.1f ms" % (1e3 * status["seconds"]), icon="CHECKMARK")
