@@ -262,30 +262,12 @@ public:
     std::mt19937 random(20261223);
     for(std::size_t i = 0; i < reduced_solve_random_snapshots(); ++i)
       weights.push_back(dirichlet_weights(K, random, i % 2 == 0 ? 1. : 0.2));
-    // The full solves first: the snapshots, then the held-out in-betweens of the estimate, every
-    // other one uniform on the simplex and the others a blend of two random key-frames (where it
-    // errs most). What the full solve holds for them is released before the build.
-    Snapshot_frames snapshots(*sources.frame_unknowns, weights.size());
-    std::vector<Matrix3> frames;
-    for(std::size_t s = 0; s < weights.size(); ++s) {
-      if(s < K) sources.key_frame_frames(s, frames);
-      else sources.frames(weights[s], frames);
-      snapshots.set(s, frames);
-    }
-    frames = std::vector<Matrix3>();
-    std::vector<std::vector<double>> held_out_weights;
+    // The full solves first (the snapshots, then the held-out in-betweens of the estimate), so
+    // that what the full solve holds for them is released before the build.
+    Snapshot_frames snapshots = solve_snapshots(weights, sources);
+    const std::vector<std::vector<double>> held_out_weights = reduced_solve_held_out_weights();
     std::vector<Positions> held_out_in_betweens;
-    std::mt19937 held_out(20261224);
-    std::uniform_real_distribution<double> share(0.2, 0.8);
-    for(std::size_t i = 0; i < reduced_solve_held_out(K); ++i) {
-      if(i % 2 == 0) {
-        held_out_weights.push_back(dirichlet_weights(K, held_out, 1.));
-      } else {
-        const std::size_t a = held_out() % K, b = (a + 1 + held_out() % (K - 1)) % K;
-        held_out_weights.push_back(pair_weights(a, b, share(held_out)));
-      }
-      held_out_in_betweens.push_back(sources.full_in_between(held_out_weights.back()));
-    }
+    for(const std::vector<double>& w : held_out_weights) held_out_in_betweens.push_back(sources.full_in_between(w));
     if(sources.release_full_solve_memory) sources.release_full_solve_memory();
     m_solve.reset(new Hull_solve());
     Reduced_solve& solve = m_solve->solve;
@@ -405,6 +387,37 @@ private:
     Reduced_solve solve;
     Partial_blend blend;
   };
+
+  /// The canonical frames of the snapshots of `weights`: the first K the key-frames' own.
+  Snapshot_frames solve_snapshots(const std::vector<std::vector<double>>& weights, const Reduced_solve_sources& sources) const
+  {
+    Snapshot_frames snapshots(*sources.frame_unknowns, weights.size());
+    std::vector<Matrix3> frames;
+    for(std::size_t s = 0; s < weights.size(); ++s) {
+      if(s < m_K) sources.key_frame_frames(s, frames);
+      else sources.frames(weights[s], frames);
+      snapshots.set(s, frames);
+    }
+    return snapshots;
+  }
+
+  /// The weights of the reduced solve's estimate, which it is not built from: every other one
+  /// uniform on the simplex, the others a blend of two random key-frames (where it errs most).
+  std::vector<std::vector<double>> reduced_solve_held_out_weights() const
+  {
+    std::mt19937 random(20261224);
+    std::uniform_real_distribution<double> share(0.2, 0.8);
+    std::vector<std::vector<double>> weights;
+    for(std::size_t i = 0; i < reduced_solve_held_out(m_K); ++i) {
+      if(i % 2 == 0) {
+        weights.push_back(dirichlet_weights(m_K, random, 1.));
+      } else {
+        const std::size_t a = random() % m_K, b = (a + 1 + random() % (m_K - 1)) % m_K;
+        weights.push_back(pair_weights(a, b, share(random)));
+      }
+    }
+    return weights;
+  }
 
   void evaluate_reduced_solve(const std::vector<double>& weights, Positions& P) const
   {
