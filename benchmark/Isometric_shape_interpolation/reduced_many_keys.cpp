@@ -386,6 +386,16 @@ Report timed_model_blend(Interpolation& model, const std::vector<double>& w, Mes
 /// Reduced_model_options::tolerance of the convex-hull models (--hull-tolerance).
 double g_hull_tolerance = Reduced_model_options().tolerance;
 
+/// The options of a model of `domain`: the library's defaults, but for the hull's tolerance.
+Reduced_model_options model_options(Reduced_domain domain, bool accept_uncertified = false)
+{
+  Reduced_model_options options;
+  options.domain = domain;
+  if(domain == Reduced_domain::CONVEX_HULL) options.tolerance = g_hull_tolerance;
+  options.accept_uncertified = accept_uncertified;
+  return options;
+}
+
 Summary evaluate(const Case& c, Reduced_domain domain, bool accept_uncertified)
 {
   Summary s;
@@ -404,12 +414,8 @@ Summary evaluate(const Case& c, Reduced_domain domain, bool accept_uncertified)
 
   Interpolation model(c.keys.front());
   add_key_frames(model, c.keys);
-  Reduced_model_options options;
-  options.domain = domain;
-  if(domain == Reduced_domain::CONVEX_HULL) options.tolerance = g_hull_tolerance;
-  options.accept_uncertified = accept_uncertified;
   const double t0 = cpu_seconds();
-  s.report = model.precompute_reduced_model(options);
+  s.report = model.precompute_reduced_model(model_options(domain, accept_uncertified));
   s.precompute_cpu_s = cpu_seconds() - t0;
 
   const std::vector<Evaluation_point> points =
@@ -549,9 +555,7 @@ std::vector<Sweep> sweeps_of(const Case& c, std::size_t time_steps_per_unit, std
   {
     Interpolation model(c.keys.front());
     add_key_frames(model, c.keys);
-    Reduced_model_options options;
-    options.domain = Reduced_domain::TIME_CURVE;
-    curve_report = model.precompute_reduced_model(options);
+    curve_report = model.precompute_reduced_model(model_options(Reduced_domain::TIME_CURVE));
     Sweep s;
     s.case_name = c.name;
     s.name = "t in [0, " + std::to_string(K - 1) + "], step " + number(1. / double(time_steps_per_unit));
@@ -581,11 +585,7 @@ std::vector<Sweep> sweeps_of(const Case& c, std::size_t time_steps_per_unit, std
     const std::string prefix = accept ? "accept_uncertified: " : "";
     Interpolation model(c.keys.front());
     add_key_frames(model, c.keys);
-    Reduced_model_options options;
-    options.domain = Reduced_domain::CONVEX_HULL;
-    options.tolerance = g_hull_tolerance;
-    options.accept_uncertified = accept;
-    const Reduced_model_report report = model.precompute_reduced_model(options);
+    const Reduced_model_report report = model.precompute_reduced_model(model_options(Reduced_domain::CONVEX_HULL, accept));
     if(!accept) hull_report = report;
     auto key = [&](std::size_t i) {
       std::vector<double> w(K, 0.);
@@ -655,14 +655,6 @@ std::vector<std::vector<double>> large_weights(const Interpolation& i, std::size
   return out;
 }
 
-Reduced_model_options large_options(Reduced_domain domain)
-{
-  Reduced_model_options options;
-  options.domain = domain;
-  if(domain == Reduced_domain::CONVEX_HULL) options.tolerance = g_hull_tolerance;
-  return options;
-}
-
 /// The child side: --isi_memory_probe=MODE:n_around:n_along:K[:hull:TOLERANCE], MODE reduced or full.
 int run_memory_probe(const std::string& spec)
 {
@@ -682,7 +674,7 @@ int run_memory_probe(const std::string& spec)
   add_key_frames(interpolation, keys);
   Mesh out = keys.front();
   Report r;
-  if(std::string(mode) == "reduced") interpolation.precompute_reduced_model(large_options(domain));
+  if(std::string(mode) == "reduced") interpolation.precompute_reduced_model(model_options(domain));
   r = interpolation.blend(large_weights(interpolation, K, domain).front(), get(CGAL::vertex_point, out));
   std::printf("probe hwm_kb=%ld rss_keys_kb=%ld used=%d finite=%d\n", status_kb("VmHWM:"), rss_keys,
               r.used_reduced_model ? 1 : 0, read_positions(out).allFinite() ? 1 : 0);
@@ -792,7 +784,7 @@ Large_row large_row(const std::string& name, std::size_t n_around, std::size_t n
   Interpolation model(keys.front());
   add_key_frames(model, keys);
   const double t0 = cpu_seconds();
-  L.report = model.precompute_reduced_model(large_options(domain));
+  L.report = model.precompute_reduced_model(model_options(domain));
   L.precompute_cpu_s = cpu_seconds() - t0;
   std::cerr << " " << number(L.report.seconds) << " s\n";
   const std::vector<double> timed = large_weights(model, K, domain).front();

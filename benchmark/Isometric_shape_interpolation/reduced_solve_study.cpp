@@ -222,14 +222,8 @@ Case_result run_case(const std::string& name, const std::vector<Mesh>& keys, con
   };
   // The triangles of a block of faces at a snapshot's weights: a blend of their edges' lengths.
   const auto triangles = [&](std::size_t s, std::size_t first, std::size_t count, std::vector<I::Local_triangle>& out) {
-    const I::Mesh_topology& topo = canonical.topo;
-    out.resize(count);
-    for(std::size_t i = 0; i < count; ++i) {
-      const auto& fe = topo.face_edges[first + i];
-      double l[3];
-      for(int c = 0; c < 3; ++c) l[c] = I::blend_length(canonical.coordinates, fe[c], weights[s].data());
-      I::lay_out_triangle(l[0], l[1], l[2], canonical.clamping, out[i]);
-    }
+    I::lay_out_blended_triangles(canonical.topo, canonical.coordinates, weights[s].data(), canonical.clamping, first,
+                                 count, out);
   };
   const auto start_build = std::chrono::steady_clock::now();
   I::Reduced_solve reduced;

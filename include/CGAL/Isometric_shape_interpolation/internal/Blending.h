@@ -84,6 +84,20 @@ inline double blend_length(const std::vector<Coordinate_arrays>& keys, std::size
   return l;
 }
 
+/// The local triangles of faces [first, first + count) laid out from their edges' lengths
+/// blended with `weights` (a block of the faces, as the reduced solve's build asks for them).
+inline void lay_out_blended_triangles(const Mesh_topology& topo, const std::vector<Coordinate_arrays>& keys,
+                                      const double* weights, double min_length, std::size_t first, std::size_t count,
+                                      std::vector<Local_triangle>& out)
+{
+  out.resize(count);
+  for(std::size_t i = 0; i < count; ++i) {
+    const auto& fe = topo.face_edges[first + i];
+    lay_out_triangle(blend_length(keys, fe[0], weights), blend_length(keys, fe[1], weights),
+                     blend_length(keys, fe[2], weights), min_length, out[i]);
+  }
+}
+
 /// Blends the key-frames' coordinates with the weights of each edge: `weights_of(k)` points to
 /// the K weights of edge k (which sum to one), the same row for every edge in a global blend,
 /// the edge's own in a painted one (manual section isi_painted). Angles are unwrapped against

@@ -259,13 +259,7 @@ private:
     };
     sources.triangles = [this](const std::vector<double>& w, std::size_t first, std::size_t count,
                                std::vector<Local_triangle>& out) {
-      out.resize(count);
-      for(std::size_t i = 0; i < count; ++i) {
-        const auto& fe = m_topology.face_edges[first + i];
-        double l[3];
-        for(int c = 0; c < 3; ++c) l[c] = blend_length(m_key_coordinates, fe[c], w.data());
-        lay_out_triangle(l[0], l[1], l[2], m_clamping_length, out[i]);
-      }
+      lay_out_blended_triangles(m_topology, m_key_coordinates, w.data(), m_clamping_length, first, count, out);
     };
     sources.vertex_solve = [this](const std::vector<Vector3>& targets, Positions& P) {
       P.setZero(3, Eigen::Index(m_topology.number_of_vertices));

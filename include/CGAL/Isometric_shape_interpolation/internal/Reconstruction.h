@@ -49,8 +49,7 @@ public:
     if(options.frame_solver == Frame_solver::DIRECT) {
       set_up_direct();
     } else {
-      m_cg.tolerance = options.frame_solver_tolerance;
-      m_cg.set_up(m_frame_unknowns);
+      m_cg.set_up(m_frame_unknowns); // its tolerance is set per solve (Frame_solve_use)
       m_direct_in_iterations = m_cg.direct_solve_in_iterations();
     }
     m_vertex_system.set_up(topo);

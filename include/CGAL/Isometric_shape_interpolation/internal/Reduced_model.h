@@ -297,7 +297,7 @@ public:
     m_pieces.front().estimated_deviation = worst;
     Reduced_model_report report;
     report.uses_reduced_solve = true;
-    report.number_of_samples = weights.size() - K + reduced_solve_held_out(K);
+    report.number_of_samples = reduced_solve_cost(K);
     report.estimated_max_deviation = worst;
     report.reached_tolerance = worst <= m_tolerance;
     report.number_of_modes = solve.number_of_target_modes();
